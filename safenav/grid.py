@@ -1,0 +1,357 @@
+"""The occupancy grid and the paper's cell codes.
+
+The paper encodes a map as a matrix of small integers: ``0`` free, ``1``
+obstacle, ``2`` virtual obstacle, ``-1`` start and ``-2`` goal.  A
+:class:`Grid` keeps the same information as boolean layers, so that real and
+virtual obstacles stay distinct everywhere.
+"""
+
+import os
+
+import numpy as np
+
+from .errors import InvalidGridError, InvalidQueryError, MapTooLargeError
+
+__all__ = [
+    "FREE",
+    "OBSTACLE",
+    "VIRTUAL",
+    "START",
+    "GOAL",
+    "CODES",
+    "Grid",
+    "check_size",
+]
+
+FREE = 0
+OBSTACLE = 1
+VIRTUAL = 2
+START = -1
+GOAL = -2
+#: Every code a paper-encoded matrix may contain.
+CODES = (GOAL, START, FREE, OBSTACLE, VIRTUAL)
+
+#: Bytes per cell that loading, inflating and searching a map may need at peak.
+BYTES_PER_CELL = 64
+
+
+def _available_memory():
+    """Physical memory in bytes that a map may use (half of the machine's)."""
+    try:
+        return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // 2
+    except (ValueError, OSError, AttributeError):  # pragma: no cover - non-POSIX
+        return 8 << 30
+
+
+def check_size(shape, *, what="map", bytes_per_cell=BYTES_PER_CELL):
+    """Refuse, before allocating anything, a map too large for this machine.
+
+    Parameters
+    ----------
+    shape : tuple of int
+        ``(rows, cols)`` of the map.
+    what : str
+        What is being sized, for the message (a file name, say).
+    bytes_per_cell : int
+        Peak bytes per cell of the work to be done.
+
+    Raises
+    ------
+    MapTooLargeError
+        When ``rows * cols * bytes_per_cell`` exceeds half the physical memory.
+
+    Examples
+    --------
+    >>> check_size((512, 512))
+    >>> check_size((10**6, 10**6))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.MapTooLargeError: map of 1000000 x 1000000 cells would need about 64000.0 GB ...
+    """
+    rows, cols = (int(s) for s in shape)
+    if rows < 0 or cols < 0:
+        raise InvalidGridError(f"{what}: negative shape {rows} x {cols}")
+    need = rows * cols * bytes_per_cell
+    have = _available_memory()
+    if need > have:
+        raise MapTooLargeError(
+            f"{what} of {rows} x {cols} cells would need about {need / 1e9:.1f} GB "
+            f"({bytes_per_cell} bytes per cell); at most {have / 1e9:.1f} GB is available"
+        )
+
+
+def _as_cell(cell, shape, what):
+    """Validate ``cell`` as an in-bounds ``(row, col)`` pair of Python ints."""
+    if cell is None:
+        return None
+    try:
+        r, c = cell
+    except (TypeError, ValueError):
+        raise InvalidQueryError(f"{what} must be a (row, col) pair, got {cell!r}") from None
+    out = []
+    for v in (r, c):
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, (int, np.integer)):
+            if isinstance(v, (float, np.floating)) and float(v).is_integer():
+                v = int(v)
+            else:
+                raise InvalidQueryError(f"{what} must have integer coordinates, got {cell!r}")
+        out.append(int(v))
+    r, c = out
+    if not (0 <= r < shape[0] and 0 <= c < shape[1]):
+        raise InvalidQueryError(
+            f"{what} {(r, c)} is outside the grid of {shape[0]} rows x {shape[1]} columns"
+        )
+    return (r, c)
+
+
+def _as_bool_layer(array, name, shape=None):
+    a = np.asarray(array)
+    if a.ndim != 2:
+        raise InvalidGridError(f"{name} must be a 2-D array, got {a.ndim}-D with shape {a.shape}")
+    if a.size == 0:
+        raise InvalidGridError(f"{name} is empty (shape {a.shape}); a grid needs at least one cell")
+    if shape is not None and a.shape != shape:
+        raise InvalidGridError(f"{name} has shape {a.shape}, expected {shape}")
+    if a.dtype != bool:
+        if a.dtype.kind not in "biuf":
+            raise InvalidGridError(f"{name} must be boolean or numeric, got dtype {a.dtype}")
+        if a.dtype.kind == "f" and not np.isfinite(a).all():
+            r, c = np.argwhere(~np.isfinite(a))[0]
+            raise InvalidGridError(f"{name} has a non-finite value at cell ({r}, {c})")
+        bad = (a != 0) & (a != 1)
+        if bad.any():
+            r, c = np.argwhere(bad)[0]
+            raise InvalidGridError(
+                f"{name} must hold only 0/1 or booleans; cell ({r}, {c}) is {a[r, c]!r}"
+            )
+        a = a != 0
+    out = np.array(a, dtype=bool, copy=True)
+    out.setflags(write=False)
+    return out
+
+
+class Grid:
+    """An occupancy grid with real and virtual obstacles, start and goal.
+
+    Parameters
+    ----------
+    occupied : array_like of bool, shape (rows, cols)
+        Real obstacles.
+    virtual : array_like of bool, optional
+        Virtual obstacles (the paper's code ``2``).  Cells that are also
+        occupied are counted as real obstacles only.
+    start, goal : (int, int), optional
+        ``(row, col)`` of the start and goal cells.
+    resolution : float, optional
+        Metres per cell (default 1.0).
+    origin : tuple of float, optional
+        ROS-style pose ``(x, y, yaw)`` of the lower-left corner of the map,
+        kept so that a ROS map round-trips.  Default ``(0, 0, 0)``.
+    name : str, optional
+        A label (the file a map came from, say).
+
+    Attributes
+    ----------
+    occupied, virtual, blocked, free : ndarray of bool
+        Read-only layers; ``blocked = occupied | virtual``.
+    shape : (int, int)
+    start, goal : (int, int) or None
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 1],
+    ...                         [ 0, 0, 1],
+    ...                         [ 0, 0, -2]])
+    >>> g.start, g.goal, g.shape
+    ((0, 0), (2, 2), (3, 3))
+    >>> int(g.occupied.sum())
+    2
+    >>> g.codes().tolist()
+    [[-1, 0, 1], [0, 0, 1], [0, 0, -2]]
+    """
+
+    __slots__ = ("occupied", "virtual", "start", "goal", "resolution", "origin", "name")
+
+    def __init__(self, occupied, *, virtual=None, start=None, goal=None,
+                 resolution=1.0, origin=(0.0, 0.0, 0.0), name=None):
+        occ = _as_bool_layer(occupied, "occupied")
+        check_size(occ.shape, what=name or "grid", bytes_per_cell=1)
+        if virtual is None:
+            virt = np.zeros(occ.shape, dtype=bool)
+            virt.setflags(write=False)
+        else:
+            virt = _as_bool_layer(virtual, "virtual", occ.shape)
+            if (virt & occ).any():
+                virt = virt & ~occ
+                virt.setflags(write=False)
+        try:
+            res = float(resolution)
+        except (TypeError, ValueError):
+            raise InvalidGridError(f"resolution must be a number, got {resolution!r}") from None
+        if not np.isfinite(res) or res <= 0:
+            raise InvalidGridError(f"resolution must be a positive finite number of metres per cell, got {resolution!r}")
+        try:
+            org = tuple(float(v) for v in origin)
+        except (TypeError, ValueError):
+            raise InvalidGridError(f"origin must be (x, y, yaw), got {origin!r}") from None
+        if len(org) == 2:
+            org = org + (0.0,)
+        if len(org) != 3 or not all(np.isfinite(org)):
+            raise InvalidGridError(f"origin must be three finite numbers (x, y, yaw), got {origin!r}")
+        object.__setattr__(self, "occupied", occ)
+        object.__setattr__(self, "virtual", virt)
+        object.__setattr__(self, "start", _as_cell(start, occ.shape, "start"))
+        object.__setattr__(self, "goal", _as_cell(goal, occ.shape, "goal"))
+        object.__setattr__(self, "resolution", res)
+        object.__setattr__(self, "origin", org)
+        object.__setattr__(self, "name", None if name is None else str(name))
+
+    def __setattr__(self, key, value):
+        raise AttributeError("Grid is immutable; use Grid.replace(...) for a modified copy")
+
+    # ------------------------------------------------------------------ codes
+    @classmethod
+    def from_codes(cls, codes, *, resolution=1.0, origin=(0.0, 0.0, 0.0), name=None):
+        """Build a grid from the paper's integer encoding.
+
+        Parameters
+        ----------
+        codes : array_like of int, shape (rows, cols)
+            ``0`` free, ``1`` obstacle, ``2`` virtual, ``-1`` start, ``-2`` goal.
+            At most one start and one goal.
+        resolution, origin, name
+            As for :class:`Grid`.
+
+        Raises
+        ------
+        InvalidGridError
+            For a non-2-D array, a non-integer or unknown code (naming the
+            cell), or more than one start or goal.
+
+        Examples
+        --------
+        >>> Grid.from_codes([[0, 3]])
+        Traceback (most recent call last):
+        ...
+        safenav.errors.InvalidGridError: code 3 at cell (0, 1) is not one of -2 (goal), -1 (start), 0 (free), 1 (obstacle), 2 (virtual)
+        """
+        a = np.asarray(codes)
+        if a.dtype == object:
+            try:
+                a = a.astype(float)
+            except (TypeError, ValueError):
+                raise InvalidGridError("codes must be a 2-D array of integers") from None
+        if a.ndim != 2:
+            raise InvalidGridError(f"codes must be a 2-D array, got {a.ndim}-D with shape {a.shape}")
+        if a.size == 0:
+            raise InvalidGridError(f"codes is empty (shape {a.shape}); a grid needs at least one cell")
+        if a.dtype.kind == "b":
+            a = a.astype(np.int8)
+        if a.dtype.kind not in "iuf":
+            raise InvalidGridError(f"codes must be integers, got dtype {a.dtype}")
+        if a.dtype.kind == "f":
+            bad = ~np.isfinite(a) | (a != np.round(a))
+            if bad.any():
+                r, c = np.argwhere(bad)[0]
+                raise InvalidGridError(f"code {a[r, c]!r} at cell ({r}, {c}) is not an integer")
+        bad = ~np.isin(a, CODES)
+        if bad.any():
+            r, c = np.argwhere(bad)[0]
+            v = a[r, c]
+            v = int(v) if float(v).is_integer() else v
+            raise InvalidGridError(
+                f"code {v} at cell ({r}, {c}) is not one of -2 (goal), -1 (start), "
+                "0 (free), 1 (obstacle), 2 (virtual)"
+            )
+        ends = {}
+        for code, label in ((START, "start"), (GOAL, "goal")):
+            cells = np.argwhere(a == code)
+            if len(cells) > 1:
+                listed = ", ".join(str(tuple(int(x) for x in rc)) for rc in cells[:4])
+                raise InvalidGridError(f"{len(cells)} {label} cells (code {code}) at {listed}; expected at most one")
+            ends[label] = tuple(int(x) for x in cells[0]) if len(cells) else None
+        return cls(a == OBSTACLE, virtual=a == VIRTUAL, start=ends["start"], goal=ends["goal"],
+                   resolution=resolution, origin=origin, name=name)
+
+    def codes(self):
+        """The grid in the paper's encoding, as an ``int8`` array.
+
+        Start and goal are written over whatever their cells hold.
+        """
+        out = np.zeros(self.shape, dtype=np.int8)
+        out[self.virtual] = VIRTUAL
+        out[self.occupied] = OBSTACLE
+        if self.start is not None:
+            out[self.start] = START
+        if self.goal is not None:
+            out[self.goal] = GOAL
+        return out
+
+    # ------------------------------------------------------------- derived
+    @property
+    def shape(self):
+        return self.occupied.shape
+
+    @property
+    def blocked(self):
+        """Cells the search may not enter: real or virtual obstacles."""
+        return self.occupied | self.virtual
+
+    @property
+    def free(self):
+        """Cells that are neither real nor virtual obstacles."""
+        return ~self.blocked
+
+    def replace(self, **changes):
+        """A copy with some fields replaced (``virtual=``, ``start=``, ...)."""
+        fields = {k: getattr(self, k) for k in ("occupied", "virtual", "start", "goal",
+                                               "resolution", "origin", "name")}
+        unknown = set(changes) - set(fields)
+        if unknown:
+            raise TypeError(f"Grid.replace got unknown fields {sorted(unknown)}")
+        fields.update(changes)
+        occupied = fields.pop("occupied")
+        return Grid(occupied, **fields)
+
+    def with_endpoints(self, start=None, goal=None):
+        """A copy with a new start and/or goal (``None`` keeps the current one)."""
+        return self.replace(start=self.start if start is None else start,
+                            goal=self.goal if goal is None else goal)
+
+    def cell(self, cell, what="cell"):
+        """Validate ``cell`` as an in-bounds ``(row, col)`` and return it."""
+        return _as_cell(cell, self.shape, what)
+
+    def check_endpoint(self, cell, what):
+        """Raise :class:`InvalidQueryError` if ``cell`` is outside or on a real obstacle."""
+        cell = _as_cell(cell, self.shape, what)
+        if cell is None:
+            raise InvalidQueryError(f"no {what} given and the grid has none (code {START if what == 'start' else GOAL})")
+        if self.occupied[cell]:
+            raise InvalidQueryError(f"{what} {cell} is on a real obstacle")
+        return cell
+
+    def __eq__(self, other):
+        if not isinstance(other, Grid):
+            return NotImplemented
+        return (self.shape == other.shape and np.array_equal(self.occupied, other.occupied)
+                and np.array_equal(self.virtual, other.virtual) and self.start == other.start
+                and self.goal == other.goal and self.resolution == other.resolution
+                and self.origin == other.origin)
+
+    __hash__ = None
+
+    def __repr__(self):
+        r, c = self.shape
+        parts = [f"{r}x{c}", f"{int(self.occupied.sum())} obstacle",
+                 f"{int(self.virtual.sum())} virtual"]
+        if self.start is not None:
+            parts.append(f"start={self.start}")
+        if self.goal is not None:
+            parts.append(f"goal={self.goal}")
+        if self.resolution != 1.0:
+            parts.append(f"resolution={self.resolution:g} m")
+        if self.name:
+            parts.append(f"name={self.name!r}")
+        return f"Grid({', '.join(parts)})"

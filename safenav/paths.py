@@ -1,0 +1,53 @@
+"""Where the project's folders are, independent of the working directory.
+
+``figures/``, ``data/`` and ``notebooks/`` belong to a source checkout of
+safenav (the package is installed from it in editable mode).  The checkout is
+found from this file's location, never from the current directory; the
+environment variable ``SAFENAV_PROJECT_DIR`` overrides it.
+"""
+
+import os
+from pathlib import Path
+
+from .errors import SafenavError
+
+__all__ = ["project_dir", "figures_dir", "data_dir", "notebooks_dir", "shared_dir"]
+
+
+def project_dir():
+    """The root of the safenav checkout (the folder holding ``pyproject.toml``)."""
+    env = os.environ.get("SAFENAV_PROJECT_DIR")
+    if env:
+        return Path(env).resolve()
+    root = Path(__file__).resolve().parent.parent
+    if not (root / "pyproject.toml").is_file():
+        raise SafenavError(
+            f"safenav is not running from a source checkout ({root} has no pyproject.toml); "
+            "set SAFENAV_PROJECT_DIR or pass an explicit directory"
+        )
+    return root
+
+
+def figures_dir():
+    """``figures/`` of the checkout."""
+    return project_dir() / "figures"
+
+
+def data_dir():
+    """``data/`` of the checkout."""
+    return project_dir() / "data"
+
+
+def notebooks_dir():
+    """``notebooks/`` of the checkout."""
+    return project_dir() / "notebooks"
+
+
+def shared_dir():
+    """``../shared`` beside the checkout (the paper and benchmark maps), or None if absent.
+
+    Only tests and benchmarks use it; nothing in the library depends on it.
+    """
+    env = os.environ.get("SAFENAV_SHARED_DIR")
+    path = Path(env) if env else project_dir().parent / "shared"
+    return path.resolve() if path.is_dir() else None
