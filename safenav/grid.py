@@ -74,8 +74,9 @@ def check_size(shape, *, what="map", bytes_per_cell=BYTES_PER_CELL):
     need = rows * cols * bytes_per_cell
     have = _available_memory()
     if need > have:
+        gb = need / 1e9 if need < 10**300 else float("inf")
         raise MapTooLargeError(
-            f"{what} of {rows} x {cols} cells would need about {need / 1e9:.1f} GB "
+            f"{what} of {rows} x {cols} cells would need about {gb:.1f} GB "
             f"({bytes_per_cell} bytes per cell); at most {have / 1e9:.1f} GB is available"
         )
 
@@ -122,7 +123,7 @@ def _as_bool_layer(array, name, shape=None):
         if bad.any():
             r, c = np.argwhere(bad)[0]
             raise InvalidGridError(
-                f"{name} must hold only 0/1 or booleans; cell ({r}, {c}) is {a[r, c]!r}"
+                f"{name} must hold only 0/1 or booleans; cell ({r}, {c}) is {a[r, c].item()!r}"
             )
         a = a != 0
     out = np.array(a, dtype=bool, copy=True)
@@ -254,7 +255,7 @@ class Grid:
             bad = ~np.isfinite(a) | (a != np.round(a))
             if bad.any():
                 r, c = np.argwhere(bad)[0]
-                raise InvalidGridError(f"code {a[r, c]!r} at cell ({r}, {c}) is not an integer")
+                raise InvalidGridError(f"code {a[r, c].item()!r} at cell ({r}, {c}) is not an integer")
         bad = ~np.isin(a, CODES)
         if bad.any():
             r, c = np.argwhere(bad)[0]

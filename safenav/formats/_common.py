@@ -50,8 +50,12 @@ def decode_text(path, data):
 def sized(path, shape, *, line=None, bytes_per_cell=None):
     """Refuse, with :class:`MapFormatError`, a map too large for this machine."""
     kw = {} if bytes_per_cell is None else {"bytes_per_cell": bytes_per_cell}
+    rows, cols = (int(s) for s in shape)
+    if rows > 0 and cols > 0 and rows * cols > 1 << 60:  # check_size's float division would overflow
+        raise MapFormatError(path, f"map of {rows} x {cols} cells would need more than "
+                             "10^18 bytes; far more than this machine has", line=line)
     try:
-        check_size(shape, what="map", **kw)
+        check_size((rows, cols), what="map", **kw)
     except MapTooLargeError as exc:
         raise MapFormatError(path, str(exc), line=line) from exc
     except InvalidGridError as exc:  # negative sizes

@@ -1,0 +1,40 @@
+import numpy as np
+import pytest
+
+import safenav as sn
+
+
+def test_clearance_in_cells_and_metres():
+    g = sn.Grid.from_codes([[0, 0, 0, 0],
+                            [0, 0, 0, 1]], resolution=0.05)
+    c = sn.clearance(g, [(0, 0), (0, 1), (0, 2)])
+    assert c.values.tolist() == pytest.approx([np.sqrt(10), np.sqrt(5), np.sqrt(2)])
+    assert c.min == pytest.approx(np.sqrt(2)) and c.argmin == 2
+    assert c.min_m == pytest.approx(0.05 * np.sqrt(2))
+    assert c.mean_m == pytest.approx(0.05 * c.mean)
+
+
+def test_virtual_cells_are_not_obstacles_for_clearance():
+    g = sn.inflate(sn.Grid.from_codes([[1, 0, 0, 0]]), layers=1)
+    assert sn.clearance(g, [(0, 3)]).min == 3.0
+
+
+def test_empty_path_and_no_obstacles():
+    g = sn.Grid.from_codes([[0, 0]])
+    assert np.isnan(sn.clearance(g, np.zeros((0, 2), int)).min)
+    assert np.isinf(sn.clearance(g, [(0, 0)]).min)
+
+
+def test_bad_paths():
+    g = sn.Grid.from_codes([[0, 0]])
+    with pytest.raises(sn.InvalidQueryError, match="outside"):
+        sn.clearance(g, [(0, 5)])
+    with pytest.raises(sn.InvalidQueryError, match=r"\(n, 2\)"):
+        sn.clearance(g, [0, 1, 2])
+    with pytest.raises(sn.InvalidQueryError, match="integer"):
+        sn.clearance(g, [(0.5, 0)])
+
+
+def test_path_length():
+    assert sn.path_length([(0, 0), (1, 1), (1, 2)]) == pytest.approx(1 + np.sqrt(2))
+    assert sn.path_length(np.zeros((0, 2))) == 0.0

@@ -1,0 +1,100 @@
+"""Property tests (hypothesis) of the search and the inflation."""
+
+import numpy as np
+from hypothesis import HealthCheck, given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+import safenav as sn
+
+SQ2 = np.sqrt(2.0)
+
+
+@st.composite
+def queries(draw, max_side=16):
+    rows = draw(st.integers(1, max_side))
+    cols = draw(st.integers(1, max_side))
+    occ = draw(arrays(bool, (rows, cols), elements=st.sampled_from([False, False, True])))
+    free = np.argwhere(~occ)
+    if len(free) == 0:
+        occ[0, 0] = False
+        free = np.argwhere(~occ)
+    i = draw(st.integers(0, len(free) - 1))
+    j = draw(st.integers(0, len(free) - 1))
+    return occ, tuple(int(x) for x in free[i]), tuple(int(x) for x in free[j])
+
+
+def assert_valid(grid, plan, corner_cutting=False):
+    p = plan.path
+    if not plan.found:
+        assert p.shape == (0, 2)
+        return
+    assert tuple(p[0]) == plan.start and tuple(p[-1]) == plan.goal
+    assert not grid.blocked[p[:, 0], p[:, 1]].any()
+    d = np.diff(p, axis=0)
+    assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
+    diag = np.abs(d).sum(axis=1) == 2
+    if not corner_cutting:
+        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag]):
+            assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
+    steps = np.where(diag, SQ2, 1.0)
+    assert abs(plan.length - steps.sum()) < 1e-9
+    assert abs(plan.cost - 10 * steps.sum()) < 1e-9
+
+
+@settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(queries(), st.booleans(), st.sampled_from(["auto", "astar"]))
+def test_paths_are_valid(q, corner_cutting, method):
+    occ, s, t = q
+    g = sn.Grid(occ)
+    plan = sn.astar(g, s, t, corner_cutting=corner_cutting,
+                    method="astar" if corner_cutting else method)
+    assert_valid(g, plan, corner_cutting)
+
+
+@settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
+@given(queries(max_side=20), st.integers(1, 3))
+def test_rings_keep_distance_and_never_shorten(q, kmax):
+    occ, s, t = q
+    g = sn.Grid(occ)
+    pts = np.argwhere(occ)
+    last = 0.0
+    for k in range(0, kmax + 1):
+        safe = sn.inflate(g, layers=k)
+        if safe.virtual[s] or safe.virtual[t]:
+            break
+        plan = sn.astar(safe, s, t)
+        assert_valid(safe, plan)
+        if not plan.found:
+            # once the passage closes it stays closed
+            for k2 in range(k + 1, kmax + 1):
+                more = sn.inflate(g, layers=k2)
+                if not (more.virtual[s] or more.virtual[t]):
+                    assert not sn.astar(more, s, t).found
+            break
+        if len(pts) and k > 0:
+            d = np.sqrt(((plan.path[:, None, :] - pts[None, :, :]) ** 2).sum(-1)).min()
+            assert d >= k + 1 - 1e-12
+        assert plan.length >= last - 1e-9
+        last = plan.length
+
+
+@settings(max_examples=100, deadline=None)
+@given(queries(max_side=12))
+def test_escape_paths_use_virtual_cells_only_at_the_ends(q):
+    occ, s, t = q
+    g = sn.inflate(sn.Grid(occ), layers=1)
+    plan = sn.astar(g, s, t, on_virtual="escape")
+    if not plan.found:
+        return
+    inside = g.virtual[plan.path[:, 0], plan.path[:, 1]]
+    # the virtual cells on the path form a prefix and/or a suffix
+    n = len(inside)
+    i = 0
+    while i < n and inside[i]:
+        i += 1
+    j = n
+    while j > i and inside[j - 1]:
+        j -= 1
+    assert not inside[i:j].any()
+    assert not g.occupied[plan.path[:, 0], plan.path[:, 1]].any()

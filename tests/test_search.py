@@ -1,0 +1,333 @@
+import numpy as np
+import pytest
+from scipy.sparse import coo_matrix
+from scipy.sparse.csgraph import dijkstra
+
+import safenav as sn
+from conftest import grid_from_text
+
+SQ2 = np.sqrt(2.0)
+
+
+# ---------------------------------------------------------------- tiny grids
+def test_straight_line():
+    g = grid_from_text("S...G")
+    p = sn.astar(g)
+    assert p.found and p.reason == "found"
+    assert p.path.tolist() == [[0, 0], [0, 1], [0, 2], [0, 3], [0, 4]]
+    assert p.length == 4.0 and p.cost == 40.0 and p.length_m == 4.0
+
+
+def test_diagonal_costs_sqrt2_and_paper_units():
+    g = grid_from_text("""
+        S..
+        ...
+        ..G""")
+    p = sn.astar(g, method="astar")
+    assert p.path.tolist() == [[0, 0], [1, 1], [2, 2]]
+    assert p.length == pytest.approx(2 * SQ2)
+    assert p.cost == pytest.approx(20 * SQ2)  # the paper's 10 x Euclidean per step
+
+
+def test_detour_around_wall_exact_path():
+    g = grid_from_text("""
+        S.#..
+        ..#..
+        ....G""")
+    p = sn.astar(g, method="astar")
+    # (1, 1) -> (2, 2) would cut the wall's corner at (1, 2)
+    assert p.path.tolist() == [[0, 0], [1, 1], [2, 1], [2, 2], [2, 3], [2, 4]]
+    assert p.length == pytest.approx(SQ2 + 4)
+    literal = sn.astar(g, corner_cutting=True, method="astar")
+    assert literal.path.tolist() == [[0, 0], [1, 1], [2, 2], [2, 3], [2, 4]]
+
+
+def test_corner_cutting_difference():
+    # two obstacles touching at a corner: the diagonal between them
+    g = grid_from_text("""
+        S#
+        #G""")
+    safe = sn.astar(g)
+    assert not safe.found and safe.reason == "no_path" and safe.path.shape == (0, 2)
+    literal = sn.astar(g, corner_cutting=True)
+    assert literal.found and literal.path.tolist() == [[0, 0], [1, 1]]
+    # one blocked orthogonal neighbour is enough to forbid the diagonal
+    g2 = grid_from_text("""
+        S#.
+        ..G""")
+    assert sn.astar(g2, method="astar").path.tolist() == [[0, 0], [1, 0], [1, 1], [1, 2]]
+    assert sn.astar(g2, corner_cutting=True, method="astar").path.tolist() == [[0, 0], [1, 1], [1, 2]]
+    g3 = grid_from_text("""
+        S#.
+        .#G
+        ...""")
+    assert sn.astar(g3).path.tolist() == [[0, 0], [1, 0], [2, 0], [2, 1], [2, 2], [1, 2]]
+    assert sn.astar(g3, corner_cutting=True).path.tolist() == [[0, 0], [1, 0], [2, 1], [1, 2]]
+
+
+def test_four_connectivity():
+    g = grid_from_text("""
+        S..
+        ...
+        ..G""")
+    p = sn.astar(g, connectivity=4, method="astar")
+    assert p.length == 4.0 and len(p.path) == 5
+    steps = np.abs(np.diff(p.path, axis=0)).sum(axis=1)
+    assert (steps == 1).all()
+    assert sn.astar(g, connectivity=4, heuristic="manhattan").length == 4.0
+
+
+def test_no_path_is_explicit():
+    g = grid_from_text("""
+        S.#..
+        ..#.G""")
+    p = sn.astar(g)
+    assert not p.found and not p
+    assert p.path.shape == (0, 2) and p.path.dtype.kind == "i"
+    assert np.isinf(p.length) and np.isinf(p.cost)
+    assert p.reason == "no_path" and "no path" in p.message
+    assert p.expanded == 4
+
+
+def test_start_equals_goal():
+    g = grid_from_text("...")
+    p = sn.astar(g, start=(0, 1), goal=(0, 1))
+    assert p.found and p.reason == "start_is_goal"
+    assert p.path.tolist() == [[0, 1]] and p.length == 0.0
+
+
+def test_virtual_cells_block_the_search():
+    g = grid_from_text("""
+        S.v.G
+        ..v..
+        .....""")
+    p = sn.astar(g, method="astar")
+    assert not g.virtual[p.path[:, 0], p.path[:, 1]].any()
+    assert p.path.tolist() == [[0, 0], [1, 1], [2, 1], [2, 2], [2, 3], [1, 4], [0, 4]]
+    assert p.length == pytest.approx(4 + 2 * SQ2)
+
+
+def test_weights_change_the_route_not_the_length_units():
+    g = grid_from_text("""
+        S...G
+        .....""")
+    w = np.ones(g.shape)
+    w[0, 1:4] = 5.0
+    p = sn.astar(g, weights=w, method="astar")
+    assert p.path.tolist() == [[0, 0], [1, 1], [1, 2], [1, 3], [0, 4]]
+    assert p.length == pytest.approx(2 + 2 * SQ2)
+    assert p.cost == pytest.approx(10 * (2 + 2 * SQ2))
+    # weights multiply the step that enters a cell
+    w2 = np.ones(g.shape)
+    w2[0, 4] = 3.0
+    p2 = sn.astar(g, weights=w2, method="astar")
+    assert p2.cost == pytest.approx(10 * (3 + 3))
+
+
+@pytest.mark.parametrize("weights, fragment", [
+    (np.full((2, 5), 0.5), ">= 1"),
+    (np.full((2, 5), np.nan), "finite"),
+    (np.ones((3, 3)), "shape"),
+])
+def test_bad_weights(weights, fragment):
+    g = grid_from_text("""
+        S...G
+        .....""")
+    with pytest.raises(sn.InvalidGridError, match=fragment):
+        sn.astar(g, weights=weights)
+
+
+def test_tie_breaking_is_deterministic_and_prefers_larger_g():
+    g = sn.Grid(np.zeros((9, 9), bool))
+    paths = {tuple(map(tuple, sn.astar(g, start=(0, 0), goal=(4, 8), method="astar").path)) for _ in range(5)}
+    assert len(paths) == 1
+    # with larger-G-first ties A* runs straight to the goal: only path cells are expanded
+    p = sn.astar(g, start=(0, 0), goal=(0, 8), method="astar")
+    assert p.expanded == 9
+
+
+# ---------------------------------------------------------------- bad queries
+@pytest.mark.parametrize("start, goal, fragment", [
+    ((0, 9), (0, 0), "outside the grid"),
+    ((-1, 0), (0, 0), "outside the grid"),
+    ((0, 2), (0, 0), "real obstacle"),
+    ((0, 0), (0, 2), "real obstacle"),
+    ((0, 0.5), (0, 0), "integer"),
+    ("a", (0, 0), "(row, col)"),
+])
+def test_invalid_queries(start, goal, fragment):
+    g = grid_from_text("..#..")
+    with pytest.raises(sn.InvalidQueryError) as err:
+        sn.astar(g, start=start, goal=goal)
+    assert fragment in str(err.value)
+
+
+def test_missing_start_or_goal():
+    g = grid_from_text("...")
+    with pytest.raises(sn.InvalidQueryError, match="no start"):
+        sn.astar(g, goal=(0, 1))
+
+
+@pytest.mark.parametrize("kwargs, fragment", [
+    (dict(connectivity=6), "connectivity"),
+    (dict(heuristic="chebyshev"), "heuristic"),
+    (dict(heuristic="manhattan"), "overestimates"),
+    (dict(on_virtual="ignore"), "on_virtual"),
+    (dict(method="dstar"), "method"),
+])
+def test_invalid_options(kwargs, fragment):
+    with pytest.raises(sn.InvalidGridError, match=fragment):
+        sn.astar(grid_from_text("S.G"), **kwargs)
+
+
+def test_start_on_virtual_cell_raises_naming_cell_and_ring():
+    g = sn.inflate(grid_from_text("""
+        #......
+        .......
+        ......."""), layers=2)
+    with pytest.raises(sn.InvalidQueryError) as err:
+        sn.astar(g, start=(1, 1), goal=(2, 6))
+    msg = str(err.value)
+    assert "start (1, 1)" in msg and "virtual" in msg and "ring 1" in msg and "escape" in msg
+
+
+def test_escape_leaves_the_virtual_zone_only_at_the_ends():
+    g = sn.inflate(grid_from_text("""
+        .........
+        .#.......
+        .........
+        .........
+        ........."""), layers=1)
+    p = sn.astar(g, start=(1, 2), goal=(4, 8), on_virtual="escape")
+    assert p.found and p.escaped == 1
+    assert g.virtual[tuple(p.path[0])] and not g.virtual[p.path[1:, 0], p.path[1:, 1]].any()
+    assert "escape" in p.message
+    # goal on a virtual cell: the path enters the zone only at the end
+    q = sn.astar(g, start=(4, 8), goal=(0, 0), on_virtual="escape")
+    assert q.found
+    inside = g.virtual[q.path[:, 0], q.path[:, 1]]
+    first = int(np.argmax(inside))
+    assert inside[first:].all() and not inside[:first].any()
+
+
+def test_escape_does_not_reopen_a_closed_passage():
+    # the only corridor is virtual in its middle: escaping at the ends must not cross it
+    g = sn.inflate(grid_from_text("""
+        ...#...
+        .......
+        ...#..."""), layers=1)
+    assert not sn.astar(g, start=(1, 0), goal=(1, 6), on_virtual="escape").found
+
+
+def test_planner_reuses_work_arrays_across_queries():
+    rng = np.random.default_rng(0)
+    occ = rng.random((40, 40)) < 0.25
+    occ[0, 0] = occ[-1, -1] = occ[0, -1] = False
+    g = sn.Grid(occ)
+    planner = sn.Planner(g, method="astar")
+    pairs = [((0, 0), (39, 39)), ((0, 39), (39, 39)), ((0, 0), (0, 39))] * 3
+    batch = planner.plan_many(pairs)
+    for (s, t), p in zip(pairs, batch):
+        q = sn.astar(g, start=s, goal=t, method="astar")
+        assert q.found == p.found and q.length == p.length
+        assert np.array_equal(q.path, p.path)
+
+
+# ---------------------------------------------------------------- oracle
+def oracle_lengths(occ, source, *, connectivity=8, corner_cutting=False, weights=None):
+    """Independent Dijkstra (scipy.sparse.csgraph) on a graph built here cell by cell."""
+    rows, cols = occ.shape
+    idx = np.arange(rows * cols).reshape(rows, cols)
+    moves = [(-1, 0), (1, 0), (0, -1), (0, 1)]
+    if connectivity == 8:
+        moves += [(-1, -1), (-1, 1), (1, -1), (1, 1)]
+    src, dst, cost = [], [], []
+    for r in range(rows):
+        for c in range(cols):
+            if occ[r, c]:
+                continue
+            for dr, dc in moves:
+                rr, cc = r + dr, c + dc
+                if not (0 <= rr < rows and 0 <= cc < cols) or occ[rr, cc]:
+                    continue
+                if dr and dc and not corner_cutting and (occ[r + dr, c] or occ[r, c + dc]):
+                    continue
+                step = SQ2 if dr and dc else 1.0
+                src.append(idx[r, c])
+                dst.append(idx[rr, cc])
+                cost.append(step * (1.0 if weights is None else weights[rr, cc]))
+    m = coo_matrix((cost, (src, dst)), shape=(rows * cols,) * 2).tocsr()
+    return dijkstra(m, indices=idx[source]).reshape(rows, cols)
+
+
+def check_path(grid, plan, *, connectivity=8, corner_cutting=False):
+    path = plan.path
+    assert tuple(path[0]) == plan.start and tuple(path[-1]) == plan.goal
+    assert not grid.blocked[path[:, 0], path[:, 1]].any()
+    d = np.diff(path, axis=0)
+    assert (np.abs(d).max(axis=1) == 1).all()
+    if connectivity == 4:
+        assert (np.abs(d).sum(axis=1) == 1).all()
+    diag = np.abs(d).sum(axis=1) == 2
+    if not corner_cutting:
+        for (r, c), (dr, dc) in zip(path[:-1][diag], d[diag]):
+            assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
+    assert plan.length == pytest.approx(np.where(diag, SQ2, 1.0).sum(), abs=1e-12)
+
+
+@pytest.mark.parametrize("seed", range(5))
+def test_optimal_against_independent_dijkstra(seed):
+    """600 random grids (120 per seed): every option, lengths equal to 1e-9."""
+    rng = np.random.default_rng(seed)
+    checked = 0
+    for i in range(120):
+        rows, cols = rng.integers(1, 25, size=2)
+        occ = rng.random((rows, cols)) < rng.uniform(0.0, 0.45)
+        free = np.argwhere(~occ)
+        if len(free) < 1:
+            continue
+        s, t = (tuple(int(x) for x in free[j]) for j in rng.integers(0, len(free), size=2))
+        connectivity = 4 if i % 5 == 0 else 8
+        corner_cutting = bool(i % 3 == 0)
+        weights = rng.uniform(1, 4, size=occ.shape) if i % 4 == 0 else None
+        heuristic = ["euclidean", "octile", "zero"][i % 3]
+        method = "astar" if weights is not None or i % 2 else "auto"
+        g = sn.Grid(occ)
+        plan = sn.astar(g, s, t, connectivity=connectivity, corner_cutting=corner_cutting,
+                        weights=weights, heuristic=heuristic,
+                        method=method if (connectivity == 8 and not corner_cutting) else "astar")
+        want = oracle_lengths(occ, s, connectivity=connectivity, corner_cutting=corner_cutting,
+                              weights=weights)[t]
+        if np.isinf(want):
+            assert not plan.found and plan.path.shape == (0, 2)
+            continue
+        assert plan.found
+        assert plan.cost == pytest.approx(10 * want, abs=1e-9)
+        if weights is None:
+            assert plan.length == pytest.approx(want, abs=1e-9)
+        check_path(g, plan, connectivity=connectivity, corner_cutting=corner_cutting)
+        checked += 1
+    assert checked > 60
+
+
+def test_networkx_agrees_on_a_sample():
+    nx = pytest.importorskip("networkx")
+    rng = np.random.default_rng(11)
+    for _ in range(40):
+        occ = rng.random((15, 15)) < 0.3
+        free = [tuple(map(int, x)) for x in np.argwhere(~occ)]
+        s, t = free[0], free[-1]
+        G = nx.Graph()
+        for r, c in free:
+            for dr, dc in [(0, 1), (1, 0), (1, 1), (1, -1)]:
+                rr, cc = r + dr, c + dc
+                if 0 <= rr < 15 and 0 <= cc < 15 and not occ[rr, cc]:
+                    if dr and dc and (occ[r + dr, c] or occ[r, c + dc]):
+                        continue
+                    G.add_edge((r, c), (rr, cc), weight=SQ2 if dr and dc else 1.0)
+        G.add_nodes_from(free)
+        try:
+            want = nx.shortest_path_length(G, s, t, weight="weight")
+        except nx.NetworkXNoPath:
+            want = np.inf
+        assert sn.astar(sn.Grid(occ), s, t).length == pytest.approx(want, abs=1e-9)
