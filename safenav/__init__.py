@@ -60,6 +60,7 @@ _EXPORTS = {
     "inflate": "inflation",
     "obstacle_distance": "inflation",
     "soft_costmap": "costmap",
+    "nav2_costs": "costmap",
     # search
     "astar": "search",
     "Planner": "search",
@@ -72,12 +73,17 @@ _EXPORTS = {
     "DiscRobot": "robot",
     "collides": "robot",
     "collision_probability": "robot",
+    "body_clearance": "robot",
+    "wilson_interval": "robot",
     "max_safe_inflation": "bottleneck",
+    "max_safe_radius": "bottleneck",
+    "bottleneck_value": "bottleneck",
     # maps and the study
     "random_map": "generators",
     "random_queries": "generators",
     "sweep": "study",
     "summarize": "study",
+    "run_default_study": "study",
     # plotting
     "plot_grid": "plotting",
     "save_figure": "plotting",

@@ -26,8 +26,9 @@ def _cell(text):
 
 def build_parser():
     """The argument parser of ``python -m safenav``."""
-    p = argparse.ArgumentParser(prog="safenav", description="Safe navigation with A* and "
-                                "virtual obstacles: reproduce the paper's figures, or plan on a map.")
+    p = argparse.ArgumentParser(
+        prog="safenav", description="Safe navigation with A* and virtual obstacles: "
+        "reproduce the paper's figures, or plan on a map.")
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("reproduce", help="execute every numbered notebook in place, then write "
                        "every figure (figures/) and table (data/)")
@@ -39,6 +40,9 @@ def build_parser():
     q.add_argument("--layers", type=int, default=1, help="rings of virtual obstacles (default 1)")
     q.add_argument("--start", type=_cell, help="ROW,COL (default: the map's -1 cell)")
     q.add_argument("--goal", type=_cell, help="ROW,COL (default: the map's -2 cell)")
+    q.add_argument("--on-virtual", choices=("raise", "escape"), default="raise",
+                   help="a start or goal inside the rings: refuse (default) or let the path "
+                   "leave/enter through them")
     q.add_argument("--resolution", type=float, help="metres per cell (overrides the file)")
     q.add_argument("--out", type=Path, help="figure file (.png, .pdf or .svg; no suffix: both "
                    ".pdf and .png); default <map>_k<layers>.png in the current folder")
@@ -52,7 +56,7 @@ def _plan(args):
     grid = sn.load_map(args.map, resolution=args.resolution)
     grid = grid.with_endpoints(args.start, args.goal)
     inflated = sn.inflate(grid, layers=args.layers)
-    plan = sn.astar(inflated)
+    plan = sn.astar(inflated, on_virtual=args.on_virtual)
     print(f"{args.map.name}: {grid.shape[0]} x {grid.shape[1]} cells, {args.layers} ring(s), "
           f"{int(inflated.virtual.sum())} virtual cells")
     print(plan.message)
@@ -71,9 +75,14 @@ def _plan(args):
 
 
 def main(argv=None):
-    """Entry point; returns the exit status (1 when ``plan`` finds no path)."""
+    """Entry point; returns the exit status.
+
+    0 on success; 1 when ``plan`` finds no path or a notebook fails; 2 for a
+    bad map or query.
+    """
     args = build_parser().parse_args(argv)
     from safenav.errors import SafenavError
+    from safenav.reproduce import NotebookFailed
 
     try:
         if args.command == "plan":
@@ -90,6 +99,9 @@ def main(argv=None):
     except SafenavError as exc:
         print(f"safenav: error: {exc}", file=sys.stderr)
         return 2
+    except NotebookFailed as exc:
+        print(f"safenav: error: {exc}", file=sys.stderr)
+        return 1
 
 
 if __name__ == "__main__":

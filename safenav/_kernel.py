@@ -12,20 +12,31 @@ Moves, in the order of their bits::
     dir  N  E  S  W  NE  SE  SW  NW
 
 The open list is a 4-ary min-heap with lazy deletion, ordered by ``f`` and,
-among equal ``f``, by larger ``g`` (the node nearer the goal first).  Work
-arrays (``g``, ``parent``, ``state``) belong to the caller and are reused
-across queries: ``state[v] == stamp`` means "g[v] valid, open",
+among equal ``f``, by larger ``g`` (the node nearer the goal first), plus a
+LIFO *tie stack*: a successor whose ``f`` equals the ``f`` of the node being
+expanded goes onto the stack instead of the heap, and the stack is popped
+before the heap whenever its top is at least as good.  This is the same
+order as the heap alone would give (see :func:`astar_kernel`), at the cost of
+a few array writes instead of a sift-up and a sift-down.
+
+Work arrays (``g``, ``parent``, ``state``) belong to the caller and are
+reused across queries: ``state[v] == stamp`` means "g[v] valid, open",
 ``stamp + 1`` means "closed", anything else "unseen", so nothing is cleared
-between queries.
+between queries.  ``parent`` may be ``int32`` (maps of fewer than 2**31
+padded cells) or ``int64``.
 """
 
 from heapq import heappop as heapq_pop, heappush as heapq_push
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
+from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
+from numba.extending import intrinsic
 
 __all__ = ["DR", "DC", "STEP", "H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
-           "move_masks", "astar_kernel", "escape_kernel", "unflatten"]
+           "move_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel",
+           "astar_fixed_kernel", "escape_kernel", "unflatten", "path_steps"]
 
 DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)
 DC = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
@@ -33,22 +44,23 @@ STEP = np.array([1.0] * 4 + [np.sqrt(2.0)] * 4)
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
 
+_SQRT2 = 1.4142135623730951
+_SQRT2_M1 = 0.41421356237309515
 
-def move_masks(passable, *, connectivity=8, corner_cutting=False):
-    """Per-cell bit mask of legal moves on the padded grid.
 
-    Parameters
-    ----------
-    passable : ndarray of bool, shape (rows, cols)
-    connectivity : {4, 8}
-    corner_cutting : bool
-        If False a diagonal move needs both orthogonal neighbours passable.
+@intrinsic
+def _ctz(typingctx, x):
+    """Count trailing zeros of a non-zero int64 (LLVM ``cttz``, one instruction)."""
+    sig = types.int64(types.int64)
 
-    Returns
-    -------
-    ndarray of uint8, shape ((rows + 2) * (cols + 2),)
-        Flat, row-major, with a one-cell border that has no legal move.
-    """
+    def codegen(context, builder, signature, args):
+        return builder.cttz(args[0], ir.Constant(ir.IntType(1), 0))
+
+    return sig, codegen
+
+
+def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
+    """Reference (numpy) version of :func:`move_masks`, kept for the tests."""
     rows, cols = passable.shape
     p = np.zeros((rows + 2, cols + 2), dtype=bool)
     p[1:-1, 1:-1] = passable
@@ -72,11 +84,76 @@ def move_masks(passable, *, connectivity=8, corner_cutting=False):
     return mask.ravel()
 
 
+@njit(cache=True, nogil=True)
+def _move_masks(passable, diagonal, corner_cutting):
+    rows, cols = passable.shape
+    cols_p = cols + 2
+    n = (rows + 2) * cols_p
+    mask = np.zeros(n, np.uint8)
+    p = np.zeros(n, np.uint8)
+    for r in range(rows):
+        base = (r + 1) * cols_p + 1
+        for c in range(cols):
+            if passable[r, c]:
+                p[base + c] = 1
+    for r in range(1, rows + 1):
+        for c in range(1, cols + 1):
+            u = r * cols_p + c
+            if not p[u]:
+                continue
+            pn = p[u - cols_p]
+            pe = p[u + 1]
+            ps = p[u + cols_p]
+            pw = p[u - 1]
+            m = pn | (pe << 1) | (ps << 2) | (pw << 3)
+            if diagonal:
+                ne = p[u - cols_p + 1]
+                se = p[u + cols_p + 1]
+                sw = p[u + cols_p - 1]
+                nw = p[u - cols_p - 1]
+                if not corner_cutting:
+                    ne &= pn & pe
+                    se &= ps & pe
+                    sw &= ps & pw
+                    nw &= pn & pw
+                m |= (ne << 4) | (se << 5) | (sw << 6) | (nw << 7)
+            mask[u] = m
+    return mask
+
+
+def move_masks(passable, *, connectivity=8, corner_cutting=False):
+    """Per-cell bit mask of legal moves on the padded grid.
+
+    Parameters
+    ----------
+    passable : ndarray of bool, shape (rows, cols)
+    connectivity : {4, 8}
+    corner_cutting : bool
+        If False a diagonal move needs both orthogonal neighbours passable.
+
+    Returns
+    -------
+    ndarray of uint8, shape ((rows + 2) * (cols + 2),)
+        Flat, row-major, with a one-cell border that has no legal move.
+    """
+    passable = np.ascontiguousarray(passable, dtype=np.bool_)
+    return _move_masks(passable, connectivity == 8, bool(corner_cutting))
+
+
 def unflatten(flat, cols):
     """Flat padded indices to an ``(n, 2)`` array of ``(row, col)``."""
     wp = cols + 2
     flat = np.asarray(flat, dtype=np.int64)
     return np.stack([flat // wp - 1, flat % wp - 1], axis=1)
+
+
+def path_steps(path):
+    """``(straight, diagonal)`` step counts of an ``(n, 2)`` cell path."""
+    if len(path) < 2:
+        return 0, 0
+    d = np.abs(np.diff(path, axis=0)).sum(axis=1)
+    diag = int(np.count_nonzero(d == 2))
+    return len(path) - 1 - diag, diag
 
 
 @njit(cache=True, inline="always")
@@ -93,137 +170,368 @@ def _heuristic(vr, vc, gr, gc, kind):
     return 0.0
 
 
+@njit(cache=True, inline="always")
+def _heuristic_fixed(vr, vc, gr, gc, kind, unit, diag, unit_f):
+    dr = abs(vr - gr)
+    dc = abs(vc - gc)
+    if kind == 2:
+        if dr < dc:
+            return unit * dc + (diag - unit) * dr
+        return unit * dr + (diag - unit) * dc
+    if kind == 1:
+        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
+    if kind == 3:
+        return unit * (dr + dc)
+    return np.int64(0)
+
+
+def fixed_point_units(n_cells, span):
+    """``(unit, diag)``: the integer costs of a straight and a diagonal step.
+
+    ``unit`` is a power of two as large as possible (at most ``2**40``) such
+    that no ``f = g + h`` on a map of ``n_cells`` padded cells and
+    ``span = rows + cols`` can overflow an int64 (a path visits a cell at
+    most once); ``diag = ceil(sqrt(2) * unit)``, so integer costs never
+    underestimate the real ones and the integer heuristics stay consistent.
+    """
+    import math
+
+    bound = 2 * (int(n_cells) + int(span) + 1)
+    k = min(40, 62 - bound.bit_length())
+    if k < 8:
+        raise ValueError("map too large for the fixed-point search")
+    unit = 1 << k
+    diag = math.isqrt(2 * unit * unit) + 1  # sqrt(2) * unit is irrational
+    return unit, diag
+
+
 @njit(cache=True, nogil=True)
 def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
-                 g, parent, state, stamp):
-    """A* from ``start`` to ``goal`` (flat padded indices).
+                 g, parent, state, stamp, hf, hg, hn, sf, sg, sn, resume):
+    """A* from ``start`` to ``goal`` (flat padded indices), costs in float64.
 
-    Returns ``(found, expanded, path)`` with ``path`` the flat indices from
-    start to goal (empty when not found).  ``g`` holds costs in cells
-    (multiplied by ``weights[v]`` on entering ``v`` when ``use_weights``).
+    ``g`` holds costs in cells (multiplied by ``weights[v]`` on entering
+    ``v`` when ``use_weights``).  ``hf, hg, hn`` are the heap's ``f``, ``g``
+    and node arrays, ``sf, sg, sn`` the tie stack's; both belong to the
+    caller.  ``resume`` is ``(size, ssize, expanded)`` of an interrupted
+    search to carry on (``size < 0`` starts a new search).
+
+    Returns ``(status, size, ssize, expanded, path)``: status 1 found (path
+    holds the flat indices from start to goal), 0 no path, 2 the heap or the
+    stack is full -- the caller enlarges the arrays (keeping their first
+    ``size`` / ``ssize`` entries) and calls again with ``resume``.
+
+    Order of expansion: smallest ``f = g + h`` first; among equal ``f`` the
+    larger ``g``.  The tie stack keeps exactly this order: when ``u`` leaves
+    the heap it has the largest ``g`` of all heap entries with its ``f``, so a
+    successor ``v`` with ``f(v) == f(u)`` has ``g(v) = g(u) + step > g`` of
+    every such heap entry; successors are pushed straight moves first (step
+    1), then diagonals (step sqrt 2), so the stack holds equal ``f`` with
+    ``g`` increasing towards its top, and every successor of a node popped
+    from the stack has a larger ``g`` than anything left on it.  Popping the
+    stack first is therefore "smallest f, then largest g"; entries equal in
+    both ``f`` and ``g`` come off last-in first-out.  The stack is used only
+    while its top is at least as good as the heap's root (with rounding a
+    successor's ``f`` can come out an ulp below ``f(u)``; it then goes to the
+    heap and is popped first).  Stack entries are never stale: a later,
+    cheaper path to ``v`` would give it ``f < f(u)``, impossible with a
+    consistent heuristic.
     """
+    cap = hf.shape[0] - 16
     off = np.empty(8, np.int64)
     for d in range(8):
         off[d] = DR[d] * cols_p + DC[d]
+    scap = sf.shape[0] - 8
     gr = goal // cols_p
     gc = goal - gr * cols_p
     closed = stamp + 1
-
-    cap = 1024
-    hf = np.empty(cap, np.float64)
-    hg = np.empty(cap, np.float64)
-    hn = np.empty(cap, np.int64)
-
-    g[start] = 0.0
-    parent[start] = -1
-    state[start] = stamp
-    sr = start // cols_p
-    hf[0] = _heuristic(sr, start - sr * cols_p, gr, gc, hkind)
-    hg[0] = 0.0
-    hn[0] = start
-    size = 1
-    expanded = 0
-    found = False
-
-    while size > 0:
-        u = hn[0]
-        gu = hg[0]
-        size -= 1
-        if size > 0:  # move the last entry to the root and sift it down
-            lf = hf[size]
-            lg = hg[size]
-            ln = hn[size]
-            i = 0
-            while True:
-                c0 = 4 * i + 1
-                if c0 >= size:
-                    break
-                best = c0
-                bf = hf[c0]
-                bg = hg[c0]
-                cend = min(c0 + 4, size)
-                for c in range(c0 + 1, cend):
-                    fc = hf[c]
-                    if fc < bf or (fc == bf and hg[c] > bg):
-                        best = c
-                        bf = fc
-                        bg = hg[c]
-                if bf < lf or (bf == lf and bg > lg):
-                    hf[i] = bf
-                    hg[i] = bg
-                    hn[i] = hn[best]
-                    i = best
-                else:
-                    break
-            hf[i] = lf
-            hg[i] = lg
-            hn[i] = ln
-        if state[u] == closed or gu > g[u]:
+    size, ssize, expanded = resume
+    if size < 0:
+        g[U(start)] = 0.0
+        parent[U(start)] = -1
+        state[U(start)] = stamp
+        sr = start // cols_p
+        hf[0] = _heuristic(sr, start - sr * cols_p, gr, gc, hkind)
+        hg[0] = 0.0
+        hn[0] = start
+        size = 1
+        ssize = 0
+        expanded = 0
+    big = np.inf
+    for j in range(size, size + 4):
+        hf[U(j)] = big
+    status = 0
+    while True:
+        if size > cap or ssize > scap:  # room for the eight pushes of one expansion
+            return 2, size, ssize, expanded, np.empty(0, np.int64)
+        if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
+                          or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
+            ssize -= 1
+            u = sn[U(ssize)]
+            gu = sg[U(ssize)]
+            fu = sf[U(ssize)]
+        elif size > 0:
+            u = hn[0]
+            gu = hg[0]
+            fu = hf[0]
+            size -= 1
+            lf = hf[U(size)]
+            lg = hg[U(size)]
+            ln = hn[U(size)]
+            hf[U(size)] = big  # keep four sentinels after the last entry
+            if size > 0:  # move the last entry to the root and sift it down
+                i = 0
+                c0 = 1
+                while c0 < size:  # the best of four children, without branches
+                    f0 = hf[U(c0)]
+                    f1 = hf[U(c0 + 1)]
+                    f2 = hf[U(c0 + 2)]
+                    f3 = hf[U(c0 + 3)]
+                    g0 = hg[U(c0)]
+                    g1 = hg[U(c0 + 1)]
+                    g2 = hg[U(c0 + 2)]
+                    g3 = hg[U(c0 + 3)]
+                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
+                    fa = f1 if t else f0
+                    ga = g1 if t else g0
+                    ia = c0 + 1 if t else c0
+                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
+                    fb = f3 if t else f2
+                    gb = g3 if t else g2
+                    ib = c0 + 3 if t else c0 + 2
+                    t = (fb < fa) | ((fb == fa) & (gb > ga))
+                    bf = fb if t else fa
+                    bg = gb if t else ga
+                    best = ib if t else ia
+                    if bf < lf or (bf == lf and bg > lg):
+                        hf[U(i)] = bf
+                        hg[U(i)] = bg
+                        hn[U(i)] = hn[U(best)]
+                        i = best
+                        c0 = 4 * i + 1
+                    else:
+                        break
+                hf[U(i)] = lf
+                hg[U(i)] = lg
+                hn[U(i)] = ln
+        else:
+            break
+        if state[U(u)] == closed or gu > g[U(u)]:
             continue  # stale entry
-        state[u] = closed
+        state[U(u)] = closed
         expanded += 1
         if u == goal:
-            found = True
+            status = 1
             break
-        m = mask[u]
-        for d in range(8):
-            if not (m >> d) & 1:
-                continue
+        m = np.int64(mask[U(u)])
+        ur = u // cols_p
+        uc = u - ur * cols_p
+        while m:  # the legal moves, in the order of their bits
+            d = _ctz(m)
+            m &= m - 1
             v = u + off[d]
-            sv = state[v]
+            sv = state[U(v)]
             if sv == closed:
                 continue
             step = 1.0 if d < 4 else 1.4142135623730951
             if use_weights:
-                step *= weights[v]
+                step *= weights[U(v)]
             gv = gu + step
-            if sv == stamp and gv >= g[v]:
+            if sv == stamp and gv >= g[U(v)]:
                 continue
-            g[v] = gv
-            parent[v] = u
-            state[v] = stamp
-            vr = v // cols_p
-            f = gv + _heuristic(vr, v - vr * cols_p, gr, gc, hkind)
-            if size == cap:  # grow the heap
-                cap *= 2
-                nf = np.empty(cap, np.float64)
-                ng = np.empty(cap, np.float64)
-                nn = np.empty(cap, np.int64)
-                nf[:size] = hf[:size]
-                ng[:size] = hg[:size]
-                nn[:size] = hn[:size]
-                hf = nf
-                hg = ng
-                hn = nn
+            g[U(v)] = gv
+            parent[U(v)] = u
+            state[U(v)] = stamp
+            f = gv + _heuristic(ur + DR[d], uc + DC[d], gr, gc, hkind)
+            if f == fu:  # ties the node being expanded: onto the LIFO stack
+                sf[U(ssize)] = f
+                sg[U(ssize)] = gv
+                sn[U(ssize)] = v
+                ssize += 1
+                continue
             i = size
             size += 1
+            hf[U(size + 3)] = big
             while i > 0:  # sift up
                 p = (i - 1) >> 2
-                pf = hf[p]
-                if f < pf or (f == pf and gv > hg[p]):
-                    hf[i] = pf
-                    hg[i] = hg[p]
-                    hn[i] = hn[p]
+                pf = hf[U(p)]
+                if f < pf or (f == pf and gv > hg[U(p)]):
+                    hf[U(i)] = pf
+                    hg[U(i)] = hg[U(p)]
+                    hn[U(i)] = hn[U(p)]
                     i = p
                 else:
                     break
-            hf[i] = f
-            hg[i] = gv
-            hn[i] = v
+            hf[U(i)] = f
+            hg[U(i)] = gv
+            hn[U(i)] = v
+    if status == 0:
+        return 0, size, ssize, expanded, np.empty(0, np.int64)
+    return 1, size, ssize, expanded, _trace(parent, start, goal)
 
-    if not found:
-        return False, expanded, np.empty(0, np.int64)
+
+@njit(cache=True, nogil=True)
+def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
+                       g, parent, state, stamp, hf, hg, hn, sf, sg, sn, resume):
+    """A* on an unweighted grid with exact integer (fixed-point) costs.
+
+    A straight step costs ``unit`` and a diagonal ``diag`` (see
+    :func:`fixed_point_units`), ``g`` is ``int64``.  Sums of steps are exact,
+    so nodes whose ``f`` is mathematically equal compare equal (they often do
+    not in floating point) and the tie rule and the tie stack of
+    :func:`astar_kernel` work on real ties; the order and the path are
+    otherwise those of :func:`astar_kernel`.  The octile and Manhattan
+    heuristics are exact in these units; the Euclidean one is
+    ``int(unit * sqrt(dr**2 + dc**2))``.
+
+    Arguments and result as :func:`astar_kernel` (``hf``, ``hg``, ``sf``,
+    ``sg`` are ``int64``).
+    """
+    cap = hf.shape[0] - 16
+    off = np.empty(8, np.int64)
+    for d in range(8):
+        off[d] = DR[d] * cols_p + DC[d]
+    scap = sf.shape[0] - 8
+    gr = goal // cols_p
+    gc = goal - gr * cols_p
+    closed = stamp + 1
+    unit_f = float(unit)
+    size, ssize, expanded = resume
+    if size < 0:
+        g[U(start)] = 0
+        parent[U(start)] = -1
+        state[U(start)] = stamp
+        sr = start // cols_p
+        hf[0] = _heuristic_fixed(sr, start - sr * cols_p, gr, gc, hkind, unit, diag, unit_f)
+        hg[0] = 0
+        hn[0] = start
+        size = 1
+        ssize = 0
+        expanded = 0
+    big = np.int64(9223372036854775807)
+    for j in range(size, size + 4):
+        hf[U(j)] = big
+    status = 0
+    while True:
+        if size > cap or ssize > scap:
+            return 2, size, ssize, expanded, np.empty(0, np.int64)
+        if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
+                          or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
+            ssize -= 1
+            u = sn[U(ssize)]
+            gu = sg[U(ssize)]
+            fu = sf[U(ssize)]
+        elif size > 0:
+            u = hn[0]
+            gu = hg[0]
+            fu = hf[0]
+            size -= 1
+            lf = hf[U(size)]
+            lg = hg[U(size)]
+            ln = hn[U(size)]
+            hf[U(size)] = big  # keep four sentinels after the last entry
+            if size > 0:
+                i = 0
+                c0 = 1
+                while c0 < size:  # the best of four children, without branches
+                    f0 = hf[U(c0)]
+                    f1 = hf[U(c0 + 1)]
+                    f2 = hf[U(c0 + 2)]
+                    f3 = hf[U(c0 + 3)]
+                    g0 = hg[U(c0)]
+                    g1 = hg[U(c0 + 1)]
+                    g2 = hg[U(c0 + 2)]
+                    g3 = hg[U(c0 + 3)]
+                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
+                    fa = f1 if t else f0
+                    ga = g1 if t else g0
+                    ia = c0 + 1 if t else c0
+                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
+                    fb = f3 if t else f2
+                    gb = g3 if t else g2
+                    ib = c0 + 3 if t else c0 + 2
+                    t = (fb < fa) | ((fb == fa) & (gb > ga))
+                    bf = fb if t else fa
+                    bg = gb if t else ga
+                    best = ib if t else ia
+                    if bf < lf or (bf == lf and bg > lg):
+                        hf[U(i)] = bf
+                        hg[U(i)] = bg
+                        hn[U(i)] = hn[U(best)]
+                        i = best
+                        c0 = 4 * i + 1
+                    else:
+                        break
+                hf[U(i)] = lf
+                hg[U(i)] = lg
+                hn[U(i)] = ln
+        else:
+            break
+        if state[U(u)] == closed or gu > g[U(u)]:
+            continue
+        state[U(u)] = closed
+        expanded += 1
+        if u == goal:
+            status = 1
+            break
+        m = np.int64(mask[U(u)])
+        ur = u // cols_p
+        uc = u - ur * cols_p
+        while m:  # the legal moves, in the order of their bits
+            d = _ctz(m)
+            m &= m - 1
+            v = u + off[d]
+            sv = state[U(v)]
+            if sv == closed:
+                continue
+            gv = gu + (unit if d < 4 else diag)
+            if sv == stamp and gv >= g[U(v)]:
+                continue
+            g[U(v)] = gv
+            parent[U(v)] = u
+            state[U(v)] = stamp
+            f = gv + _heuristic_fixed(ur + DR[d], uc + DC[d], gr, gc, hkind, unit, diag, unit_f)
+            if f == fu:
+                sf[U(ssize)] = f
+                sg[U(ssize)] = gv
+                sn[U(ssize)] = v
+                ssize += 1
+                continue
+            i = size
+            size += 1
+            hf[U(size + 3)] = big
+            while i > 0:
+                p = (i - 1) >> 2
+                pf = hf[U(p)]
+                if f < pf or (f == pf and gv > hg[U(p)]):
+                    hf[U(i)] = pf
+                    hg[U(i)] = hg[U(p)]
+                    hn[U(i)] = hn[U(p)]
+                    i = p
+                else:
+                    break
+            hf[U(i)] = f
+            hg[U(i)] = gv
+            hn[U(i)] = v
+    if status == 0:
+        return 0, size, ssize, expanded, np.empty(0, np.int64)
+    return 1, size, ssize, expanded, _trace(parent, start, goal)
+
+
+@njit(cache=True, nogil=True)
+def _trace(parent, start, goal):
+    """Flat cells from ``start`` to ``goal`` following ``parent``."""
     n = 1
     v = goal
     while v != start:
-        v = parent[v]
+        v = parent[U(v)]
         n += 1
     path = np.empty(n, np.int64)
     v = goal
     for i in range(n - 1, -1, -1):
         path[i] = v
-        v = parent[v]
-    return True, expanded, path
+        v = parent[U(v)]
+    return path
 
 
 @njit(cache=True, nogil=True)
@@ -318,4 +626,3 @@ def escape_kernel(cls, weights, use_weights, cols_p, connectivity, corner_cuttin
         path[i] = s % n
         s = parent[s]
     return True, expanded, path
-

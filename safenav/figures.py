@@ -21,12 +21,13 @@ from . import plotting
 from .grid import Grid
 from .inflation import inflate, obstacle_distance
 from .metrics import clearance
-from .search import astar
+from .search import astar as _astar
 
-__all__ = ["PAPER_FIG2", "GAPS", "START", "GOAL", "SECOND_QUERY", "RESOLUTION",
-           "paper_environment", "paper_env_text", "paper_grid", "route_of", "path_numbers",
-           "layer_table", "FIGURES", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7",
-           "fig8", "fig9", "write_all"]
+__all__ = ["PAPER_FIG2", "GAPS", "START", "GOAL", "SECOND_QUERY", "RESOLUTION", "SAFE",
+           "CLASSICAL", "EARLIER", "FIGURES", "paper_environment", "paper_env_text", "paper_grid",
+           "route_of", "path_numbers", "not_searched", "layer_table", "gap_table", "comparison",
+           "astar", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9",
+           "write_all"]
 
 #: The paper's Fig. 2, cell for cell: a wall with one ring of virtual obstacles.
 PAPER_FIG2 = ((1, 1, 1, 1, 1, 1, 1),
@@ -86,7 +87,7 @@ def paper_environment():
     --------
     >>> g = paper_environment()
     >>> g.shape, g.start, g.goal, int(g.occupied.sum())
-    ((50, 50), (40, 5), (36, 44), 460)
+    ((50, 50), (40, 5), (36, 44), 411)
     """
     n = 50
     occ = np.zeros((n, n), dtype=bool)
@@ -112,7 +113,13 @@ def paper_env_text():
 
 @lru_cache(maxsize=1)
 def paper_grid():
-    """``data/paper_env.txt`` loaded with :func:`safenav.load_map` (cached)."""
+    """``data/paper_env.txt`` loaded with :func:`safenav.load_map` (cached).
+
+    Examples
+    --------
+    >>> paper_grid() == paper_environment()
+    True
+    """
     from .formats import load_map
     from .paths import data_dir
 
@@ -124,7 +131,13 @@ def _grid(grid):
 
 
 def route_of(path):
-    """Which gap(s) of the dividing wall a path of the environment crosses ("A", "B", "C")."""
+    """Which gap(s) of the dividing wall a path of the environment crosses ("A", "B", "C").
+
+    Examples
+    --------
+    >>> route_of([(39, 23), (39, 24), (39, 25), (39, 26)]), route_of([])
+    ('A', '-')
+    """
     p = np.asarray(getattr(path, "path", path))
     if p.size == 0:
         return "-"
@@ -134,7 +147,21 @@ def route_of(path):
 
 
 def path_numbers(grid, plan, *, label, layers, distance=None):
-    """One row of numbers for a plan on ``grid``'s real obstacles (a dict)."""
+    """One row of numbers for a plan, measured from ``grid``'s real obstacles (a dict).
+
+    Keys: ``panel``, ``layers``, ``found``, ``length`` and ``length_m``,
+    ``clear_min``/``clear_mean`` (cells) and ``_m`` (metres), ``adjacent``
+    (path cells with a real obstacle among their 8 neighbours), ``expanded``
+    and ``gap`` (:func:`route_of`).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = paper_grid()
+    >>> row = path_numbers(g, sn.astar(g, method="astar"), label="classical", layers=0)
+    >>> row["clear_min"], row["adjacent"], row["gap"]
+    (1.0, 20, 'A')
+    """
     found = bool(plan.found)
     cl = clearance(grid, plan.path, distance=distance) if found else None
     res = grid.resolution
@@ -144,6 +171,7 @@ def path_numbers(grid, plan, *, label, layers, distance=None):
             "clear_min_m": cl.min_m if found else math.nan,
             "clear_mean": cl.mean if found else math.nan,
             "clear_mean_m": cl.mean_m if found else math.nan,
+            "adjacent": int((cl.values < 1.5).sum()) if found else 0,
             "expanded": int(plan.expanded), "gap": route_of(plan.path)}
 
 
@@ -151,6 +179,15 @@ def _table(rows):
     import pandas as pd
 
     return pd.DataFrame(rows).set_index("panel")
+
+
+def astar(grid, start=None, goal=None, **options):
+    """:func:`safenav.astar` with ``method="astar"``: the paper's algorithm.
+
+    The figures report cells expanded by plain A*, whatever faster method
+    ``method="auto"`` would pick, so that they describe the paper's search.
+    """
+    return _astar(grid, start, goal, **{"method": "astar", **options})
 
 
 def _plan(grid, layers, **kw):
@@ -162,6 +199,11 @@ def layer_table(grid=None, max_layers=5):
 
     A start or goal that falls inside the rings is reported as
     ``found=False`` with ``gap="start/goal inside rings"``.
+
+    Examples
+    --------
+    >>> layer_table(max_layers=5)["gap"].tolist()
+    ['A', 'A', 'B', 'C', '-', 'start/goal inside rings']
     """
     from .errors import InvalidQueryError
 
@@ -173,11 +215,59 @@ def layer_table(grid=None, max_layers=5):
             rows.append(path_numbers(grid, _plan(grid, k), label=f"k={k}", layers=k,
                                      distance=dist))
         except InvalidQueryError:
-            rows.append({"panel": f"k={k}", "layers": k, "found": False, "length": math.inf,
-                         "length_m": math.inf, "clear_min": math.nan, "clear_min_m": math.nan,
-                         "clear_mean": math.nan, "clear_mean_m": math.nan, "expanded": 0,
-                         "gap": "start/goal inside rings"})
+            rows.append(not_searched(f"k={k}", k))
     return _table(rows)
+
+
+def not_searched(label, layers):
+    """The row of :func:`path_numbers` for a start or goal inside the rings."""
+    return {"panel": label, "layers": layers, "found": False, "length": math.inf,
+            "length_m": math.inf, "clear_min": math.nan, "clear_min_m": math.nan,
+            "clear_mean": math.nan, "clear_mean_m": math.nan, "adjacent": 0, "expanded": 0,
+            "gap": "start/goal inside rings"}
+
+
+def gap_table(grid=None, max_layers=5):
+    """Each gap of the dividing wall: its rows, width, and the rings that close it.
+
+    ``closes_at`` is the smallest ``k`` whose rings cover the gap's middle
+    cell (measured by inflating, not by the formula ``2k + 1 > width``).
+
+    Examples
+    --------
+    >>> gap_table()["closes_at"].tolist()
+    [2, 3, 4]
+    """
+    import pandas as pd
+
+    grid = _grid(grid)
+    rows = []
+    for name, (lo, hi) in GAPS.items():
+        mid = ((lo + hi) // 2, _WALL_COLS[0])
+        closes = next((k for k in range(max_layers + 1)
+                       if inflate(grid, layers=k).blocked[mid]), None)
+        rows.append({"gap": name, "rows": f"{lo}-{hi}", "width": hi - lo + 1,
+                     "closes_at": closes})
+    return pd.DataFrame(rows).set_index("gap")
+
+
+def comparison(grid=None, max_layers=4):
+    """:func:`layer_table` plus the change against the classical path (k = 0).
+
+    ``longer_pct``: how much longer the path is, in percent; ``clearance_x``:
+    minimum clearance as a multiple of the classical one.
+
+    Examples
+    --------
+    >>> comparison().loc["k=1", ["longer_pct", "clearance_x"]].round(1).tolist()
+    [5.9, 2.0]
+    """
+    t = layer_table(grid, max_layers)
+    base = t.iloc[0]
+    t["longer_pct"] = 100.0 * (t["length"] / base["length"] - 1.0)
+    t["clearance_x"] = t["clear_min"] / base["clear_min"]
+    return t[["layers", "found", "length_m", "longer_pct", "clear_min_m", "clearance_x",
+              "adjacent", "gap"]]
 
 
 # ------------------------------------------------------------ flow charts
@@ -199,9 +289,9 @@ def fig1():
         "expand": _box(1.3, 0.50, 2.3, 0.8, "for each of the 8 neighbours $n$ of $S_k$\n"
                        "that is free and not in Closed:\nnot in Open: prev$(n) = S_k$; $G, H, F$"
                        "\nby Eqs. (2)-(4); put $n$ on Open\nin Open: keep the smaller $G(n)$"),
-        "nopath": _box(3.0, 2.65, 0.8, 0.36, "no path\nexists", "terminal"),
-        "back": _box(3.0, 1.35, 0.8, 0.5, "backtrack\nfrom goal\nvia prev$(n)$"),
-        "stop": _box(3.0, 0.50, 0.8, 0.22, "Stop", "terminal"),
+        "nopath": _box(2.95, 2.65, 0.75, 0.36, "no path\nexists", "terminal"),
+        "back": _box(2.95, 1.35, 0.75, 0.5, "backtrack\nfrom goal\nvia prev$(n)$"),
+        "stop": _box(2.95, 0.50, 0.75, 0.22, "Stop", "terminal"),
     }
     e = [
         {"src": "start", "dst": "init"}, {"src": "init", "dst": "empty"},
@@ -212,7 +302,7 @@ def fig1():
         {"src": "goal", "dst": "expand", "label": "no"},
         {"src": "expand", "dst": "empty", "sides": "ll", "via": [(0.08, 0.50), (0.08, 2.65)]},
         {"src": "back", "dst": "stop"},
-        {"src": "nopath", "dst": "stop", "sides": "rr", "via": [(3.48, 2.65), (3.48, 0.50)]},
+        {"src": "nopath", "dst": "stop", "sides": "rr", "via": [(3.42, 2.65), (3.42, 0.50)]},
     ]
     with plotting.style():
         fig = plotting.plot_flowchart(n, e, size=(3.5, 3.9))
@@ -304,13 +394,17 @@ def fig3(grid=None):
 
 
 # ------------------------------------------------------------ map figures
+#: Line styles of the figures: the safe path, the classical path, an earlier route.
+SAFE, CLASSICAL, EARLIER = plotting.PATH_STYLES[0], plotting.PATH_STYLES[1], plotting.PATH_STYLES[2]
+
+
 def _map_figure(panels, *, clearance=None, size=(3.5, 3.95), mark_min=False):
-    """``panels``: list of (grid, [plans], [labels], title); one axes per panel."""
+    """``panels``: list of (grid, [plans], [labels], [styles], title); one axes per panel."""
     with plotting.style():
         fig, axes = plotting.new_figure(size[0], size[1], ncols=len(panels), squeeze=False)
-        for ax, (g, plans, labels, title) in zip(axes[0], panels):
-            plotting.plot_grid(g, plans, labels=labels, ax=ax, title=title, legend=False,
-                               clearance=clearance, units="m", mark_min=mark_min)
+        for ax, (g, plans, labels, styles, title) in zip(axes[0], panels):
+            plotting.plot_grid(g, plans, labels=labels, styles=styles, ax=ax, title=title,
+                               legend=False, clearance=clearance, units="m", mark_min=mark_min)
         if len(panels) > 1:
             for ax in axes[0][1:]:
                 ax.set_ylabel("")
@@ -322,7 +416,8 @@ def fig4(grid=None):
     """Fig. 4: the classical A* path touches the disc, a jamb of gap A and the diagonal wall."""
     grid = _grid(grid)
     plan = _plan(grid, 0)
-    fig = _map_figure([(grid, [plan], ["classical A*"], "classical A* (no virtual obstacles)")],
+    fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL],
+                        "classical A* (no virtual obstacles)")],
                       mark_min=True)
     return fig, _table([path_numbers(grid, plan, label="classical", layers=0)])
 
@@ -331,19 +426,29 @@ def fig5(grid=None):
     """Fig. 5: a second classical path, sliding along the L-shaped wall, over the clearance map."""
     grid = _grid(grid).with_endpoints(*SECOND_QUERY)
     plan = _plan(grid, 0)
-    fig = _map_figure([(grid, [plan], ["classical A*"], "classical A*, second query")],
+    fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL], "classical A*, second query")],
                       clearance=True, size=(3.5, 3.6), mark_min=True)
-    row = path_numbers(grid, plan, label="classical (2nd query)", layers=0)
-    row["cells_touching"] = int((clearance(grid, plan.path).values <= 1.0).sum())
-    return fig, _table([row])
+    return fig, _table([path_numbers(grid, plan, label="classical (2nd query)", layers=0)])
 
 
 def fig6(grid=None):
-    """Fig. 6: one ring of virtual obstacles (red): the safe path through the middle of gap A."""
+    """Fig. 6: one ring of virtual obstacles (red): the safe path through the middle of gap A.
+
+    Every ``figN`` returns ``(fig, numbers)`` the same way.
+
+    Examples
+    --------
+    >>> fig, numbers = fig6()
+    >>> fig
+    <Figure size 350x395 with 1 Axes>
+    >>> row = numbers.loc["one ring"]
+    >>> float(row["clear_min"]), int(row["adjacent"]), row["gap"]
+    (2.0, 0, 'A')
+    """
     grid = _grid(grid)
     g1 = inflate(grid, layers=1)
     plan = astar(g1)
-    fig = _map_figure([(g1, [plan], ["safe A*, k = 1"], "one ring of virtual obstacles")],
+    fig = _map_figure([(g1, [plan], ["safe A*, k = 1"], [SAFE], "one ring of virtual obstacles")],
                       mark_min=True)
     return fig, _table([path_numbers(grid, plan, label="one ring", layers=1)])
 
@@ -353,7 +458,7 @@ def fig7(grid=None):
     grid = _grid(grid)
     g2 = inflate(grid, layers=2)
     p1, p2 = _plan(grid, 1), astar(g2)
-    fig = _map_figure([(g2, [p2, p1], ["safe A*, k = 2", "k = 1 route (closed)"],
+    fig = _map_figure([(g2, [p2, p1], ["safe A*, k = 2", "k = 1 route (closed)"], [SAFE, EARLIER],
                         "two rings: another route")])
     return fig, _table([path_numbers(grid, p1, label="k = 1", layers=1),
                         path_numbers(grid, p2, label="k = 2", layers=2)])
@@ -364,8 +469,9 @@ def fig8(grid=None):
     grid = _grid(grid)
     g3, g4 = inflate(grid, layers=3), inflate(grid, layers=4)
     p0, p3, p4 = _plan(grid, 0), astar(g3), astar(g4)
-    fig = _map_figure([(g3, [p3, p0], ["safe A*", "classical (closed)"], "(a) k = 3"),
-                       (g4, [p4], ["safe A*"], "(b) k = 4")], size=(3.5, 2.35))
+    fig = _map_figure([(g3, [p3, p0], ["safe A*", "classical (closed)"], [SAFE, CLASSICAL],
+                        "(a) k = 3"),
+                       (g4, [p4], ["safe A*"], [SAFE], "(b) k = 4")], size=(3.5, 2.35))
     return fig, _table([path_numbers(grid, p3, label="(a) k = 3", layers=3),
                         path_numbers(grid, p4, label="(b) k = 4", layers=4)])
 
@@ -375,8 +481,8 @@ def fig9(grid=None):
     grid = _grid(grid)
     g1 = inflate(grid, layers=1)
     p0, p1 = astar(grid), astar(g1)
-    fig = _map_figure([(grid, [p0], ["classical A*"], "(a) classical A*"),
-                       (g1, [p1], ["safe A*, k = 1"], "(b) safe path planning")],
+    fig = _map_figure([(grid, [p0], ["classical A*"], [CLASSICAL], "(a) classical A*"),
+                       (g1, [p1], ["safe A*, k = 1"], [SAFE], "(b) safe path planning")],
                       size=(3.5, 2.35), mark_min=True)
     return fig, _table([path_numbers(grid, p0, label="(a) classical", layers=0),
                         path_numbers(grid, p1, label="(b) safe", layers=1)])
@@ -419,6 +525,14 @@ def write_all(directory=None, *, tables_directory=None, dpi=300):
     list of pathlib.Path
         Every file written, figures first, in the order of :data:`FIGURES`,
         then ``layers.csv`` (the sweep over k = 0..5).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     files = write_all(d)
+    >>> len(files), files[0].name
+    (28, 'fig1_classical_astar_flow.pdf')
     """
     from pathlib import Path
 

@@ -119,7 +119,7 @@ def _cell_image(grid, show_virtual):
 
 def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="cells",
               show_virtual=True, title=None, legend=True, annotate=False, mark_min=False,
-              size=(3.5, 3.9)):
+              styles=None, size=(3.5, 3.9)):
     """Draw a grid with its obstacles, virtual cells, start, goal and paths.
 
     Parameters
@@ -149,6 +149,9 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
         Write each cell's code in it (for small grids such as Fig. 2).
     mark_min : bool
         Mark the cell of each path closest to a real obstacle.
+    styles : sequence of dict, optional
+        Line style of each path (``color``, ``linestyle``); default
+        :data:`PATH_STYLES` in turn.
     size : (float, float)
         Figure size in inches when ``ax`` is None.
 
@@ -174,6 +177,10 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     labels = list(labels) if labels is not None else [f"path {i + 1}" for i in range(len(paths))]
     if len(labels) != len(paths):
         raise ValueError(f"{len(paths)} paths but {len(labels)} labels")
+    styles = list(styles) if styles is not None else [
+        PATH_STYLES[i % len(PATH_STYLES)] for i in range(len(paths))]
+    if len(styles) != len(paths):
+        raise ValueError(f"{len(paths)} paths but {len(styles)} styles")
     if ax is None:
         fig, ax = new_figure(*size)
     fig = ax.figure
@@ -184,7 +191,13 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     if clearance is not None and clearance is not False:
         field = obstacle_distance(grid) if clearance is True else np.asarray(clearance, float)
         shown = np.ma.masked_where(grid.occupied, field * s)
-        heat = ax.imshow(shown, cmap="cividis", extent=extent, interpolation="nearest",
+        from matplotlib import colormaps
+        from matplotlib.colors import ListedColormap
+
+        # cividis without its darkest quarter: cells next to an obstacle stay
+        # distinguishable from the (near-black) obstacles in greyscale
+        cmap = ListedColormap(colormaps["cividis"](np.linspace(0.25, 1.0, 192)), name="clearance")
+        heat = ax.imshow(shown, cmap=cmap, extent=extent, interpolation="nearest",
                          vmin=0, vmax=float(np.nanmax(np.where(np.isfinite(field), field, 0))) * s)
         ax.set_facecolor(CELL_COLORS["obstacle"])
         if show_virtual and grid.virtual.any():
@@ -217,8 +230,7 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
 
     halo = [patheffects.withStroke(linewidth=3.0, foreground="white")]
     missing = []
-    for i, (p, label) in enumerate(zip(paths, labels)):
-        st = PATH_STYLES[i % len(PATH_STYLES)]
+    for p, label, st in zip(paths, labels, styles):
         xy = _as_path(p)
         if len(xy) == 0:
             missing.append(label)
@@ -232,6 +244,9 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
             j = int(np.argmin(d))
             ax.plot(xy[j, 1] * s, xy[j, 0] * s, marker="o", markersize=6, markerfacecolor="none",
                     markeredgecolor=st["color"], markeredgewidth=1.2, zorder=4)
+    if mark_min and any(len(_as_path(p)) for p in paths):
+        ax.plot([], [], "o", markersize=6, markerfacecolor="none", markeredgecolor="black",
+                markeredgewidth=1.0, label="closest to an obstacle")
     for cell, marker, colour, label, ms in ((grid.start, "o", OKABE_ITO["green"], "start", 5.5),
                                             (grid.goal, "*", OKABE_ITO["yellow"], "goal", 9)):
         if cell is not None:

@@ -21,11 +21,27 @@ from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["NOTEBOOK_PATTERN", "numbered_notebooks", "execute_notebook", "reproduce",
-           "NotebookRun"]
+           "NotebookRun", "NotebookFailed"]
 
 #: File names of the notebooks that are executed: two digits, underscore, name.
 NOTEBOOK_PATTERN = re.compile(r"^\d{2}_.+\.ipynb$")
 _WIDGET_VIEW = "application/vnd.jupyter.widget-view+json"
+
+
+class NotebookFailed(RuntimeError):
+    """A notebook raised while being executed; it was not written.
+
+    Attributes
+    ----------
+    path : pathlib.Path
+    ename, evalue : str
+        The exception the failing cell raised (``"TypeError"``, its message).
+    """
+
+    def __init__(self, path, ename, evalue):
+        self.path, self.ename, self.evalue = Path(path), ename, evalue
+        super().__init__(f"{self.path.name}: a cell raised {ename}: {evalue} "
+                         "(the notebook was left as it was)")
 
 
 @dataclass(frozen=True)
@@ -85,18 +101,22 @@ def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True):
 
     Raises
     ------
-    nbclient.exceptions.CellExecutionError
-        When a cell raises; the message names the cell.
+    NotebookFailed
+        When a cell raises (the notebook is not written).
     """
     import nbformat
     from nbclient import NotebookClient
+    from nbclient.exceptions import CellExecutionError
 
     path = Path(path)
     nb = nbformat.read(path, as_version=4)
     client = NotebookClient(nb, timeout=timeout, kernel_name=kernel_name, record_timing=False,
                             store_widget_state=False,
                             resources={"metadata": {"path": str(path.parent)}})
-    client.execute()
+    try:
+        client.execute()
+    except CellExecutionError as exc:
+        raise NotebookFailed(path, exc.ename, exc.evalue) from exc
     _drop_widget_views(nb)
     if write:
         nbformat.write(nb, path)

@@ -26,10 +26,11 @@ the definitions are:
 Examples
 --------
 >>> import safenav as sn
+>>> from safenav.robot import body_clearance
 >>> g = sn.Grid.from_codes([[0, 0, 0],
 ...                         [1, 1, 1]])
 >>> path = [(0, 0), (0, 1), (0, 2)]          # along the wall
->>> sn.robot.body_clearance(g, path)
+>>> body_clearance(g, path)
 0.5
 >>> sn.collides(g, path, 0.5), sn.collides(g, path, 0.6)
 (False, True)
@@ -195,7 +196,7 @@ def _polyline_clearance(xs, ys, occ, reach, stop):
 
 
 @njit(cache=True, nogil=True)
-def _noisy_clearances(xs, ys, nx, ny, dv, offsets, occ, reach, stop):
+def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
     """Body clearance (capped at ``reach``) of each noisy copy of the polyline.
 
     ``dv`` is the centre-to-centre obstacle distance of each base vertex.  A
@@ -210,6 +211,15 @@ def _noisy_clearances(xs, ys, nx, ny, dv, offsets, occ, reach, stop):
     m = offsets.shape[0]
     n = xs.shape[0]
     out = np.empty(m)
+    nx = np.zeros(n)
+    ny = np.zeros(n)
+    for i in range(1, n - 1):  # unit normal of the central direction
+        ex = xs[i + 1] - xs[i - 1]
+        ey = ys[i + 1] - ys[i - 1]
+        norm = math.hypot(ex, ey)
+        if norm > 0.0:
+            nx[i] = -ey / norm
+            ny[i] = ex / norm
     px = xs.copy()
     py = ys.copy()
     half_diag = 0.7071067811865476
@@ -287,12 +297,7 @@ def body_clearance(grid, path, *, distance=None):
 
         distance = obstacle_distance(grid, metric="euclidean")
     # point-to-square <= centre-to-centre - 0.5: an exact cap for the window
-    reach = float(distance[p[:, 0], p[:, 1]].min()) - 0.5 + 1e-6
-    if reach <= 0:
-        return 0.0
-    xs = p[:, 0].astype(np.float64)
-    ys = p[:, 1].astype(np.float64)
-    return float(min(_polyline_clearance(xs, ys, occ, reach, 0.0), reach))
+    return _body_fast(occ, p, distance[p[:, 0], p[:, 1]])
 
 
 def collides(grid, path, robot_or_radius):
@@ -353,18 +358,23 @@ def wilson_interval(successes, n, *, z=1.959963984540054):
     return lo, hi
 
 
-def _normals(p):
-    """Unit normals at each vertex (central direction; ends use their segment)."""
-    x = p.astype(np.float64)
-    n = len(x)
-    d = np.zeros_like(x)
-    if n >= 2:
-        d[1:-1] = x[2:] - x[:-2]
-        d[0] = x[1] - x[0]
-        d[-1] = x[-1] - x[-2]
-    norm = np.hypot(d[:, 0], d[:, 1])
-    norm[norm == 0] = 1.0
-    return -d[:, 1] / norm, d[:, 0] / norm
+def _body_fast(occ, path, dv):
+    """:func:`body_clearance` without validation (``dv``: centre distances of the path cells)."""
+    reach = float(dv.min()) - 0.5 + 1e-6
+    if reach <= 0:
+        return 0.0
+    xs = path[:, 0].astype(np.float64)
+    ys = path[:, 1].astype(np.float64)
+    return float(min(_polyline_clearance(xs, ys, occ, reach, 0.0), reach))
+
+
+def _noisy_fast(occ, path, dv, sigma, n_samples, rng, reach, stop):
+    """:func:`noisy_clearances` without validation."""
+    offsets = rng.standard_normal((int(n_samples), max(len(path) - 2, 0))) * float(sigma)
+    xs = path[:, 0].astype(np.float64)
+    ys = path[:, 1].astype(np.float64)
+    return _noisy_clearances(xs, ys, np.ascontiguousarray(dv, dtype=np.float64), offsets, occ,
+                             float(reach), float(stop))
 
 
 def noisy_clearances(grid, path, sigma, n_samples, rng, reach, stop=0.0, *, distance=None):
@@ -379,19 +389,14 @@ def noisy_clearances(grid, path, sigma, n_samples, rng, reach, stop=0.0, *, dist
     Euclidean :func:`safenav.obstacle_distance` of ``grid``, if at hand.
     """
     p = _check(grid, path)
-    m = max(len(p) - 2, 0)
-    offsets = rng.standard_normal((int(n_samples), m)) * float(sigma)
     if not grid.occupied.any():
+        rng.standard_normal((int(n_samples), max(len(p) - 2, 0)))  # same stream either way
         return np.full(int(n_samples), float(reach))
     if distance is None:
         from .inflation import obstacle_distance
 
         distance = obstacle_distance(grid, metric="euclidean")
-    nx, ny = _normals(p)
-    xs = p[:, 0].astype(np.float64)
-    ys = p[:, 1].astype(np.float64)
-    dv = np.ascontiguousarray(distance[p[:, 0], p[:, 1]], dtype=np.float64)
-    return _noisy_clearances(xs, ys, nx, ny, dv, offsets, grid.occupied, float(reach), float(stop))
+    return _noisy_fast(grid.occupied, p, distance[p[:, 0], p[:, 1]], sigma, n_samples, rng, reach, stop)
 
 
 def collision_probability(grid, path, radius, *, sigma, n_samples=1000, seed=None, rng=None):

@@ -132,7 +132,12 @@ class Planner:
         ``"euclidean"`` is the paper's ``H``; ``"octile"`` is the exact
         obstacle-free distance on an 8-connected grid and expands fewer
         cells; ``"manhattan"`` only with ``connectivity=4``; ``"zero"`` turns
-        A* into Dijkstra's algorithm.  All give optimal lengths.
+        A* into Dijkstra's algorithm.  All give optimal lengths.  With
+        ``method="auto"`` on an unweighted grid the default ``"euclidean"``
+        is replaced by the equivalent, faster octile (Manhattan for
+        ``connectivity=4``): every consistent heuristic gives the same
+        optimal length, only the choice among equally short paths and the
+        number of expanded cells change.
     weights : array_like of float, optional
         Per-cell factors >= 1: entering cell ``v`` costs the step length
         times ``weights[v]`` (soft, costmap-style inflation).
@@ -143,8 +148,29 @@ class Planner:
         but only in the stretch that leaves the start and the stretch that
         enters the goal (``Plan.escaped`` counts them).
     method : {"auto", "astar", "jps"}
-        The algorithm.  ``"auto"`` picks the fastest one valid for the
-        options.
+        The algorithm.  ``"astar"`` is the paper's A* with exactly the
+        options given (the ``expanded`` counts and the tie rule of the
+        paper).  ``"jps"`` is jump point search (:mod:`safenav._jps`): the
+        same optimal lengths, much faster on open maps; only for unweighted
+        8-connected grids without corner cutting.  ``"auto"`` (default) uses
+        JPS when it is valid for the options and A* otherwise; ``Plan.method``
+        says which ran.  A query that has to escape from a virtual cell
+        (``on_virtual="escape"``) always runs the escape A*.
+
+    Notes
+    -----
+    Costs of unweighted searches are exact fixed-point integers (a straight
+    step is ``2**k`` units, a diagonal ``ceil(sqrt(2) * 2**k)``, ``k <= 40``
+    chosen so that no sum overflows): sums of steps are exact, ties are real
+    ties, and for paths of fewer than about ``sqrt(2**k / 1.5)`` diagonal
+    steps (856,000 for ``k = 40``) the order of two path lengths is exactly
+    that of the real numbers.  ``Plan.length`` is then recomputed from the
+    path's steps.  Weighted searches use float64.
+
+    Work arrays are allocated once per planner and reused by every query
+    (17 bytes per padded cell: ``g`` 8, ``parent`` 4, ``state`` 4, move
+    mask 1; JPS adds 0.5 for its stop bitsets; the open list grows as
+    needed and is kept).
 
     Examples
     --------
@@ -155,6 +181,10 @@ class Planner:
     >>> planner = sn.Planner(grid)
     >>> [round(p.length, 3) for p in planner.plan_many([((0, 0), (2, 3)), ((2, 0), (0, 3))])]
     [5.0, 5.0]
+    >>> planner.method
+    'jps'
+    >>> sn.Planner(grid, corner_cutting=True).method
+    'astar'
     """
 
     def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
@@ -177,33 +207,75 @@ class Planner:
         self.weights = _check_weights(weights, grid.shape)
         self.method = self._resolve_method(method)
         rows, cols = grid.shape
-        check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=24)
-        self._cols_p = cols + 2
+        rows_p, cols_p = rows + 2, cols + 2
+        check_size((rows_p, cols_p), what=grid.name or "grid", bytes_per_cell=18)
+        self._rows_p = rows_p
+        self._cols_p = cols_p
         from . import _kernel
 
         self._kernel = _kernel
+        hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
+              "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
+        self._hkind_asked = hk[heuristic]
+        search_h = heuristic
+        if method == "auto" and heuristic == "euclidean" and self.weights is None:
+            search_h = "octile" if self.connectivity == 8 else "manhattan"
+        self._hkind = hk[search_h]
+        self._occupied = grid.occupied
+        self._virtual = grid.virtual
         self._mask = _kernel.move_masks(~grid.blocked, connectivity=self.connectivity,
                                         corner_cutting=self.corner_cutting)
         n = self._mask.shape[0]
-        if self.weights is None:
-            self._w = np.ones(1)
+        self._fixed = self.weights is None
+        if self._fixed:
+            self._unit, self._diag = _kernel.fixed_point_units(n, rows_p + cols_p)
+            self._w = None
+            self._g = np.empty(n, np.int64)
+            key = np.int64
         else:
-            wp = np.ones((rows + 2, cols + 2))
+            wp = np.ones((rows_p, cols_p))
             wp[1:-1, 1:-1] = self.weights
             self._w = wp.ravel()
-        self._g = np.empty(n, np.float64)
-        self._parent = np.empty(n, np.int64)
+            self._g = np.empty(n, np.float64)
+            key = np.float64
+        self._parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
         self._state = np.zeros(n, np.int32)
         self._stamp = 0
-        self._hkind = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
-                       "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}[heuristic]
+        cap = max(1024, 4 * (rows_p + cols_p)) + 8
+        self._heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
+        self._stack = [np.empty(264, key), np.empty(264, key), np.empty(264, np.int64)]
+        self._bits = None
+        if self.method == "jps":
+            from . import _jps
+
+            self._jps = _jps
+            self._bits = _jps.jps_tables(self._mask, rows_p, cols_p)
         self._cls = None
         self._rings = None
 
     def _resolve_method(self, method):
-        if method == "jps":
-            raise InvalidGridError("method='jps' is not available yet; use method='astar'")
-        return "astar"
+        why = []
+        if self.connectivity != 8:
+            why.append("connectivity=4 (JPS needs the 8-connected grid)")
+        if self.corner_cutting:
+            why.append("corner_cutting=True (this JPS's pruning rules assume a diagonal needs "
+                       "both orthogonal neighbours free)")
+        if self.weights is not None:
+            why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
+        if method == "jps" and why:
+            raise InvalidGridError("method='jps' is not valid with " + "; ".join(why)
+                                   + ". Use method='astar' or method='auto'.")
+        if method == "astar" or why:
+            return "astar"
+        return "jps"
+
+    @property
+    def work_bytes(self):
+        """Bytes held by this planner's work arrays (mask, g, parent, state, open list, bitsets)."""
+        arrays = [self._mask, self._g, self._parent, self._state, *self._heap, *self._stack]
+        if self._bits is not None:
+            arrays.append(self._bits)
+        return int(sum(a.nbytes for a in arrays))
 
     # ----------------------------------------------------------- queries
     def _flat(self, cell):
@@ -218,9 +290,8 @@ class Planner:
         return int(d) if np.isfinite(d) else None
 
     def _check_end(self, cell, what):
-        grid = self.grid
-        cell = grid.check_endpoint(cell, what)
-        if grid.virtual[cell] and self.on_virtual == "raise":
+        cell = self.grid.check_endpoint(cell, what)
+        if self._virtual[cell] and self.on_virtual == "raise":
             ring = self._ring_of(cell)
             where = f" (ring {ring}: {ring} cell{'s' if ring != 1 else ''} from the nearest real obstacle)" if ring else ""
             raise InvalidQueryError(
@@ -251,61 +322,115 @@ class Planner:
         grid = self.grid
         start = self._check_end(grid.start if start is None else start, "start")
         goal = self._check_end(grid.goal if goal is None else goal, "goal")
-        k = self._kernel
-        s, t = self._flat(start), self._flat(goal)
-        use_w = self.weights is not None
-        escape = self.on_virtual == "escape" and (grid.virtual[start] or grid.virtual[goal])
+        cols_p = self._cols_p
+        s = (start[0] + 1) * cols_p + start[1] + 1
+        t = (goal[0] + 1) * cols_p + goal[1] + 1
         if start == goal:
-            return self._result(True, 0, np.array([s]), start, goal, reason="start_is_goal")
-        if escape:
-            if self._cls is None:
-                cls = np.zeros((grid.shape[0] + 2, grid.shape[1] + 2), np.uint8)
-                cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
-                self._cls = cls.ravel()
-            found, expanded, flat = k.escape_kernel(
-                self._cls, self._w, use_w, self._cols_p, self.connectivity, self.corner_cutting,
-                s, t, self._hkind)
-        else:
-            if not (self._mask[s] and self._mask[t]):  # an end with no legal move
-                return self._result(False, 0, None, start, goal)
-            self._stamp += 2
-            if self._stamp >= 2**31 - 4:
-                self._state[:] = 0
-                self._stamp = 2
-            found, expanded, flat = k.astar_kernel(
-                self._mask, self._w, use_w, self._cols_p, s, t, self._hkind,
-                self._g, self._parent, self._state, self._stamp)
-        return self._result(found, expanded, flat if found else None, start, goal)
+            return self._result(True, 0, np.array([s]), start, goal, self.method,
+                                reason="start_is_goal")
+        if self.on_virtual == "escape" and (self._virtual[start] or self._virtual[goal]):
+            return self._escape(s, t, start, goal)
+        mask = self._mask
+        if not (mask[s] and mask[t]):  # an end with no legal move
+            return self._result(False, 0, None, start, goal, self.method)
+        self._stamp += 2
+        if self._stamp >= 2**31 - 4:
+            self._state[:] = 0
+            self._stamp = 2
+        k = self._kernel
+        resume = (-1, 0, 0)
+        while True:
+            hf, hg, hn = self._heap
+            sf, sg, sn = self._stack
+            if self.method == "jps":
+                status, size, ssize, expanded, flat = self._jps.jps_kernel(
+                    mask, self._bits, self._rows_p, cols_p, s, t, self._hkind, self._unit,
+                    self._diag, self._g, self._parent, self._state, self._stamp,
+                    hf, hg, hn, sf, sg, sn, resume)
+            elif self._fixed:
+                status, size, ssize, expanded, flat = k.astar_fixed_kernel(
+                    mask, cols_p, s, t, self._hkind, self._unit, self._diag,
+                    self._g, self._parent, self._state, self._stamp,
+                    hf, hg, hn, sf, sg, sn, resume)
+            else:
+                status, size, ssize, expanded, flat = k.astar_kernel(
+                    mask, self._w, True, cols_p, s, t, self._hkind,
+                    self._g, self._parent, self._state, self._stamp,
+                    hf, hg, hn, sf, sg, sn, resume)
+            if status != 2:
+                break
+            # the open list is full: enlarge it, keep its entries, carry on
+            self._heap = _grown(self._heap, size)
+            self._stack = _grown(self._stack, ssize)
+            resume = (size, ssize, expanded)
+        return self._result(status == 1, expanded, flat, start, goal, self.method)
+
+    def _escape(self, s, t, start, goal):
+        grid = self.grid
+        if self._cls is None:
+            cls = np.zeros((self._rows_p, self._cols_p), np.uint8)
+            cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
+            self._cls = cls.ravel()
+        w = self._w if self._w is not None else np.ones(1)
+        found, expanded, flat = self._kernel.escape_kernel(
+            self._cls, w, self._w is not None, self._cols_p, self.connectivity,
+            self.corner_cutting, s, t, self._hkind_asked)
+        return self._result(found, expanded, flat if found else None, start, goal, "astar")
 
     def plan_many(self, pairs):
         """Answer many ``(start, goal)`` queries on this map, reusing its work arrays."""
         return [self.plan(s, g) for s, g in pairs]
 
-    def _result(self, found, expanded, flat, start, goal, reason=None):
-        res = self.grid.resolution
+    def _result(self, found, expanded, flat, start, goal, method, reason=None):
         if not found:
             msg = (f"no path exists from {start} to {goal}"
                    f" ({expanded} cells explored; real and virtual obstacles block every route)")
-            return Plan(False, _EMPTY_PATH, float("inf"), float("inf"), float("inf"), int(expanded),
-                        "no_path", msg, start, goal, self.method, 0)
-        path = self._kernel.unflatten(flat, self.grid.shape[1])
-        d = np.abs(np.diff(path, axis=0))
-        steps = np.where(d.sum(axis=1) == 2, np.sqrt(2.0), 1.0)
-        length = float(steps.sum())
+            return Plan(False, _EMPTY_PATH, _INF, _INF, _INF, int(expanded),
+                        "no_path", msg, start, goal, method, 0)
+        res = self.grid.resolution
+        rr, cc = np.divmod(flat, self._cols_p)
+        path = np.empty((len(flat), 2), np.int64)
+        path[:, 0] = rr
+        path[:, 1] = cc
+        path -= 1
+        if len(path) > 1:
+            d = np.abs(np.diff(path, axis=0))
+            diag = (d[:, 0] & d[:, 1]).astype(bool)
+            nd = int(np.count_nonzero(diag))
+            length = (len(path) - 1 - nd) + nd * _SQRT2
+        else:
+            length = 0.0
         if self.weights is None:
             cost = length
         else:
+            steps = np.where(diag, _SQRT2, 1.0)
             cost = float(np.sum(steps * self.weights[path[1:, 0], path[1:, 1]]))
         escaped = 0
         if self.on_virtual == "escape":
-            escaped = int(self.grid.virtual[path[:, 0], path[:, 1]].sum())
+            escaped = int(self._virtual[path[:, 0], path[:, 1]].sum())
         reason = reason or "found"
-        msg = f"path of {len(path)} cells, length {length:.4g} cells ({length * res:.4g} m), {expanded} cells expanded"
+        unit = "jump points" if method == "jps" else "cells"
+        msg = (f"path of {len(path)} cells, length {length:.4g} cells ({length * res:.4g} m), "
+               f"{expanded} {unit} expanded")
         if escaped:
             msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
         path.setflags(write=False)
         return Plan(True, path, length, length * res, PAPER_COST_SCALE * cost, int(expanded),
-                    reason, msg, start, goal, self.method, escaped)
+                    reason, msg, start, goal, method, escaped)
+
+
+_INF = float("inf")
+_SQRT2 = float(np.sqrt(2.0))
+
+
+def _grown(arrays, keep):
+    """The open-list arrays ``arrays`` at twice their size, first ``keep`` entries kept."""
+    out = []
+    for a in arrays:
+        b = np.empty(2 * a.shape[0], a.dtype)
+        b[:keep] = a[:keep]
+        out.append(b)
+    return out
 
 
 def astar(grid, start=None, goal=None, **options):

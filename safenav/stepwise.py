@@ -35,7 +35,7 @@ import numpy as np
 from .errors import InvalidGridError, InvalidQueryError
 from .grid import Grid
 
-__all__ = ["NEIGHBOURS", "PaperResult", "paper_astar", "backtrack"]
+__all__ = ["NEIGHBOURS", "PaperResult", "paper_astar", "backtrack", "check_against_astar"]
 
 #: ``(d_row, d_col)`` of the neighbours Q = 1..8 (clockwise from north).
 NEIGHBOURS = ((-1, 0), (-1, 1), (0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1))
@@ -142,8 +142,9 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
     >>> r = paper_astar(g)
     >>> r.path.tolist(), r.cost
     ([[0, 0], [0, 1], [0, 2], [1, 2], [2, 2], [2, 1], [2, 0]], 60.0)
-    >>> r.trace[0]
-    {'step': 1, 'node': (0, 0), 'G': 0.0, 'H': 20.0, 'F': 20.0, 'open': 1, 'added': ((0, 1),), 'updated': ()}
+    >>> first = r.trace[0]
+    >>> first["node"], first["G"], first["H"], first["F"], first["added"]
+    ((0, 0), 0.0, 20.0, 20.0, ((0, 1),))
     """
     if not isinstance(grid, Grid):
         raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
@@ -213,3 +214,54 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
                                closed_at_start)
     return PaperResult(False, np.zeros((0, 2), dtype=np.int64), math.inf, math.inf, expanded,
                        "no_path", trace, closed_at_start)
+
+
+def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
+                        corner_cutting=False):
+    """Run :func:`paper_astar` and :func:`safenav.astar` on ``n`` random maps.
+
+    Each map has obstacles with probability ``density`` per cell, ``layers``
+    rings of virtual obstacles, and a start and goal drawn among its free
+    cells (maps with fewer than two free cells are redrawn).
+
+    Parameters
+    ----------
+    rng : numpy.random.Generator
+        The only source of randomness.
+    n : int
+    shape : (int, int)
+    density : float
+    layers : int
+    corner_cutting : bool
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per map: ``found``, ``cost_stepwise``, ``cost_astar``,
+        ``agree`` (same ``found`` and costs within 1e-9).
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> t = check_against_astar(np.random.default_rng(0), n=5)
+    >>> bool(t["agree"].all())
+    True
+    """
+    import pandas as pd
+
+    from .inflation import inflate
+    from .search import astar
+
+    rows = []
+    while len(rows) < n:
+        grid = inflate(Grid(rng.random(shape) < density), layers=layers)
+        free = np.argwhere(grid.free)
+        if len(free) < 2:
+            continue
+        s, g = (tuple(int(v) for v in free[i]) for i in rng.choice(len(free), 2, replace=False))
+        slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
+        fast = astar(grid, s, g, corner_cutting=corner_cutting)
+        agree = slow.found == fast.found and (not slow.found or abs(slow.cost - fast.cost) <= 1e-9)
+        rows.append({"start": s, "goal": g, "found": slow.found, "cost_stepwise": slow.cost,
+                     "cost_astar": fast.cost, "agree": bool(agree)})
+    return pd.DataFrame(rows)

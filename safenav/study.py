@@ -97,6 +97,10 @@ def _params(n_maps, queries_per_map, **kw):
         raise InvalidGridError("layers must be >= 0 and radii, soft and robot_radii positive and finite")
     for name in ("density", "min_distance", "soft_alpha", "soft_inscribed", "sigma"):
         p[name] = float(p[name])
+    from .search import METHODS
+
+    if p["planner_method"] not in METHODS:
+        raise InvalidGridError(f"planner_method must be one of {METHODS}, got {p['planner_method']!r}")
     return p
 
 
@@ -122,8 +126,7 @@ def _one_map(p, map_id):
     from .costmap import soft_costmap
     from .generators import random_map, random_queries
     from .inflation import obstacle_distance
-    from .metrics import clearance
-    from .robot import EPS, body_clearance, noisy_clearances
+    from .robot import EPS, _body_fast, _noisy_fast
     from .search import Planner
 
     ss_map, ss_query, ss_mc = np.random.SeedSequence(p["seed"], spawn_key=(int(map_id),)).spawn(3)
@@ -178,17 +181,18 @@ def _one_map(p, map_id):
                        expanded=0 if plan is None else plan.expanded)
             nan = math.nan
             if found:
-                c = clearance(grid, plan.path, distance=d_euc)
-                body = body_clearance(grid, plan.path, distance=d_euc)
+                path = plan.path
+                dv = d_euc[path[:, 0], path[:, 1]]  # = sn.clearance(grid, path).values
+                body = _body_fast(occ, path, dv)
                 if name == "classical":
                     base_len[qi] = plan.length
                 row.update(length=plan.length, length_ratio=plan.length / base_len[qi] if base_len.get(qi) else nan,
-                           min_clearance=c.min, mean_clearance=c.mean, body_clearance=body)
+                           min_clearance=float(dv.min()), mean_clearance=float(dv.mean()),
+                           body_clearance=body)
                 for r in radii:
                     row[f"collision_r{_label(r)}"] = float(body < r - EPS)
                 if do_mc:
-                    mc = noisy_clearances(grid, plan.path, p["sigma"], p["n_samples"], mc_rng, reach, stop,
-                                          distance=d_euc)
+                    mc = _noisy_fast(occ, path, dv, p["sigma"], p["n_samples"], mc_rng, reach, stop)
                     for r in radii:
                         row[f"pcoll_r{_label(r)}"] = np.count_nonzero(mc < r - EPS) / len(mc)
             else:
@@ -217,7 +221,7 @@ def _chunk_path(directory, lo, hi):
 def _save_chunk(path, data):
     tmp = path.with_name(path.name + f".tmp{os.getpid()}")
     with open(tmp, "wb") as fh:
-        np.savez(fh, **data)
+        np.savez_compressed(fh, **data)
     os.replace(tmp, path)  # atomic: a chunk file is complete or absent
 
 
@@ -236,7 +240,7 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
           n_samples=DEFAULT_STUDY["n_samples"], min_distance=DEFAULT_STUDY["min_distance"],
           endpoint_clearance=None, soft_alpha=DEFAULT_STUDY["soft_alpha"],
           soft_inscribed=DEFAULT_STUDY["soft_inscribed"], planner_method="astar", seed=0,
-          executor=None, progress=True, cache_dir=None, chunk_size=25):
+          executor=None, progress=True, cache_dir=None, resume=True, chunk_size=25):
     """Plan random queries on random maps with every method; one row per map x query x method.
 
     Parameters
@@ -275,6 +279,8 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
     cache_dir : path-like, optional
         Keep each finished chunk there (``<cache_dir>/sweep-<key>/``), and
         reuse those already there.
+    resume : bool
+        Reuse cached chunks (default); False recomputes and overwrites them.
     chunk_size : int
         Maps per task.
 
@@ -304,7 +310,7 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
         directory.mkdir(parents=True, exist_ok=True)
     results, todo = {}, []
     for c in chunks:
-        data = _load_chunk(_chunk_path(directory, *c)) if directory is not None and \
+        data = _load_chunk(_chunk_path(directory, *c)) if resume and directory is not None and \
             _chunk_path(directory, *c).is_file() else None
         if data is None:
             todo.append(c)
@@ -377,8 +383,10 @@ def summarize(df, *, n_samples=None):
         ``body_clearance``; per robot radius ``r`` the deterministic collision
         rate ``collision_r<r>`` of found paths with its Wilson 95% interval
         (``_lo``, ``_hi``), and the mean Monte Carlo collision probability
-        ``pcoll_r<r>`` with a normal 95% interval across paths; median
-        ``expanded``.
+        ``pcoll_r<r>`` over found paths with a Wilson 95% interval that
+        counts each path as one trial (conservative: averaging per-path
+        probabilities only lowers the variance, and it never collapses to
+        zero width when no sample collides); median ``expanded``.
 
     Examples
     --------
@@ -425,9 +433,8 @@ def summarize(df, *, n_samples=None):
             c = ok[f"pcoll_r{r}"].to_numpy(dtype=float)
             m = len(c)
             mean = float(c.mean()) if m else math.nan
-            half = 1.959963984540054 * float(c.std(ddof=1)) / math.sqrt(m) if m > 1 else math.nan
-            row.update({f"pcoll_r{r}": mean, f"pcoll_r{r}_lo": max(mean - half, 0.0),
-                        f"pcoll_r{r}_hi": min(mean + half, 1.0)})
+            lo, hi = wilson_interval(mean * m, m) if m else (math.nan, math.nan)
+            row.update({f"pcoll_r{r}": mean, f"pcoll_r{r}_lo": lo, f"pcoll_r{r}_hi": hi})
         row["expanded_median"] = float(ok["expanded"].median()) if len(ok) else math.nan
         rows.append(row)
     return pd.DataFrame(rows)
@@ -437,7 +444,8 @@ def run_default_study(*, force=False, executor=None, progress=True, path=None, c
     """Load, or compute and cache, the default study (:data:`DEFAULT_STUDY`).
 
     The result is kept as ``data/study_default.csv.gz`` (floats rounded to 4
-    decimals, ``time_s`` to 6) with its parameters and key beside it in
+    decimals; the ``time_s`` column is left out so that regenerating the file
+    gives identical bytes) with its parameters and key beside it in
     ``data/study_default_meta.csv``; a file whose key no longer matches the
     code's parameters is recomputed.  The DataFrame returned is always the
     one read back from the file, so a fresh and a cached call agree exactly.
@@ -445,7 +453,7 @@ def run_default_study(*, force=False, executor=None, progress=True, path=None, c
     Parameters
     ----------
     force : bool
-        Recompute even when the file is current.
+        Recompute everything (the chunk cache too) even when the file is current.
     executor, progress
         As for :func:`sweep`.
     path : path-like, optional
@@ -470,11 +478,11 @@ def run_default_study(*, force=False, executor=None, progress=True, path=None, c
     if not current:
         kw = {k: v for k, v in params.items() if k not in ("n_maps", "queries_per_map")}
         df = sweep(params["n_maps"], params["queries_per_map"], executor=executor, progress=progress,
+                   resume=not force,
                    cache_dir=cache_dir if cache_dir is not None else data_dir() / "study_cache", **kw)
-        out = df.copy()
+        out = df.drop(columns="time_s")
         floats = out.select_dtypes("float").columns
         out[floats] = out[floats].round(4)
-        out["time_s"] = df["time_s"].round(6)
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_name(path.name + ".tmp")
         out.to_csv(tmp, index=False, compression={"method": "gzip", "mtime": 0})

@@ -9,7 +9,6 @@ ipywidgets is imported only when a widget is built.
 
 from .errors import InvalidQueryError
 from .inflation import inflate
-from .search import astar
 
 __all__ = ["MODES", "explore", "inflation_explorer"]
 
@@ -50,12 +49,10 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]])
     >>> fig, numbers = explore(g, 0)
     >>> bool(numbers.loc["k=0", "found"]), round(float(numbers.loc["k=0", "length"]), 3)
-    (True, 4.414)
+    (True, 5.414)
     """
-    import math
-
     from . import plotting
-    from .figures import _table, path_numbers
+    from .figures import _table, astar, not_searched, path_numbers
 
     if mode not in MODES:
         raise ValueError(f"mode must be one of {tuple(MODES)}, got {mode!r}")
@@ -70,10 +67,7 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     except InvalidQueryError as exc:
         plan, note = None, str(exc).split(";")[0]
     if plan is None:
-        row = {"panel": label, "layers": layers, "found": False, "length": math.inf,
-               "length_m": math.inf, "clear_min": math.nan, "clear_min_m": math.nan,
-               "clear_mean": math.nan, "clear_mean_m": math.nan, "expanded": 0,
-               "gap": "start/goal inside rings"}
+        row = not_searched(label, layers)
         paths, labels, title = [], [], note
     else:
         row = path_numbers(grid, plan, label=label, layers=layers)
@@ -108,11 +102,11 @@ def inflation_explorer(grid, *, max_layers=6, units="m"):
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]])
     >>> box = inflation_explorer(g, max_layers=2)
-    >>> box.children[0].children[0].max
-    2
+    >>> slider, out = box.children[0].children[0], box.children[-1]
+    >>> slider.max, len(out.outputs)
+    (2, 2)
     """
     import ipywidgets as w
-    from IPython.display import display
 
     slider = w.IntSlider(value=min(1, max_layers), min=0, max=max_layers, step=1,
                          description="layers", continuous_update=False)
@@ -123,10 +117,9 @@ def inflation_explorer(grid, *, max_layers=6, units="m"):
 
     def update(*_):
         fig, numbers = explore(grid, slider.value, mode=toggle.value, units=units)
-        with out:
-            out.clear_output(wait=True)
-            display(fig)
-            display(numbers.round(3))
+        out.outputs = ()
+        out.append_display_data(fig)
+        out.append_display_data(numbers.round(3))
 
     slider.observe(update, names="value")
     toggle.observe(update, names="value")

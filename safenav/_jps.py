@@ -1,0 +1,416 @@
+"""Jump point search (Harabor & Grastien 2011) without corner cutting (numba).
+
+JPS finds the same optimal length as A* on a uniform-cost 8-connected grid
+(straight step 1, diagonal sqrt 2) while putting only *jump points* on the
+open list.  This is the variant whose moves are those of the rest of
+safenav: a diagonal step needs both orthogonal neighbours free (no corner
+cutting).  Its rules (Harabor & Grastien 2014 use the same ones):
+
+* **Diagonal moves have no forced neighbours.**  Arriving at ``x`` by the
+  diagonal ``(dr, dc)`` means both cells ``x - (dr, 0)`` and ``x - (0, dc)``
+  are free, so every neighbour behind ``x`` is reached at least as cheaply
+  without ``x``.  The natural successors are the two straight components
+  ``(dr, 0)`` and ``(0, dc)`` and the diagonal itself.  A diagonal jump
+  stops at a cell when it is the goal, or when a straight jump along either
+  component finds a jump point.
+* **A straight move has a forced neighbour on a side** when the side cell
+  is free but the cell *behind it* (diagonally back on that side) is blocked.
+  Moving east from ``p = (r, c - 1)`` to ``x = (r, c)`` with ``(r - 1, c)``
+  free: if ``(r - 1, c - 1)`` is free, ``p -> (r - 1, c)`` is one diagonal
+  (sqrt 2 < 2) and ``(r - 1, c + 1)`` is reached via it at equal cost, so
+  both are pruned; if ``(r - 1, c - 1)`` is blocked that diagonal is illegal,
+  and ``x`` must turn: north and north-east become successors.  (With corner
+  cutting allowed the rule is the mirror image -- side blocked and the cell
+  diagonally *ahead* free -- because the robot may then slip diagonally past
+  the blocked side; without corner cutting it cannot, and the turn happens
+  one cell later, at the cell beside the opening.)  A straight jump stops at
+  the goal, at a cell with a forced neighbour, or (dead end) before a
+  blocked cell.
+
+Straight scans do not walk cell by cell: per map, :func:`jps_tables` builds
+one "stop" bitset per straight direction (a bit per cell: the scan must stop
+here, either forced or facing a wall), rows for east/west and columns for
+north/south, mirrored for west and north so that every scan looks for the
+next set bit at a higher position.  A scan is then a count of trailing zeros
+per 64 cells.  The bitsets take 4 bits per cell.
+
+The open list is the 4-ary heap with the tie stack of :mod:`safenav._kernel`,
+on exact fixed-point integer costs (see
+:func:`safenav._kernel.fixed_point_units`): ties are real ties, and the
+lengths compared are exact sums of steps.
+
+``expanded`` counts jump points taken off the open list; one JPS expansion
+scans many cells, so it is not comparable one-to-one with A*'s count.
+"""
+
+import numpy as np
+from numba import njit
+
+from ._kernel import _ctz
+from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
+
+__all__ = ["jps_tables", "jps_kernel", "SUCC", "JUMP_POINT"]
+
+# Directions as in safenav._kernel: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
+_DR = (-1, 0, 1, 0, -1, 1, 1, -1)
+_DC = (0, 1, 0, -1, 1, 1, -1, -1)
+DR = np.array(_DR, dtype=np.int64)
+DC = np.array(_DC, dtype=np.int64)
+#: Straight components (vertical, horizontal) of each diagonal 4..7.
+_VERT = np.array([0, 0, 0, 0, 0, 2, 2, 0], dtype=np.int64)
+_HORZ = np.array([0, 0, 0, 0, 1, 1, 3, 3], dtype=np.int64)
+
+
+def _side_rules():
+    """For each straight direction: ``[(side, behind_diagonal, forward_diagonal), ...]``.
+
+    ``side`` is the straight move to the side, ``behind_diagonal`` the
+    diagonal move from ``x`` to the cell behind the side cell (legal exactly
+    when that cell is free, the side and the cell behind ``x`` being free),
+    ``forward_diagonal`` the diagonal to the cell ahead of the side cell.
+    """
+    def d_of(dr, dc):
+        for d in range(8):
+            if (_DR[d], _DC[d]) == (dr, dc):
+                return d
+        raise AssertionError
+
+    rules = {}
+    for d in range(4):
+        dr, dc = _DR[d], _DC[d]
+        sides = [(dc, dr), (-dc, -dr)]  # the two perpendicular unit vectors
+        rules[d] = [(d_of(sr, sc), d_of(sr - dr, sc - dc), d_of(sr + dr, sc + dc))
+                    for sr, sc in sides]
+    return rules
+
+
+def _tables():
+    """``SUCC[pd, mask]``: successor directions of a jump point reached by
+    direction ``pd`` (8: the start), before the legality mask is applied;
+    ``JUMP_POINT[d, mask]``: 1 if a straight scan in direction ``d`` stops
+    at a cell with this mask because the cell has a forced neighbour."""
+    rules = _side_rules()
+    succ = np.zeros((9, 256), dtype=np.uint8)
+    jp = np.zeros((4, 256), dtype=np.uint8)
+    for m in range(256):
+        def legal(d):
+            return (m >> d) & 1
+
+        for d in range(4):
+            s = 1 << d
+            for side, behind, ahead in rules[d]:
+                if legal(side) and not legal(behind):
+                    s |= (1 << side) | (1 << ahead)
+                    jp[d, m] = 1
+            succ[d, m] = s
+        for d in range(4, 8):
+            succ[d, m] = (1 << d) | (1 << int(_VERT[d])) | (1 << int(_HORZ[d]))
+        succ[8, m] = 0xFF
+    return succ, jp
+
+
+SUCC, JUMP_POINT = _tables()
+# Direction of travel from (sign dr + 1) * 3 + (sign dc + 1).
+_DIR_OF = np.array([7, 0, 4, 3, -1, 1, 6, 2, 5], dtype=np.int64)
+
+
+@njit(cache=True, nogil=True)
+def jps_tables(mask, rows_p, cols_p):
+    """Per-direction stop bitsets of a padded move mask.
+
+    Returns one int64 array: ``rows_p`` rows of ``we = ceil(cols_p / 64)``
+    words for east (bit ``c`` of row ``r``), the same for west (bit
+    ``cols_p - 1 - c``), then ``cols_p`` columns of ``ws = ceil(rows_p /
+    64)`` words for south (bit ``r``) and north (bit ``rows_p - 1 - r``).  A
+    bit is set where a straight scan in that direction must stop: the cell
+    cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
+    """
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    base_w = rows_p * we
+    base_s = 2 * base_w
+    base_n = base_s + cols_p * ws
+    bits = np.zeros(base_n + cols_p * ws, np.int64)
+    for r in range(rows_p):
+        for c in range(cols_p):
+            m = mask[r * cols_p + c]
+            if (m & 2) == 0 or JUMP_POINT[1, m]:
+                bits[r * we + (c >> 6)] |= np.int64(1) << (c & 63)
+            if (m & 8) == 0 or JUMP_POINT[3, m]:
+                q = cols_p - 1 - c
+                bits[base_w + r * we + (q >> 6)] |= np.int64(1) << (q & 63)
+            if (m & 4) == 0 or JUMP_POINT[2, m]:
+                bits[base_s + c * ws + (r >> 6)] |= np.int64(1) << (r & 63)
+            if (m & 1) == 0 or JUMP_POINT[0, m]:
+                q = rows_p - 1 - r
+                bits[base_n + c * ws + (q >> 6)] |= np.int64(1) << (q & 63)
+    return bits
+
+
+@njit(cache=True, nogil=True)
+def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
+               g, parent, state, stamp, hf, hg, hn, sf, sg, sn, resume):
+    """JPS from ``start`` to ``goal`` (flat padded indices).
+
+    ``mask`` is the no-corner-cutting move mask of
+    :func:`safenav._kernel.move_masks`, ``bits`` its :func:`jps_tables`.
+    Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
+    diagonal step), ``g`` is ``int64``.  Heap, stack, ``resume`` and the
+    result are as for :func:`safenav._kernel.astar_fixed_kernel`; the path
+    holds every cell, the jump points and the cells between them.
+    """
+    cap = hf.shape[0] - 16
+    scap = sf.shape[0] - 8
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    base_w = rows_p * we
+    base_s = 2 * base_w
+    base_n = base_s + cols_p * ws
+    gr = goal // cols_p
+    gc = goal - gr * cols_p
+    closed = stamp + 1
+    unit_f = float(unit)
+    dunit = diag - unit
+
+    def heur(r, c):
+        dr = abs(r - gr)
+        dc = abs(c - gc)
+        if hkind == 2:
+            if dr < dc:
+                return unit * dc + dunit * dr
+            return unit * dr + dunit * dc
+        if hkind == 1:
+            return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
+        return np.int64(0)
+
+    def scan(base, pos):
+        """First set bit at position >= pos of the bit row at word ``base``."""
+        w = base + (pos >> 6)
+        word = bits[U(w)] & (np.int64(-1) << (pos & 63))
+        while word == 0:
+            w += 1
+            word = bits[U(w)]
+        return ((w - base) << 6) + _ctz(word)
+
+    def straight(d, r, c):
+        """Jump from (r, c) in straight direction d: (jump point, distance)."""
+        if d == 1:
+            q = scan(r * we, c + 1)
+            if gr == r and c < gc <= q:
+                return goal, gc - c
+            v = r * cols_p + q
+            if JUMP_POINT[1, mask[U(v)]]:
+                return v, q - c
+            return -1, 0
+        if d == 3:
+            q = cols_p - 1 - scan(base_w + r * we, cols_p - c)
+            if gr == r and q <= gc < c:
+                return goal, c - gc
+            v = r * cols_p + q
+            if JUMP_POINT[3, mask[U(v)]]:
+                return v, c - q
+            return -1, 0
+        if d == 2:
+            q = scan(base_s + c * ws, r + 1)
+            if gc == c and r < gr <= q:
+                return goal, gr - r
+            v = q * cols_p + c
+            if JUMP_POINT[2, mask[U(v)]]:
+                return v, q - r
+            return -1, 0
+        q = rows_p - 1 - scan(base_n + c * ws, rows_p - r)
+        if gc == c and q <= gr < r:
+            return goal, r - gr
+        v = q * cols_p + c
+        if JUMP_POINT[0, mask[U(v)]]:
+            return v, r - q
+        return -1, 0
+
+    def diagonal(d, r, c, u):
+        """Jump from (r, c) = u along diagonal d: (jump point, steps)."""
+        dr = DR[d]
+        dc = DC[d]
+        a = _VERT[d]
+        b = _HORZ[d]
+        step = dr * cols_p + dc
+        k = 0
+        while (mask[U(u)] >> d) & 1:
+            u += step
+            r += dr
+            c += dc
+            k += 1
+            if u == goal:
+                return u, k
+            m = mask[U(u)]
+            if (m >> a) & 1:
+                if straight(a, r, c)[0] >= 0:
+                    return u, k
+            if (m >> b) & 1:
+                if straight(b, r, c)[0] >= 0:
+                    return u, k
+        return -1, 0
+
+    size, ssize, expanded = resume
+    if size < 0:
+        g[U(start)] = 0
+        parent[U(start)] = -1
+        state[U(start)] = stamp
+        sr = start // cols_p
+        hf[0] = heur(sr, start - sr * cols_p)
+        hg[0] = 0
+        hn[0] = start
+        size = 1
+        ssize = 0
+        expanded = 0
+    big = np.int64(9223372036854775807)
+    for j in range(size, size + 4):
+        hf[U(j)] = big
+    status = 0
+    while True:
+        if size > cap or ssize > scap:
+            return 2, size, ssize, expanded, np.empty(0, np.int64)
+        if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
+                          or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
+            ssize -= 1
+            u = sn[U(ssize)]
+            gu = sg[U(ssize)]
+            fu = sf[U(ssize)]
+        elif size > 0:
+            u = hn[0]
+            gu = hg[0]
+            fu = hf[0]
+            size -= 1
+            lf = hf[U(size)]
+            lg = hg[U(size)]
+            ln = hn[U(size)]
+            hf[U(size)] = big  # keep four sentinels after the last entry
+            if size > 0:
+                i = 0
+                c0 = 1
+                while c0 < size:  # the best of four children, without branches
+                    f0 = hf[U(c0)]
+                    f1 = hf[U(c0 + 1)]
+                    f2 = hf[U(c0 + 2)]
+                    f3 = hf[U(c0 + 3)]
+                    g0 = hg[U(c0)]
+                    g1 = hg[U(c0 + 1)]
+                    g2 = hg[U(c0 + 2)]
+                    g3 = hg[U(c0 + 3)]
+                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
+                    fa = f1 if t else f0
+                    ga = g1 if t else g0
+                    ia = c0 + 1 if t else c0
+                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
+                    fb = f3 if t else f2
+                    gb = g3 if t else g2
+                    ib = c0 + 3 if t else c0 + 2
+                    t = (fb < fa) | ((fb == fa) & (gb > ga))
+                    bf = fb if t else fa
+                    bg = gb if t else ga
+                    best = ib if t else ia
+                    if bf < lf or (bf == lf and bg > lg):
+                        hf[U(i)] = bf
+                        hg[U(i)] = bg
+                        hn[U(i)] = hn[U(best)]
+                        i = best
+                        c0 = 4 * i + 1
+                    else:
+                        break
+                hf[U(i)] = lf
+                hg[U(i)] = lg
+                hn[U(i)] = ln
+        else:
+            break
+        if state[U(u)] == closed or gu > g[U(u)]:
+            continue
+        state[U(u)] = closed
+        expanded += 1
+        if u == goal:
+            status = 1
+            break
+        m = mask[U(u)]
+        ur = u // cols_p
+        uc = u - ur * cols_p
+        p = parent[U(u)]
+        if p < 0:
+            pd = 8
+        else:
+            pr = p // cols_p
+            pc = p - pr * cols_p
+            sdr = (ur > pr) - (ur < pr)
+            sdc = (uc > pc) - (uc < pc)
+            pd = _DIR_OF[(sdr + 1) * 3 + sdc + 1]
+        dirs = np.int64(SUCC[pd, m] & m)
+        while dirs:
+            d = _ctz(dirs)
+            dirs &= dirs - 1
+            if d < 4:
+                v, k = straight(d, ur, uc)
+                if v < 0:
+                    continue
+                gv = gu + k * unit
+            else:
+                v, k = diagonal(d, ur, uc, u)
+                if v < 0:
+                    continue
+                gv = gu + k * diag
+            sv = state[U(v)]
+            if sv == closed:
+                continue
+            if sv == stamp and gv >= g[U(v)]:
+                continue
+            g[U(v)] = gv
+            parent[U(v)] = u
+            state[U(v)] = stamp
+            vr = v // cols_p
+            f = gv + heur(vr, v - vr * cols_p)
+            if f == fu:
+                sf[U(ssize)] = f
+                sg[U(ssize)] = gv
+                sn[U(ssize)] = v
+                ssize += 1
+                continue
+            i = size
+            size += 1
+            hf[U(size + 3)] = big
+            while i > 0:
+                q = (i - 1) >> 2
+                qf = hf[U(q)]
+                if f < qf or (f == qf and gv > hg[U(q)]):
+                    hf[U(i)] = qf
+                    hg[U(i)] = hg[U(q)]
+                    hn[U(i)] = hn[U(q)]
+                    i = q
+                else:
+                    break
+            hf[U(i)] = f
+            hg[U(i)] = gv
+            hn[U(i)] = v
+    if status == 0:
+        return 0, size, ssize, expanded, np.empty(0, np.int64)
+    # expand the jump points into every cell of the path
+    n = 1
+    v = goal
+    while v != start:
+        p = parent[U(v)]
+        vr = v // cols_p
+        pr = p // cols_p
+        n += max(abs(vr - pr), abs((v - vr * cols_p) - (p - pr * cols_p)))
+        v = p
+    path = np.empty(n, np.int64)
+    i = n - 1
+    v = goal
+    path[i] = v
+    while v != start:
+        p = parent[U(v)]
+        vr = v // cols_p
+        pr = p // cols_p
+        dr = vr - pr
+        dc = (v - vr * cols_p) - (p - pr * cols_p)
+        k = max(abs(dr), abs(dc))
+        step = ((dr > 0) - (dr < 0)) * cols_p + (dc > 0) - (dc < 0)
+        for j in range(k):
+            i -= 1
+            v -= step
+            path[i] = v
+    return 1, size, ssize, expanded, path

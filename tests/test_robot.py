@@ -1,0 +1,153 @@
+"""Disc robot: exact segment-square geometry, collisions, Monte Carlo, Wilson."""
+
+import math
+
+import numpy as np
+import pytest
+
+import safenav as sn
+from safenav.robot import (EPS, _noisy_clearances, _polyline_clearance, _seg_box_dist,
+                           body_clearance, noisy_clearances, wilson_interval)
+
+
+def _box_point_dist(px, py, cx, cy):
+    ex = np.maximum(np.maximum(cx - 0.5 - px, 0.0), px - cx - 0.5)
+    ey = np.maximum(np.maximum(cy - 0.5 - py, 0.0), py - cy - 0.5)
+    return np.hypot(ex, ey)
+
+
+def test_segment_square_distance_by_hand():
+    # square centred (0, 0): [-0.5, 0.5]^2
+    assert _seg_box_dist(-3.0, 1.0, 3.0, 1.0, 0.0, 0.0) == pytest.approx(0.5)      # parallel, above
+    assert _seg_box_dist(1.0, 1.0, 2.0, 2.0, 0.0, 0.0) == pytest.approx(math.sqrt(0.5))  # from the corner
+    assert _seg_box_dist(-1.0, 1.0, 1.0, -1.0, 0.0, 0.0) == 0.0                    # crosses it
+    assert _seg_box_dist(0.0, 0.0, 0.0, 0.0, 0.0, 0.0) == 0.0                      # a point inside
+    assert _seg_box_dist(2.0, 0.0, 2.0, 0.0, 0.0, 0.0) == pytest.approx(1.5)       # a point outside
+    # passes the corner (0.5, 0.5) at distance 1 along the line x + y = 1 + sqrt(2)
+    d = 1.0 + math.sqrt(2.0)
+    assert _seg_box_dist(0.0, d, d, 0.0, 0.0, 0.0) == pytest.approx(1.0)
+
+
+def test_segment_square_distance_against_dense_sampling():
+    rng = np.random.default_rng(1)
+    t = np.linspace(0.0, 1.0, 4001)
+    for _ in range(300):
+        ax, ay, bx, by = rng.uniform(-3, 3, size=4)
+        cx, cy = rng.uniform(-1, 1, size=2)
+        exact = _seg_box_dist(ax, ay, bx, by, cx, cy)
+        sampled = _box_point_dist(ax + t * (bx - ax), ay + t * (by - ay), cx, cy).min()
+        assert exact <= sampled + 1e-12
+        assert sampled - exact <= math.hypot(bx - ax, by - ay) / 4000 + 1e-9
+
+
+def test_path_exactly_half_a_cell_from_a_wall():
+    g = sn.Grid.from_codes([[0, 0, 0, 0],
+                            [1, 1, 1, 1]])
+    path = [(0, 0), (0, 1), (0, 2), (0, 3)]
+    assert body_clearance(g, path) == pytest.approx(0.5)
+    assert not sn.collides(g, path, 0.5)            # touching is not a collision
+    assert sn.collides(g, path, 0.5 + 1e-6)
+    assert not sn.collides(g, path, sn.DiscRobot(0.025, units="m")) and \
+        sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(0.026, units="m"))
+
+
+def test_diagonal_past_a_corner_and_corner_cut():
+    g = sn.Grid.from_codes([[0, 0, 0],
+                            [0, 0, 0],
+                            [0, 0, 1]])
+    assert body_clearance(g, [(0, 0), (1, 1)]) == pytest.approx(math.sqrt(0.5))
+    assert not sn.collides(g, [(0, 0), (1, 1)], 0.7071)
+    assert sn.collides(g, [(0, 0), (1, 1)], 0.7072)
+    h = sn.Grid.from_codes([[0, 1], [1, 0]])        # a corner cut touches both squares
+    assert body_clearance(h, [(0, 0), (1, 1)]) == 0.0
+    assert sn.collides(h, [(0, 0), (1, 1)], 0.01)
+
+
+def test_body_clearance_is_never_above_centre_clearance_minus_half():
+    for seed in range(30):
+        g = sn.random_map((20, 20), density=0.2, seed=seed)
+        s, t = sn.random_queries(g, 1, min_distance=8, seed=seed)[0]
+        plan = sn.astar(g, s, t)
+        body = body_clearance(g, plan.path)
+        centre = sn.clearance(g, plan.path).min
+        assert 0.5 - 1e-12 <= body <= centre - 0.5 + 1e-9
+        # brute force over every obstacle square and every segment
+        occ = np.argwhere(g.occupied)
+        p = plan.path.astype(float)
+        brute = min(_seg_box_dist(p[i, 0], p[i, 1], p[min(i + 1, len(p) - 1), 0],
+                                  p[min(i + 1, len(p) - 1), 1], float(r), float(c))
+                    for i in range(max(len(p) - 1, 1)) for r, c in occ)
+        assert body == pytest.approx(brute, abs=1e-12)
+
+
+def test_no_obstacles_and_validation():
+    g = sn.Grid(np.zeros((3, 3), bool))
+    assert body_clearance(g, [(0, 0), (2, 2)]) == math.inf
+    assert not sn.collides(g, [(0, 0), (2, 2)], 5.0)
+    with pytest.raises(sn.InvalidQueryError, match="empty"):
+        sn.collides(g, np.zeros((0, 2), int), 0.5)
+    with pytest.raises(sn.InvalidQueryError):
+        sn.collides(g, [(0, 0), (5, 5)], 0.5)
+    for bad in (-1.0, float("nan"), "1", True):
+        with pytest.raises(sn.InvalidGridError):
+            sn.DiscRobot(bad)
+    with pytest.raises(sn.InvalidGridError, match="units"):
+        sn.DiscRobot(1.0, units="ft")
+
+
+def test_wilson_interval_known_values():
+    assert wilson_interval(0, 10) == pytest.approx((0.0, 0.27754), abs=1e-5)
+    assert wilson_interval(5, 10) == pytest.approx((0.23659, 0.76341), abs=1e-5)
+    assert wilson_interval(10, 10) == pytest.approx((0.72246, 1.0), abs=1e-5)
+    lo, hi = wilson_interval(np.array([1, 2]), np.array([4, 4]))
+    assert lo.shape == (2,) and np.all(lo < hi)
+    assert all(math.isnan(v) for v in wilson_interval(0, 0))
+
+
+def test_collision_probability_along_a_wall():
+    g = sn.Grid.from_codes([[0] * 6, [1] * 6])
+    path = [(0, c) for c in range(6)]
+    p, (lo, hi) = sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=4000, seed=0)
+    # 4 interior vertices, each towards the wall with probability 1/2
+    assert lo <= 1 - 0.5 ** 4 <= hi and lo < p < hi
+    assert sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=500, seed=3) == \
+        sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=500, rng=np.random.default_rng(3))
+    assert sn.collision_probability(g, path, 0.5, sigma=0.0, n_samples=10, seed=0)[0] == 0.0
+    assert sn.collision_probability(g, path, 0.6, sigma=0.0, n_samples=10, seed=0)[0] == 1.0
+    # far from the wall with small noise: safe; metres and cells agree
+    far = sn.Grid.from_codes([[0] * 6] * 4 + [[1] * 6])
+    assert sn.collision_probability(far, path, 0.5, sigma=0.1, n_samples=200, seed=0)[0] == 0.0
+    gm = g.replace(resolution=0.1)
+    assert sn.collision_probability(gm, path, sn.DiscRobot(0.05, units="m"), sigma=0.03, n_samples=300, seed=1) \
+        == sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=300, seed=1)
+    for kwargs in (dict(sigma=-1), dict(sigma=float("inf")), dict(sigma=0.1, n_samples=0)):
+        with pytest.raises(sn.InvalidGridError):
+            sn.collision_probability(g, path, 0.5, **{"n_samples": 10, **kwargs})
+
+
+def test_noisy_clearances_skip_is_exact():
+    """The lower-bound skip in the Monte Carlo kernel changes no value."""
+    for seed in range(15):
+        g = sn.random_map((25, 25), density=0.2, seed=seed)
+        s, t = sn.random_queries(g, 1, min_distance=10, seed=seed)[0]
+        for k in (0, 1, 2):
+            plan = sn.astar(sn.inflate(g, layers=k), s, t, on_virtual="escape")
+            if not plan.found or len(plan.path) < 3:
+                continue
+            fast = noisy_clearances(g, plan.path, 0.8, 60, np.random.default_rng(seed), reach=3.0)
+            offsets = np.random.default_rng(seed).standard_normal((60, len(plan.path) - 2)) * 0.8
+            p = plan.path.astype(float)
+            xs, ys = p[:, 0].copy(), p[:, 1].copy()
+            cen = p[2:] - p[:-2]
+            nrm = np.hypot(cen[:, 0], cen[:, 1])
+            nx, ny = -cen[:, 1] / nrm, cen[:, 0] / nrm
+            for j in range(60):
+                qx, qy = xs.copy(), ys.copy()
+                qx[1:-1] += offsets[j] * nx
+                qy[1:-1] += offsets[j] * ny
+                slow = _polyline_clearance(qx, qy, g.occupied, 3.0, 0.0)
+                assert fast[j] == pytest.approx(slow, abs=1e-12)
+    # the kernel is importable with explicit arguments too
+    out = _noisy_clearances(np.zeros(2), np.arange(2.0), np.full(2, 5.0), np.zeros((3, 0)),
+                            np.zeros((3, 3), bool), 1.0, 0.0)
+    assert out.tolist() == [1.0, 1.0, 1.0] and EPS < 1e-6
