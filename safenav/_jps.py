@@ -49,7 +49,7 @@ from numba import njit
 from ._kernel import _ctz
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
-__all__ = ["jps_tables", "jps_kernel", "SUCC", "JUMP_POINT"]
+__all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
 # Directions as in safenav._kernel: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
 _DR = (-1, 0, 1, 0, -1, 1, 1, -1)
@@ -110,8 +110,20 @@ def _tables():
 
 
 SUCC, JUMP_POINT = _tables()
-# Direction of travel from (sign dr + 1) * 3 + (sign dc + 1).
-_DIR_OF = np.array([7, 0, 4, 3, -1, 1, 6, 2, 5], dtype=np.int64)
+
+
+def _stop_table():
+    """``STOP[mask]``: bit 0 east, 1 west, 2 south, 3 north -- a straight scan in that
+    direction stops at a cell with this move mask (it cannot go on, or it is forced)."""
+    out = np.zeros(256, dtype=np.uint8)
+    for m in range(256):
+        for bit, d in enumerate((1, 3, 2, 0)):
+            if not (m >> d) & 1 or JUMP_POINT[d, m]:
+                out[m] |= 1 << bit
+    return out
+
+
+STOP = _stop_table()
 
 
 @njit(cache=True, nogil=True)
@@ -124,6 +136,8 @@ def jps_tables(mask, rows_p, cols_p):
     64)`` words for south (bit ``r``) and north (bit ``rows_p - 1 - r``).  A
     bit is set where a straight scan in that direction must stop: the cell
     cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
+    One pass over the mask, row by row; the column words are gathered 64 rows
+    at a time.
     """
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
@@ -131,36 +145,75 @@ def jps_tables(mask, rows_p, cols_p):
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
     bits = np.zeros(base_n + cols_p * ws, np.int64)
+    acc_s = np.zeros(cols_p, np.int64)
+    acc_n = np.zeros(cols_p, np.int64)
+    one = np.int64(1)
     for r in range(rows_p):
+        row = r * cols_p
+        re_ = r * we
+        rw = base_w + r * we
+        ks = r & 63
+        q = rows_p - 1 - r
+        kn = q & 63
+        acc_e = np.int64(0)
+        acc_w = np.int64(0)
         for c in range(cols_p):
-            m = mask[r * cols_p + c]
-            if (m & 2) == 0 or JUMP_POINT[1, m]:
-                bits[r * we + (c >> 6)] |= np.int64(1) << (c & 63)
-            if (m & 8) == 0 or JUMP_POINT[3, m]:
-                q = cols_p - 1 - c
-                bits[base_w + r * we + (q >> 6)] |= np.int64(1) << (q & 63)
-            if (m & 4) == 0 or JUMP_POINT[2, m]:
-                bits[base_s + c * ws + (r >> 6)] |= np.int64(1) << (r & 63)
-            if (m & 1) == 0 or JUMP_POINT[0, m]:
-                q = rows_p - 1 - r
-                bits[base_n + c * ws + (q >> 6)] |= np.int64(1) << (q & 63)
+            st = np.int64(STOP[mask[U(row + c)]])
+            acc_e |= (st & 1) << (c & 63)
+            if (c & 63) == 63 or c == cols_p - 1:
+                bits[U(re_ + (c >> 6))] = acc_e
+                acc_e = 0
+            cw = cols_p - 1 - c
+            acc_w |= ((st >> 1) & 1) << (cw & 63)
+            if (cw & 63) == 0:
+                bits[U(rw + (cw >> 6))] = acc_w
+                acc_w = 0
+            acc_s[U(c)] |= ((st >> 2) & 1) << ks
+            acc_n[U(c)] |= ((st >> 3) & 1) << kn
+        if ks == 63 or r == rows_p - 1:
+            blk = r >> 6
+            for c in range(cols_p):
+                bits[U(base_s + c * ws + blk)] = acc_s[U(c)]
+                acc_s[U(c)] = 0
+        if kn == 0:
+            blk = q >> 6
+            for c in range(cols_p):
+                bits[U(base_n + c * ws + blk)] = acc_n[U(c)]
+                acc_n[U(c)] = 0
     return bits
+
+
+def jps_margin(rows_p, cols_p):
+    """Most successors one JPS expansion can generate (the open list keeps this much room)."""
+    return 8 * min(rows_p, cols_p) + 16
 
 
 @njit(cache=True, nogil=True)
 def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
-               g, parent, state, stamp, hf, hg, hn, sf, sg, sn, resume):
+               g, parent, state, stamp, hf, hg, hn, sf, sg, sn, buf, resume):
     """JPS from ``start`` to ``goal`` (flat padded indices).
 
     ``mask`` is the no-corner-cutting move mask of
     :func:`safenav._kernel.move_masks`, ``bits`` its :func:`jps_tables`.
     Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
-    diagonal step), ``g`` is ``int64``.  Heap, stack, ``resume`` and the
-    result are as for :func:`safenav._kernel.astar_fixed_kernel`; the path
+    diagonal step), ``g`` is ``int64``.  ``buf`` is scratch space for
+    ``3 * jps_margin(rows_p, cols_p)`` int64.  Heap, stack, ``resume`` and
+    the result are as for :func:`safenav._kernel.astar_fixed_kernel`, except
+    that the heap and the stack keep ``jps_margin`` free entries; the path
     holds every cell, the jump points and the cells between them.
+
+    Diagonal jumps use *intermediate pruning* (Harabor & Grastien 2014): a
+    diagonal cell whose straight scans find jump points is not put on the
+    open list itself; the jump points its scans find become successors of
+    the cell the diagonal started from (their parent), and the diagonal scan
+    carries on.  Such a segment is a diagonal run followed by a straight run,
+    read back from its two end cells when the path is expanded.  Open-list
+    entries carry ``(direction of arrival, row, col)`` packed in one int64,
+    so an expansion needs no division and no look-up of its parent.
     """
-    cap = hf.shape[0] - 16
-    scap = sf.shape[0] - 8
+    margin = 8 * min(rows_p, cols_p) + 16
+    cap = hf.shape[0] - margin
+    scap = sf.shape[0] - margin
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     base_w = rows_p * we
@@ -226,30 +279,6 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             return v, r - q
         return -1, 0
 
-    def diagonal(d, r, c, u):
-        """Jump from (r, c) = u along diagonal d: (jump point, steps)."""
-        dr = DR[d]
-        dc = DC[d]
-        a = _VERT[d]
-        b = _HORZ[d]
-        step = dr * cols_p + dc
-        k = 0
-        while (mask[U(u)] >> d) & 1:
-            u += step
-            r += dr
-            c += dc
-            k += 1
-            if u == goal:
-                return u, k
-            m = mask[U(u)]
-            if (m >> a) & 1:
-                if straight(a, r, c)[0] >= 0:
-                    return u, k
-            if (m >> b) & 1:
-                if straight(b, r, c)[0] >= 0:
-                    return u, k
-        return -1, 0
-
     size, ssize, expanded = resume
     if size < 0:
         g[U(start)] = 0
@@ -258,7 +287,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         sr = start // cols_p
         hf[0] = heur(sr, start - sr * cols_p)
         hg[0] = 0
-        hn[0] = start
+        hn[0] = (np.int64(8) << 60) | (sr << 30) | (start - sr * cols_p)  # (direction, row, col)
         size = 1
         ssize = 0
         expanded = 0
@@ -272,11 +301,11 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
                           or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
             ssize -= 1
-            u = sn[U(ssize)]
+            pk = sn[U(ssize)]
             gu = sg[U(ssize)]
             fu = sf[U(ssize)]
         elif size > 0:
-            u = hn[0]
+            pk = hn[0]
             gu = hg[0]
             fu = hf[0]
             size -= 1
@@ -321,6 +350,10 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                 hn[U(i)] = ln
         else:
             break
+        pd = (pk >> 60) & 15  # the entry carries the direction of arrival and the cell's row, col
+        ur = (pk >> 30) & 0x3FFFFFFF
+        uc = pk & 0x3FFFFFFF
+        u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
             continue
         state[U(u)] = closed
@@ -329,31 +362,66 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             status = 1
             break
         m = mask[U(u)]
-        ur = u // cols_p
-        uc = u - ur * cols_p
-        p = parent[U(u)]
-        if p < 0:
-            pd = 8
-        else:
-            pr = p // cols_p
-            pc = p - pr * cols_p
-            sdr = (ur > pr) - (ur < pr)
-            sdc = (uc > pc) - (uc < pc)
-            pd = _DIR_OF[(sdr + 1) * 3 + sdc + 1]
+        # successors, collected in buf as (cell, g, f)
+        nb = 0
         dirs = np.int64(SUCC[pd, m] & m)
         while dirs:
             d = _ctz(dirs)
             dirs &= dirs - 1
             if d < 4:
                 v, k = straight(d, ur, uc)
-                if v < 0:
-                    continue
-                gv = gu + k * unit
-            else:
-                v, k = diagonal(d, ur, uc, u)
-                if v < 0:
-                    continue
-                gv = gu + k * diag
+                if v >= 0:
+                    gv = gu + k * unit
+                    vr = ur + DR[d] * k
+                    vc = uc + DC[d] * k
+                    buf[U(nb)] = (d << 60) | (vr << 30) | vc
+                    buf[U(nb + 1)] = gv
+                    buf[U(nb + 2)] = gv + heur(vr, vc)
+                    nb += 3
+                continue
+            dr = DR[d]
+            dc = DC[d]
+            a = _VERT[d]
+            b = _HORZ[d]
+            step = dr * cols_p + dc
+            w = u
+            r = ur
+            c = uc
+            gw = gu
+            while (mask[U(w)] >> d) & 1:
+                w += step
+                r += dr
+                c += dc
+                gw += diag
+                if w == goal:
+                    buf[U(nb)] = (d << 60) | (r << 30) | c
+                    buf[U(nb + 1)] = gw
+                    buf[U(nb + 2)] = gw
+                    nb += 3
+                    break
+                mw = mask[U(w)]
+                if (mw >> a) & 1:
+                    v, k = straight(a, r, c)
+                    if v >= 0:
+                        gv = gw + k * unit
+                        vr = r + DR[a] * k
+                        buf[U(nb)] = (a << 60) | (vr << 30) | c
+                        buf[U(nb + 1)] = gv
+                        buf[U(nb + 2)] = gv + heur(vr, c)
+                        nb += 3
+                if (mw >> b) & 1:
+                    v, k = straight(b, r, c)
+                    if v >= 0:
+                        gv = gw + k * unit
+                        vc = c + DC[b] * k
+                        buf[U(nb)] = (b << 60) | (r << 30) | vc
+                        buf[U(nb + 1)] = gv
+                        buf[U(nb + 2)] = gv + heur(r, vc)
+                        nb += 3
+        for j in range(0, nb, 3):
+            pk = buf[U(j)]
+            v = ((pk >> 30) & 0x3FFFFFFF) * cols_p + (pk & 0x3FFFFFFF)
+            gv = buf[U(j + 1)]
             sv = state[U(v)]
             if sv == closed:
                 continue
@@ -362,12 +430,11 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             g[U(v)] = gv
             parent[U(v)] = u
             state[U(v)] = stamp
-            vr = v // cols_p
-            f = gv + heur(vr, v - vr * cols_p)
+            f = buf[U(j + 2)]
             if f == fu:
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
-                sn[U(ssize)] = v
+                sn[U(ssize)] = pk
                 ssize += 1
                 continue
             i = size
@@ -385,10 +452,20 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     break
             hf[U(i)] = f
             hg[U(i)] = gv
-            hn[U(i)] = v
+            hn[U(i)] = pk
     if status == 0:
         return 0, size, ssize, expanded, np.empty(0, np.int64)
-    # expand the jump points into every cell of the path
+    return 1, size, ssize, expanded, _expand_path(parent, start, goal, cols_p)
+
+
+@njit(cache=True, nogil=True)
+def _expand_path(parent, start, goal, cols_p):
+    """Every cell of the path from ``start`` to ``goal`` through the jump points.
+
+    A segment from a jump point ``p`` to its successor ``v`` is a diagonal run
+    of ``min(|dr|, |dc|)`` steps followed by a straight run of the rest (one
+    of the two may be empty).
+    """
     n = 1
     v = goal
     while v != start:
@@ -407,10 +484,21 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         pr = p // cols_p
         dr = vr - pr
         dc = (v - vr * cols_p) - (p - pr * cols_p)
-        k = max(abs(dr), abs(dc))
-        step = ((dr > 0) - (dr < 0)) * cols_p + (dc > 0) - (dc < 0)
-        for j in range(k):
+        sr = (dr > 0) - (dr < 0)
+        sc = (dc > 0) - (dc < 0)
+        kd = min(abs(dr), abs(dc))
+        ks = max(abs(dr), abs(dc)) - kd
+        if abs(dr) > abs(dc):
+            straight_step = sr * cols_p
+        else:
+            straight_step = sc
+        for j in range(ks):  # walking back: the straight run first
             i -= 1
-            v -= step
+            v -= straight_step
             path[i] = v
-    return 1, size, ssize, expanded, path
+        diag_step = sr * cols_p + sc
+        for j in range(kd):
+            i -= 1
+            v -= diag_step
+            path[i] = v
+    return path

@@ -94,30 +94,28 @@ def _move_masks(passable, diagonal, corner_cutting):
     for r in range(rows):
         base = (r + 1) * cols_p + 1
         for c in range(cols):
-            if passable[r, c]:
-                p[base + c] = 1
+            p[U(base + c)] = passable[r, c]
     for r in range(1, rows + 1):
+        row = r * cols_p
         for c in range(1, cols + 1):
-            u = r * cols_p + c
-            if not p[u]:
-                continue
-            pn = p[u - cols_p]
-            pe = p[u + 1]
-            ps = p[u + cols_p]
-            pw = p[u - 1]
+            u = row + c
+            pn = p[U(u - cols_p)]
+            pe = p[U(u + 1)]
+            ps = p[U(u + cols_p)]
+            pw = p[U(u - 1)]
             m = pn | (pe << 1) | (ps << 2) | (pw << 3)
             if diagonal:
-                ne = p[u - cols_p + 1]
-                se = p[u + cols_p + 1]
-                sw = p[u + cols_p - 1]
-                nw = p[u - cols_p - 1]
+                ne = p[U(u - cols_p + 1)]
+                se = p[U(u + cols_p + 1)]
+                sw = p[U(u + cols_p - 1)]
+                nw = p[U(u - cols_p - 1)]
                 if not corner_cutting:
                     ne &= pn & pe
                     se &= ps & pe
                     sw &= ps & pw
                     nw &= pn & pw
                 m |= (ne << 4) | (se << 5) | (sw << 6) | (nw << 7)
-            mask[u] = m
+            mask[U(u)] = m * p[U(u)]
     return mask
 
 
@@ -172,6 +170,7 @@ def _heuristic(vr, vc, gr, gc, kind):
 
 @njit(cache=True, inline="always")
 def _heuristic_fixed(vr, vc, gr, gc, kind, unit, diag, unit_f):
+    """:func:`_heuristic` in the units of :func:`fixed_point_units`."""
     dr = abs(vr - gr)
     dc = abs(vc - gc)
     if kind == 2:
@@ -179,7 +178,7 @@ def _heuristic_fixed(vr, vc, gr, gc, kind, unit, diag, unit_f):
             return unit * dc + (diag - unit) * dr
         return unit * dr + (diag - unit) * dc
     if kind == 1:
-        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
+        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)) + 0.5)
     if kind == 3:
         return unit * (dr + dc)
     return np.int64(0)
@@ -188,21 +187,38 @@ def _heuristic_fixed(vr, vc, gr, gc, kind, unit, diag, unit_f):
 def fixed_point_units(n_cells, span):
     """``(unit, diag)``: the integer costs of a straight and a diagonal step.
 
-    ``unit`` is a power of two as large as possible (at most ``2**40``) such
-    that no ``f = g + h`` on a map of ``n_cells`` padded cells and
-    ``span = rows + cols`` can overflow an int64 (a path visits a cell at
-    most once); ``diag = ceil(sqrt(2) * unit)``, so integer costs never
-    underestimate the real ones and the integer heuristics stay consistent.
-    """
-    import math
+    ``diag / unit`` is a convergent ``p / q`` of sqrt 2 (1/1, 3/2, 7/5, 17/12,
+    41/29, ... the Pell numbers), the largest with ``q <= 2**40`` for which no
+    ``f = g + h`` on a map of ``n_cells`` padded cells and ``span = rows +
+    cols`` can overflow an int64 (a path visits a cell at most once).  For
+    such a convergent ``|p - q sqrt 2| < 1 / (2 sqrt 2 q)``, so ``k`` diagonal
+    steps cost ``k p``, within ``k / (2.8 q)`` units of ``k sqrt 2`` cells:
 
-    bound = 2 * (int(n_cells) + int(span) + 1)
-    k = min(40, 62 - bound.bit_length())
-    if k < 8:
+    * lengths compare exactly as the real numbers ``a + b sqrt 2`` (two
+      different ones differ by more than ``1 / (3 b)`` cells, far more than
+      the error for any ``b`` below ``q``);
+    * ``round(q * sqrt(2 k**2)) == k p``, so the octile heuristic and the
+      Euclidean one on straight and diagonal lines are exact in these units,
+      and nodes whose ``f`` is mathematically equal compare equal: ties are
+      real ties (they often are not in floating point).
+
+    Examples
+    --------
+    >>> fixed_point_units(514 * 514, 1028)
+    (627013566048, 886731088897)
+    >>> fixed_point_units(12, 7)
+    (627013566048, 886731088897)
+    """
+    bound = (1 << 62) // (2 * (int(n_cells) + int(span) + 1))
+    q, p = 1, 1
+    while True:
+        q2, p2 = p + q, p + 2 * q  # next convergent of sqrt 2
+        if q2 > min(bound, 1 << 40):
+            break
+        q, p = q2, p2
+    if q < 1000:
         raise ValueError("map too large for the fixed-point search")
-    unit = 1 << k
-    diag = math.isqrt(2 * unit * unit) + 1  # sqrt(2) * unit is irrational
-    return unit, diag
+    return q, p
 
 
 @njit(cache=True, nogil=True)
@@ -253,7 +269,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
         sr = start // cols_p
         hf[0] = _heuristic(sr, start - sr * cols_p, gr, gc, hkind)
         hg[0] = 0.0
-        hn[0] = start
+        hn[0] = (sr << 32) | (start - sr * cols_p)  # entries hold (row << 32) | col
         size = 1
         ssize = 0
         expanded = 0
@@ -267,11 +283,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
         if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
                           or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
             ssize -= 1
-            u = sn[U(ssize)]
+            pk = sn[U(ssize)]
             gu = sg[U(ssize)]
             fu = sf[U(ssize)]
         elif size > 0:
-            u = hn[0]
+            pk = hn[0]
             gu = hg[0]
             fu = hf[0]
             size -= 1
@@ -316,6 +332,9 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
                 hn[U(i)] = ln
         else:
             break
+        ur = pk >> 32
+        uc = pk & 0xFFFFFFFF
+        u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
             continue  # stale entry
         state[U(u)] = closed
@@ -324,8 +343,6 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
             status = 1
             break
         m = np.int64(mask[U(u)])
-        ur = u // cols_p
-        uc = u - ur * cols_p
         while m:  # the legal moves, in the order of their bits
             d = _ctz(m)
             m &= m - 1
@@ -342,11 +359,14 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
             g[U(v)] = gv
             parent[U(v)] = u
             state[U(v)] = stamp
-            f = gv + _heuristic(ur + DR[d], uc + DC[d], gr, gc, hkind)
+            vr = ur + DR[d]
+            vc = uc + DC[d]
+            pv = (vr << 32) | vc
+            f = gv + _heuristic(vr, vc, gr, gc, hkind)
             if f == fu:  # ties the node being expanded: onto the LIFO stack
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
-                sn[U(ssize)] = v
+                sn[U(ssize)] = pv
                 ssize += 1
                 continue
             i = size
@@ -364,7 +384,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
                     break
             hf[U(i)] = f
             hg[U(i)] = gv
-            hn[U(i)] = v
+            hn[U(i)] = pv
     if status == 0:
         return 0, size, ssize, expanded, np.empty(0, np.int64)
     return 1, size, ssize, expanded, _trace(parent, start, goal)
@@ -373,19 +393,13 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
 @njit(cache=True, nogil=True)
 def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
                        g, parent, state, stamp, hf, hg, hn, sf, sg, sn, resume):
-    """A* on an unweighted grid with exact integer (fixed-point) costs.
+    """A* on an unweighted grid with exact fixed-point integer costs.
 
     A straight step costs ``unit`` and a diagonal ``diag`` (see
-    :func:`fixed_point_units`), ``g`` is ``int64``.  Sums of steps are exact,
-    so nodes whose ``f`` is mathematically equal compare equal (they often do
-    not in floating point) and the tie rule and the tie stack of
-    :func:`astar_kernel` work on real ties; the order and the path are
-    otherwise those of :func:`astar_kernel`.  The octile and Manhattan
-    heuristics are exact in these units; the Euclidean one is
-    ``int(unit * sqrt(dr**2 + dc**2))``.
-
-    Arguments and result as :func:`astar_kernel` (``hf``, ``hg``, ``sf``,
-    ``sg`` are ``int64``).
+    :func:`fixed_point_units`); ``g`` and the open list's keys are ``int64``.
+    Everything else -- arguments, result, order of expansion and the tie
+    stack -- is as for :func:`astar_kernel`, with exact arithmetic: nodes of
+    mathematically equal ``f`` are ties and the larger ``g`` goes first.
     """
     cap = hf.shape[0] - 16
     off = np.empty(8, np.int64)
@@ -404,7 +418,7 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
         sr = start // cols_p
         hf[0] = _heuristic_fixed(sr, start - sr * cols_p, gr, gc, hkind, unit, diag, unit_f)
         hg[0] = 0
-        hn[0] = start
+        hn[0] = (sr << 32) | (start - sr * cols_p)  # entries hold (row << 32) | col
         size = 1
         ssize = 0
         expanded = 0
@@ -413,16 +427,16 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
         hf[U(j)] = big
     status = 0
     while True:
-        if size > cap or ssize > scap:
+        if size > cap or ssize > scap:  # room for the eight pushes of one expansion
             return 2, size, ssize, expanded, np.empty(0, np.int64)
         if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
                           or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
             ssize -= 1
-            u = sn[U(ssize)]
+            pk = sn[U(ssize)]
             gu = sg[U(ssize)]
             fu = sf[U(ssize)]
         elif size > 0:
-            u = hn[0]
+            pk = hn[0]
             gu = hg[0]
             fu = hf[0]
             size -= 1
@@ -430,7 +444,7 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
             lg = hg[U(size)]
             ln = hn[U(size)]
             hf[U(size)] = big  # keep four sentinels after the last entry
-            if size > 0:
+            if size > 0:  # move the last entry to the root and sift it down
                 i = 0
                 c0 = 1
                 while c0 < size:  # the best of four children, without branches
@@ -467,16 +481,17 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
                 hn[U(i)] = ln
         else:
             break
+        ur = pk >> 32
+        uc = pk & 0xFFFFFFFF
+        u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
-            continue
+            continue  # stale entry
         state[U(u)] = closed
         expanded += 1
         if u == goal:
             status = 1
             break
         m = np.int64(mask[U(u)])
-        ur = u // cols_p
-        uc = u - ur * cols_p
         while m:  # the legal moves, in the order of their bits
             d = _ctz(m)
             m &= m - 1
@@ -490,17 +505,20 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
             g[U(v)] = gv
             parent[U(v)] = u
             state[U(v)] = stamp
-            f = gv + _heuristic_fixed(ur + DR[d], uc + DC[d], gr, gc, hkind, unit, diag, unit_f)
-            if f == fu:
+            vr = ur + DR[d]
+            vc = uc + DC[d]
+            pv = (vr << 32) | vc
+            f = gv + _heuristic_fixed(vr, vc, gr, gc, hkind, unit, diag, unit_f)
+            if f == fu:  # ties the node being expanded: onto the LIFO stack
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
-                sn[U(ssize)] = v
+                sn[U(ssize)] = pv
                 ssize += 1
                 continue
             i = size
             size += 1
             hf[U(size + 3)] = big
-            while i > 0:
+            while i > 0:  # sift up
                 p = (i - 1) >> 2
                 pf = hf[U(p)]
                 if f < pf or (f == pf and gv > hg[U(p)]):
@@ -512,7 +530,7 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
                     break
             hf[U(i)] = f
             hg[U(i)] = gv
-            hn[U(i)] = v
+            hn[U(i)] = pv
     if status == 0:
         return 0, size, ssize, expanded, np.empty(0, np.int64)
     return 1, size, ssize, expanded, _trace(parent, start, goal)

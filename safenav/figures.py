@@ -25,7 +25,7 @@ from .search import astar as _astar
 
 __all__ = ["PAPER_FIG2", "GAPS", "START", "GOAL", "SECOND_QUERY", "RESOLUTION", "SAFE",
            "CLASSICAL", "EARLIER", "FIGURES", "paper_environment", "paper_env_text", "paper_grid",
-           "route_of", "path_numbers", "not_searched", "layer_table", "gap_table", "comparison",
+           "route_of", "path_numbers", "best_clearance", "not_searched", "layer_table", "gap_table", "comparison",
            "astar", "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9",
            "write_all"]
 
@@ -39,7 +39,7 @@ PAPER_FIG2 = ((1, 1, 1, 1, 1, 1, 1),
 RESOLUTION = 0.1
 START, GOAL = (40, 5), (36, 44)
 #: A second query for Fig. 5: its classical path slides along the L-shaped wall.
-SECOND_QUERY = ((12, 6), (24, 40))
+SECOND_QUERY = ((21, 12), (17, 44))
 #: Gaps of the dividing wall (columns 24-25): name -> (first row, last row).
 #: A gap of width w stays open for k rings while 2k + 1 <= w.
 GAPS = {"A": (38, 40), "B": (21, 25), "C": (6, 12)}
@@ -217,6 +217,37 @@ def layer_table(grid=None, max_layers=5):
         except InvalidQueryError:
             rows.append(not_searched(f"k={k}", k))
     return _table(rows)
+
+
+def best_clearance(grid, length=None):
+    """The largest minimum clearance (cells) any shortest path of ``grid`` can keep.
+
+    A shortest path may be one of many of the same length; how close the
+    one returned passes to an obstacle can be an accident of tie-breaking.
+    This finds the largest ``c`` such that a path of the optimal length
+    exists through cells of clearance ``>= c`` only.  When it equals the
+    returned path's minimum clearance, the closeness is forced.
+
+    Examples
+    --------
+    >>> best_clearance(paper_grid())          # every shortest path touches
+    1.0
+    """
+    dist = obstacle_distance(grid)
+    if length is None:
+        length = astar(grid).length
+    if not math.isfinite(length):
+        return math.nan
+    best = math.nan
+    for c in np.unique(dist[~grid.blocked]):
+        keep = ~grid.blocked & (dist >= c)
+        if not (keep[grid.start] and keep[grid.goal]):
+            break
+        p = astar(grid.replace(virtual=grid.virtual | (~keep & ~grid.occupied)))
+        if not (p.found and abs(p.length - length) <= 1e-9):
+            break
+        best = float(c)
+    return best
 
 
 def not_searched(label, layers):
@@ -413,13 +444,19 @@ def _map_figure(panels, *, clearance=None, size=(3.5, 3.95), mark_min=False):
 
 
 def fig4(grid=None):
-    """Fig. 4: the classical A* path touches the disc, a jamb of gap A and the diagonal wall."""
+    """Fig. 4: the classical A* path touches the disc, a jamb of gap A and the diagonal wall.
+
+    The numbers add ``clear_best`` (:func:`best_clearance`): no path of the
+    same length keeps more clearance, so the touching is forced.
+    """
     grid = _grid(grid)
     plan = _plan(grid, 0)
     fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL],
                         "classical A* (no virtual obstacles)")],
                       mark_min=True)
-    return fig, _table([path_numbers(grid, plan, label="classical", layers=0)])
+    row = path_numbers(grid, plan, label="classical", layers=0)
+    row["clear_best"] = best_clearance(grid, plan.length)
+    return fig, _table([row])
 
 
 def fig5(grid=None):
@@ -428,7 +465,9 @@ def fig5(grid=None):
     plan = _plan(grid, 0)
     fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL], "classical A*, second query")],
                       clearance=True, size=(3.5, 3.6), mark_min=True)
-    return fig, _table([path_numbers(grid, plan, label="classical (2nd query)", layers=0)])
+    row = path_numbers(grid, plan, label="classical (2nd query)", layers=0)
+    row["clear_best"] = best_clearance(grid, plan.length)
+    return fig, _table([row])
 
 
 def fig6(grid=None):

@@ -86,17 +86,106 @@ def obstacle_distance(grid, *, metric="euclidean"):
     return ndimage.distance_transform_cdt(~occ, metric="chessboard").astype(np.float64)
 
 
+def _pack_rows(occ):
+    """Rows of a boolean array as little-endian bits in uint64 words: bit ``i`` of
+    word ``j`` of row ``r`` is ``occ[r, 64 * j + i]``."""
+    rows, cols = occ.shape
+    words = (cols + 63) // 64
+    packed = np.zeros((rows, words * 8), dtype=np.uint8)
+    packed[:, : (cols + 7) // 8] = np.packbits(occ, axis=1, bitorder="little")
+    return packed.view(np.uint64)
+
+
+def _unpack_rows(bits, cols):
+    return np.unpackbits(bits.view(np.uint8), axis=1, count=cols, bitorder="little").view(bool)
+
+
+def _shift_cols(bits, t, towards_higher):
+    """Bit rows shifted by ``0 < t < 64`` columns, zeros shifted in."""
+    t = np.uint64(t)
+    back = np.uint64(64) - t
+    out = np.empty_like(bits)
+    if towards_higher:  # column c moves to c + t
+        np.left_shift(bits, t, out=out)
+        out[:, 1:] |= bits[:, :-1] >> back
+    else:
+        np.right_shift(bits, t, out=out)
+        out[:, :-1] |= bits[:, 1:] << back
+    return out
+
+
+def _dilate_cols(bits, n):
+    """OR of the bit rows shifted by every offset in ``[-n, n]`` columns."""
+    for towards_higher in (True, False):
+        done = 0  # ``acc`` is the OR over offsets 0..done in this direction
+        acc = bits
+        while done < n:
+            t = min(done + 1, n - done, 63)
+            acc = acc | _shift_cols(acc, t, towards_higher)
+            done += t
+        if towards_higher:
+            up = acc
+        else:
+            bits = up | acc
+    return bits
+
+
+def _dilate_rows(bits, n):
+    """OR of the rows shifted by every offset in ``[-n, n]`` rows."""
+    n = min(n, bits.shape[0] - 1)
+    for sign in (1, -1):
+        done = 0  # ``acc`` is the OR over offsets 0..done in this direction
+        acc = bits.copy()
+        while done < n:
+            t = min(done + 1, n - done)
+            if sign > 0:
+                acc[t:] |= acc[:-t].copy()
+            else:
+                acc[:-t] |= acc[t:].copy()
+            done += t
+        if sign > 0:
+            up = acc
+        else:
+            bits = up | acc
+    return bits
+
+
 def _ring_mask(occ, k, metric):
-    """Cells within distance ``k`` (cells) of an obstacle, obstacles included."""
+    """Cells within distance ``k`` (cells) of an obstacle, obstacles included.
+
+    The balls are dilated on rows packed 64 cells to a word (a Chebyshev ball
+    is a square; a Euclidean disc the union of one centred run of cells per
+    row offset), which is exact and an order of magnitude faster than a
+    distance transform or ``maximum_filter`` on large maps; very large discs
+    fall back to the Euclidean distance transform.
+    """
     if metric == "chebyshev":
         n = int(math.floor(k))
         if n == 0:
             return occ.copy()
-        # A Chebyshev ball is a square: a separable running maximum.
-        return ndimage.maximum_filter(occ, size=2 * n + 1, mode="constant", cval=False)
-    # Euclidean: compare squared distances exactly (EDT returns sqrt of ints).
-    d = ndimage.distance_transform_edt(~occ)
-    return d <= k + 1e-9
+        bits = _pack_rows(occ)
+        return _unpack_rows(_dilate_rows(_dilate_cols(bits, n), n), occ.shape[1])
+    # Euclidean: the same test as on the distance transform, sqrt(dx^2 + dy^2) <= k + 1e-9
+    n = int(math.floor(k + 1e-9))
+    if n > 64:
+        d = ndimage.distance_transform_edt(~occ)
+        return d <= k + 1e-9
+    half = [max(x for x in range(n + 1) if math.sqrt(x * x + dy * dy) <= k + 1e-9)
+            for dy in range(n + 1)]  # half-width of the disc's run at row offset dy
+    bits = _pack_rows(occ)
+    runs = {}
+    width, acc = 0, bits
+    for w in sorted(set(half)):
+        acc = _dilate_cols(acc, w - width) if w > width else acc
+        width = w
+        runs[w] = acc
+    out = runs[half[0]].copy()
+    rows = occ.shape[0]
+    for dy in range(1, min(n, rows - 1) + 1):
+        run = runs[half[dy]]
+        out[dy:] |= run[:-dy]
+        out[:-dy] |= run[dy:]
+    return _unpack_rows(out, occ.shape[1])
 
 
 def inflate(grid, layers=None, *, radius=None, metric=None):

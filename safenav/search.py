@@ -132,12 +132,10 @@ class Planner:
         ``"euclidean"`` is the paper's ``H``; ``"octile"`` is the exact
         obstacle-free distance on an 8-connected grid and expands fewer
         cells; ``"manhattan"`` only with ``connectivity=4``; ``"zero"`` turns
-        A* into Dijkstra's algorithm.  All give optimal lengths.  With
-        ``method="auto"`` on an unweighted grid the default ``"euclidean"``
-        is replaced by the equivalent, faster octile (Manhattan for
-        ``connectivity=4``): every consistent heuristic gives the same
-        optimal length, only the choice among equally short paths and the
-        number of expanded cells change.
+        A* into Dijkstra's algorithm.  All give optimal lengths.  JPS
+        always uses the octile heuristic (``"zero"`` excepted): every
+        consistent heuristic gives the same optimal length, only the choice
+        among equally short paths and the number of expansions change.
     weights : array_like of float, optional
         Per-cell factors >= 1: entering cell ``v`` costs the step length
         times ``weights[v]`` (soft, costmap-style inflation).
@@ -159,18 +157,20 @@ class Planner:
 
     Notes
     -----
-    Costs of unweighted searches are exact fixed-point integers (a straight
-    step is ``2**k`` units, a diagonal ``ceil(sqrt(2) * 2**k)``, ``k <= 40``
-    chosen so that no sum overflows): sums of steps are exact, ties are real
-    ties, and for paths of fewer than about ``sqrt(2**k / 1.5)`` diagonal
-    steps (856,000 for ``k = 40``) the order of two path lengths is exactly
-    that of the real numbers.  ``Plan.length`` is then recomputed from the
-    path's steps.  Weighted searches use float64.
+    Unweighted searches use exact fixed-point integer costs: a straight step
+    costs ``q`` units and a diagonal ``p``, ``p / q`` a convergent of sqrt 2
+    with ``q`` about ``2**40`` (:func:`safenav._kernel.fixed_point_units`).
+    Sums of steps are exact, two different path lengths compare as the real
+    numbers do, and the octile and (on straight and diagonal lines)
+    Euclidean heuristics are exact too, so ``F`` values that are
+    mathematically equal are equal and the tie rule applies to real ties.
+    Weighted searches use float64.  ``Plan.length`` is always the sum of the
+    path's steps.
 
-    Work arrays are allocated once per planner and reused by every query
-    (17 bytes per padded cell: ``g`` 8, ``parent`` 4, ``state`` 4, move
-    mask 1; JPS adds 0.5 for its stop bitsets; the open list grows as
-    needed and is kept).
+    Work arrays are allocated once per planner and reused by every query:
+    17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
+    1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
+    when a query needs more and is kept (:attr:`work_bytes`).
 
     Examples
     --------
@@ -216,40 +216,43 @@ class Planner:
         self._kernel = _kernel
         hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
               "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
-        self._hkind_asked = hk[heuristic]
-        search_h = heuristic
-        if method == "auto" and heuristic == "euclidean" and self.weights is None:
-            search_h = "octile" if self.connectivity == 8 else "manhattan"
-        self._hkind = hk[search_h]
-        self._occupied = grid.occupied
+        self._hkind = hk[heuristic]
+        # JPS searches with the octile heuristic (the exact obstacle-free distance: the same
+        # optimal length, far fewer expansions) unless asked for none at all
+        self._hkind_jps = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
         self._virtual = grid.virtual
         self._mask = _kernel.move_masks(~grid.blocked, connectivity=self.connectivity,
                                         corner_cutting=self.corner_cutting)
         n = self._mask.shape[0]
-        self._fixed = self.weights is None
-        if self._fixed:
-            self._unit, self._diag = _kernel.fixed_point_units(n, rows_p + cols_p)
+        if self.weights is None:
             self._w = None
-            self._g = np.empty(n, np.int64)
-            key = np.int64
         else:
             wp = np.ones((rows_p, cols_p))
             wp[1:-1, 1:-1] = self.weights
             self._w = wp.ravel()
-            self._g = np.empty(n, np.float64)
+        self._fixed = self.weights is None  # exact fixed-point costs (float64 with weights)
+        if self._fixed:
+            self._unit, self._diag = _kernel.fixed_point_units(n, rows_p + cols_p)
+            key = np.int64
+        else:
             key = np.float64
+        self._g = np.empty(n, key)
         self._parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
         self._state = np.zeros(n, np.int32)
         self._stamp = 0
-        cap = max(1024, 4 * (rows_p + cols_p)) + 8
-        self._heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
-        self._stack = [np.empty(264, key), np.empty(264, key), np.empty(264, np.int64)]
-        self._bits = None
+        margin = 16  # free entries the kernel keeps for one expansion's pushes
+        self._bits = self._buf = None
         if self.method == "jps":
             from . import _jps
 
             self._jps = _jps
             self._bits = _jps.jps_tables(self._mask, rows_p, cols_p)
+            margin = _jps.jps_margin(rows_p, cols_p)
+            self._buf = np.empty(3 * margin, np.int64)
+        cap = max(1024, 4 * (rows_p + cols_p)) + margin
+        self._heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
+        self._stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
+                       np.empty(256 + margin, np.int64)]
         self._cls = None
         self._rings = None
 
@@ -274,7 +277,7 @@ class Planner:
         """Bytes held by this planner's work arrays (mask, g, parent, state, open list, bitsets)."""
         arrays = [self._mask, self._g, self._parent, self._state, *self._heap, *self._stack]
         if self._bits is not None:
-            arrays.append(self._bits)
+            arrays += [self._bits, self._buf]
         return int(sum(a.nbytes for a in arrays))
 
     # ----------------------------------------------------------- queries
@@ -344,9 +347,9 @@ class Planner:
             sf, sg, sn = self._stack
             if self.method == "jps":
                 status, size, ssize, expanded, flat = self._jps.jps_kernel(
-                    mask, self._bits, self._rows_p, cols_p, s, t, self._hkind, self._unit,
+                    mask, self._bits, self._rows_p, cols_p, s, t, self._hkind_jps, self._unit,
                     self._diag, self._g, self._parent, self._state, self._stamp,
-                    hf, hg, hn, sf, sg, sn, resume)
+                    hf, hg, hn, sf, sg, sn, self._buf, resume)
             elif self._fixed:
                 status, size, ssize, expanded, flat = k.astar_fixed_kernel(
                     mask, cols_p, s, t, self._hkind, self._unit, self._diag,
@@ -371,10 +374,9 @@ class Planner:
             cls = np.zeros((self._rows_p, self._cols_p), np.uint8)
             cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
             self._cls = cls.ravel()
-        w = self._w if self._w is not None else np.ones(1)
         found, expanded, flat = self._kernel.escape_kernel(
-            self._cls, w, self._w is not None, self._cols_p, self.connectivity,
-            self.corner_cutting, s, t, self._hkind_asked)
+            self._cls, self._w if self._w is not None else _ONE, self._w is not None, self._cols_p, self.connectivity,
+            self.corner_cutting, s, t, self._hkind)
         return self._result(found, expanded, flat if found else None, start, goal, "astar")
 
     def plan_many(self, pairs):
@@ -393,17 +395,12 @@ class Planner:
         path[:, 0] = rr
         path[:, 1] = cc
         path -= 1
-        if len(path) > 1:
-            d = np.abs(np.diff(path, axis=0))
-            diag = (d[:, 0] & d[:, 1]).astype(bool)
-            nd = int(np.count_nonzero(diag))
-            length = (len(path) - 1 - nd) + nd * _SQRT2
-        else:
-            length = 0.0
+        d = np.abs(np.diff(path, axis=0))
+        steps = np.where(d[:, 0] & d[:, 1], _SQRT2, 1.0)
+        length = float(steps.sum())
         if self.weights is None:
             cost = length
         else:
-            steps = np.where(diag, _SQRT2, 1.0)
             cost = float(np.sum(steps * self.weights[path[1:, 0], path[1:, 1]]))
         escaped = 0
         if self.on_virtual == "escape":
@@ -421,6 +418,7 @@ class Planner:
 
 _INF = float("inf")
 _SQRT2 = float(np.sqrt(2.0))
+_ONE = np.ones(1)
 
 
 def _grown(arrays, keep):

@@ -217,7 +217,7 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
 
 
 def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
-                        corner_cutting=False):
+                        corner_cutting=False, method="astar"):
     """Run :func:`paper_astar` and :func:`safenav.astar` on ``n`` random maps.
 
     Each map has obstacles with probability ``density`` per cell, ``layers``
@@ -233,6 +233,9 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
     density : float
     layers : int
     corner_cutting : bool
+    method : str
+        The method of :func:`safenav.astar` to compare with (default plain
+        A*, the paper's algorithm).
 
     Returns
     -------
@@ -260,7 +263,7 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
             continue
         s, g = (tuple(int(v) for v in free[i]) for i in rng.choice(len(free), 2, replace=False))
         slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
-        fast = astar(grid, s, g, corner_cutting=corner_cutting)
+        fast = astar(grid, s, g, corner_cutting=corner_cutting, method=method)
         agree = slow.found == fast.found and (not slow.found or abs(slow.cost - fast.cost) <= 1e-9)
         rows.append({"start": s, "goal": g, "found": slow.found, "cost_stepwise": slow.cost,
                      "cost_astar": fast.cost, "agree": bool(agree)})

@@ -106,11 +106,20 @@ def test_two_rings_change_route_three_detour_four_block(grid, plans):
 
 def test_second_query_slides_along_the_l(grid):
     g = grid.with_endpoints(*figures.SECOND_QUERY)
-    p = sn.astar(g)
-    c = sn.clearance(g, p.path)
-    assert c.min == 1.0 and int((c.values <= 1.0).sum()) >= 8
-    under_foot = [(r, c_) for r, c_ in p.path.tolist() if r == 21 and 26 <= c_ <= 33]
-    assert len(under_foot) >= 6
+    for method in ("astar", "auto"):
+        p = sn.astar(g, method=method)
+        c = sn.clearance(g, p.path)
+        assert c.min == 1.0 and int((c.values < 1.5).sum()) >= 8
+        under_foot = [(r, c_) for r, c_ in p.path.tolist() if r == 21 and 26 <= c_ <= 33]
+        assert len(under_foot) >= 6 and figures.route_of(p) == "B"
+
+
+def test_touching_is_forced_not_a_tie_break(grid):
+    # no path of the same length keeps more than one cell of clearance
+    assert figures.best_clearance(grid) == 1.0
+    assert figures.best_clearance(grid.with_endpoints(*figures.SECOND_QUERY)) == 1.0
+    one = sn.inflate(grid, layers=1)
+    assert figures.best_clearance(one) >= 2.0
 
 
 def test_layer_table(grid):
@@ -157,7 +166,7 @@ def test_fig3_stepwise_agrees(grid):
 
 def test_map_figure_numbers(grid, plans):
     _, n4 = figures.fig4(grid)
-    assert list(n4.columns) == COLUMNS
+    assert list(n4.columns) == COLUMNS + ["clear_best"]
     row = n4.iloc[0]
     assert row["length"] == pytest.approx(plans[0].length) and row["clear_min"] == 1.0
     assert row["clear_min_m"] == pytest.approx(0.1) and row["expanded"] == plans[0].expanded

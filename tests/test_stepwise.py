@@ -150,12 +150,14 @@ def test_random_grids_match_astar(corner_cutting):
             continue
         s, g = (tuple(int(v) for v in free[j]) for j in rng.choice(len(free), 2, replace=False))
         slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
-        fast = sn.astar(grid, s, g, corner_cutting=corner_cutting)
-        assert slow.found == fast.found, (i, s, g)
+        for method in ("astar", "auto"):
+            fast = sn.astar(grid, s, g, corner_cutting=corner_cutting, method=method)
+            assert slow.found == fast.found, (i, s, g, method)
+            if slow.found:
+                assert slow.cost == pytest.approx(fast.cost, abs=1e-9), (i, s, g, method)
         checked += 1
         if slow.found:
             found += 1
-            assert slow.cost == pytest.approx(fast.cost, abs=1e-9), (i, s, g)
             assert slow.path[0].tolist() == list(s) and slow.path[-1].tolist() == list(g)
             _valid(slow.path, grid, corner_cutting)
             assert 10 * sn.path_length(slow.path) == pytest.approx(slow.cost, abs=1e-9)

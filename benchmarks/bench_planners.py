@@ -1,0 +1,617 @@
+#!/usr/bin/env python
+"""Benchmark safenav's planners against pathfinding, networkx and pyastar2d.
+
+Usage::
+
+    python benchmarks/bench_planners.py [--quick] [--out benchmarks/RESULTS.md]
+
+Parts:
+
+1. **Moving AI** -- every one of the 18,820 scenario rows in
+   ``../shared/movingai`` (``$SAFENAV_SHARED_DIR/movingai``; skipped with a
+   message when absent), and random 50x50 and 512x512 maps (25 % of the
+   cells blocked, seeded, start and goal in the same component).
+   safenav JPS, safenav A* (the paper's, Euclidean heuristic), safenav A*
+   with the octile heuristic and pyastar2d run on every query; the one-shot
+   ``sn.astar`` call, pathfinding (pure Python) and networkx only on an
+   evenly spread subsample of each map's rows, which the table says.
+   safenav planners are built once per map (``Planner``) and answer every
+   query with ``plan``; compile time is excluded (every engine is warmed up
+   on the map first).  Engines take turns on chunks of 50 queries, so a
+   noisy machine slows all of them alike.  A path counts as optimal when it
+   is valid under safenav's rules (8-connected, no blocked cell, no corner
+   cut) and its length is the optimum to 1e-4 (the scenario's length, or an
+   independent scipy Dijkstra on the random maps).
+2. **Big maps** -- a 4096x4096 random-clutter map and a 4096x4096 building
+   (rooms, walls with doors, corridors): a corner-to-corner query, planner
+   build time, work-array bytes per cell and the peak memory of a fresh
+   process that builds the planner and plans.
+3. **Inflation** -- ``sn.inflate`` of the 4096x4096 clutter map.
+4. **Start-up** -- fresh-process ``import safenav``, the first plan with a
+   warm numba cache, and the first plan with an empty (cold) cache.
+
+``--quick`` runs a small subsample of everything (< 1 minute) for CI.
+Every number written to the results file comes from the run that wrote it.
+"""
+
+import argparse
+import datetime as dt
+import math
+import os
+import platform
+import statistics
+import subprocess
+import sys
+import tempfile
+import textwrap
+import time
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE))
+
+import _maps  # noqa: E402
+import _movingai  # noqa: E402
+
+import safenav as sn  # noqa: E402
+
+SQ2 = math.sqrt(2.0)
+CHUNK = 50
+EVERY = ["safenav JPS", "safenav A* (euclidean)", "safenav A* (octile)", "pyastar2d"]
+SAMPLED = ["safenav one-shot sn.astar", "pathfinding", "networkx"]
+BASE = "safenav JPS"
+
+
+# ------------------------------------------------------------------ helpers
+def log(*args):
+    print(*args, flush=True)
+
+
+def length_under_our_rules(path, occ):
+    """Length of a ``(n, 2)`` cell path if it is valid under safenav's rules, else None."""
+    p = np.asarray(path, dtype=np.int64).reshape(-1, 2)
+    if len(p) == 0:
+        return None
+    rows, cols = occ.shape
+    if (p < 0).any() or (p[:, 0] >= rows).any() or (p[:, 1] >= cols).any():
+        return None
+    if occ[p[:, 0], p[:, 1]].any():
+        return None
+    d = np.diff(p, axis=0)
+    if len(d) and np.abs(d).max() > 1 or (len(d) and (np.abs(d).sum(axis=1) == 0).any()):
+        return None
+    diag = np.abs(d).sum(axis=1) == 2
+    if diag.any():
+        a = p[:-1][diag]
+        dd = d[diag]
+        if occ[a[:, 0] + dd[:, 0], a[:, 1]].any() or occ[a[:, 0], a[:, 1] + dd[:, 1]].any():
+            return None  # a corner cut
+    return float(np.where(diag, SQ2, 1.0).sum())
+
+
+def spread(n, k):
+    """``k`` indices spread evenly over ``range(n)`` (all of them if ``k >= n``)."""
+    if k >= n:
+        return list(range(n))
+    return sorted(set(np.linspace(0, n - 1, k).round().astype(int).tolist()))
+
+
+class Engines:
+    """The engines of one map: name -> callable ``(start, goal) -> path or None``."""
+
+    def __init__(self, grid, want):
+        occ = grid.occupied
+        self.build = {}
+        self.fns = {}
+        for name in want:
+            t = time.perf_counter()
+            self.fns[name] = self._make(name, grid, occ)
+            self.build[name] = time.perf_counter() - t
+
+    @staticmethod
+    def _make(name, grid, occ):
+        if name == "safenav JPS":
+            planner = sn.Planner(grid)  # method="auto": JPS for these options
+            assert planner.method == "jps"
+            return lambda s, t: planner.plan(s, t).path
+        if name == "safenav A* (euclidean)":
+            planner = sn.Planner(grid, method="astar")
+            return lambda s, t: planner.plan(s, t).path
+        if name == "safenav A* (octile)":
+            planner = sn.Planner(grid, method="astar", heuristic="octile")
+            return lambda s, t: planner.plan(s, t).path
+        if name == "safenav one-shot sn.astar":
+            return lambda s, t: sn.astar(grid, s, t).path
+        if name == "pyastar2d":
+            import pyastar2d
+
+            w = np.where(occ, np.inf, 1.0).astype(np.float32)
+
+            def run(s, t):
+                p = pyastar2d.astar_path(w, s, t, allow_diagonal=True)
+                return None if p is None else p
+            return run
+        if name == "pathfinding":
+            from pathfinding.core.diagonal_movement import DiagonalMovement
+            from pathfinding.core.grid import Grid as PGrid
+            from pathfinding.finder.a_star import AStarFinder
+
+            pg = PGrid(matrix=(~occ).astype(np.int8))
+            finder = AStarFinder(diagonal_movement=DiagonalMovement.only_when_no_obstacle)
+
+            def run(s, t):
+                pg.cleanup()  # needed before every search; part of its per-query cost
+                path, _ = finder.find_path(pg.node(s[1], s[0]), pg.node(t[1], t[0]), pg)
+                return [(n.y, n.x) for n in path] if path else None
+            return run
+        if name == "networkx":
+            import networkx as nx
+
+            G = nx.Graph()
+            rows, cols = occ.shape
+            free = ~occ
+            edges = []
+            for dr, dc in [(0, 1), (1, 0), (1, 1), (1, -1)]:
+                for r, c in np.argwhere(free):
+                    rr, cc = r + dr, c + dc
+                    if 0 <= rr < rows and 0 <= cc < cols and free[rr, cc]:
+                        if dr and dc and not (free[r + dr, c] and free[r, c + dc]):
+                            continue
+                        edges.append(((int(r), int(c)), (int(rr), int(cc)), SQ2 if dr and dc else 1.0))
+            G.add_weighted_edges_from(edges)
+
+            def octile(a, b):
+                dr, dc = abs(a[0] - b[0]), abs(a[1] - b[1])
+                return max(dr, dc) + (SQ2 - 1) * min(dr, dc)
+
+            def run(s, t):
+                if s == t:
+                    return [s]
+                try:
+                    return nx.astar_path(G, s, t, heuristic=octile, weight="weight")
+                except (nx.NetworkXNoPath, nx.NodeNotFound):
+                    return None
+            return run
+        raise KeyError(name)
+
+
+def run_map(kind, grid, queries, optima, plan_sets):
+    """Time every engine on its queries of one map, in turns of CHUNK queries.
+
+    ``plan_sets`` maps engine name -> list of query indices.  Returns
+    ``{engine: [(index, seconds, optimal), ...]}`` and the engines' build times.
+    """
+    occ = grid.occupied
+    names = [n for n in EVERY + SAMPLED if plan_sets.get(n)]
+    eng = Engines(grid, names)
+    # warm up (compiles or loads the numba kernels; excluded from the timings)
+    s0, t0 = queries[plan_sets[names[0]][0]]
+    for n in names:
+        eng.fns[n](s0, t0)
+    out = {n: [] for n in names}
+    members = {n: set(plan_sets[n]) for n in names}
+    for ci, c0 in enumerate(range(0, len(queries), CHUNK)):
+        chunk = range(c0, min(c0 + CHUNK, len(queries)))
+        order = names[ci % len(names):] + names[:ci % len(names)]
+        for n in order:
+            fn = eng.fns[n]
+            for i in chunk:
+                if i not in members[n]:
+                    continue
+                s, t = queries[i]
+                t1 = time.perf_counter()
+                path = fn(s, t)
+                dt_ = time.perf_counter() - t1
+                if math.isfinite(optima[i]):
+                    length = None if path is None else length_under_our_rules(path, occ)
+                    ok = length is not None and abs(length - optima[i]) <= 1e-4
+                else:
+                    ok = path is None or len(path) == 0
+                out[n].append((i, dt_, ok))
+    return out, eng.build
+
+
+def dijkstra_optima(occ, queries):
+    """Optimal lengths by scipy's Dijkstra on the grid graph (independent of safenav)."""
+    from scipy.sparse.csgraph import dijkstra
+
+    cols = occ.shape[1]
+    csr = _maps.grid_csr(occ)
+    sources = sorted({s for s, _ in queries})
+    index = {s: i for i, s in enumerate(sources)}
+    dist = dijkstra(csr, indices=[r * cols + c for r, c in sources])
+    return [float(dist[index[s], t[0] * cols + t[1]]) for s, t in queries]
+
+
+# ---------------------------------------------------------------- part 1
+def part_queries(args):
+    """All map types: {kind: {engine: [(i, s, ok), ...]}} plus notes."""
+    results, notes, builds = {}, [], {}
+    mdir = _movingai.movingai_dir()
+    if mdir is None:
+        msg = (f"Moving AI maps not found under {_movingai.shared_dir() / 'movingai'} "
+               "(set SAFENAV_SHARED_DIR); that part is skipped.")
+        log(msg)
+        notes.append(msg)
+    else:
+        for cat, name, grid, scens in _movingai.load_suite(mdir):
+            queries = [(s.start, s.goal) for s in scens]
+            optima = [float(s.optimal_length) for s in scens]
+            n = len(queries)
+            if args.quick:
+                every = spread(n, 20)
+                sets = {e: every for e in EVERY}
+                sets["safenav one-shot sn.astar"] = spread(n, 8)
+                sets["pathfinding"] = spread(n, 2)
+                sets["networkx"] = spread(n, 1) if cat == "dao" else []
+            else:
+                sets = {e: list(range(n)) for e in EVERY}
+                sets["safenav one-shot sn.astar"] = spread(n, 40)
+                sets["pathfinding"] = spread(n, 40)
+                sets["networkx"] = spread(n, 20)
+            t = time.perf_counter()
+            res, build = run_map(cat, grid, queries, optima, sets)
+            results[f"movingai {cat}"] = res
+            builds[f"movingai {cat}"] = build
+            log(f"  movingai {cat:7s} {name:22s} {n:6d} rows  {time.perf_counter() - t:6.1f} s")
+    # random maps
+    for label, size, nmaps, nq, seed0 in (("random 50x50", 50, 20, 25, 100),
+                                          ("random 512x512", 512, 4, 25, 200)):
+        if args.quick:
+            nmaps, nq = (4, 10) if size == 50 else (1, 6)
+        merged = {}
+        t = time.perf_counter()
+        for m in range(nmaps):
+            occ = _maps.random_noise((size, size), 0.25, seed0 + m)
+            queries = _maps.random_queries(occ, nq, seed0 + 1000 + m)
+            optima = dijkstra_optima(occ, queries)
+            idx = list(range(len(queries)))
+            sets = {e: idx for e in EVERY}
+            sets["safenav one-shot sn.astar"] = idx if size == 50 else idx[:10]
+            if size == 50:
+                sets["pathfinding"] = idx[:5] if args.quick else idx
+                sets["networkx"] = idx[:2] if args.quick else idx[:10]
+            else:
+                sets["pathfinding"] = idx[:2] if args.quick else idx[:5]
+                sets["networkx"] = [] if args.quick else idx[:2]
+            res, _ = run_map(label, sn.Grid(occ), queries, optima, sets)
+            for e, rows in res.items():
+                merged.setdefault(e, []).extend((m * 10000 + i, s, ok) for i, s, ok in rows)
+        results[label] = merged
+        log(f"  {label:24s} {nmaps} maps x {nq} queries  {time.perf_counter() - t:6.1f} s")
+    return results, notes, builds
+
+
+def table(results):
+    """Markdown rows: engine x map type, with ratios to safenav JPS on the same queries."""
+    lines = ["| map type | engine | queries | median ms/query | total s | ratio to safenav JPS "
+             "(same queries) | optimal / run |",
+             "|---|---|---:|---:|---:|---:|---:|"]
+    summary = {}
+    for kind, res in results.items():
+        base = {i: s for i, s, _ in res.get(BASE, [])}
+        for e in EVERY + SAMPLED:
+            rows = res.get(e)
+            if not rows:
+                continue
+            times = [s for _, s, _ in rows]
+            tot = sum(times)
+            btot = sum(base[i] for i, _, _ in rows if i in base)
+            ok = sum(o for _, _, o in rows)
+            ratio = tot / btot if btot > 0 else float("nan")
+            summary[(kind, e)] = (len(rows), statistics.median(times) * 1e3, tot, ratio, ok)
+            lines.append(f"| {kind} | {e} | {len(rows)} | {statistics.median(times) * 1e3:.3f} | "
+                         f"{tot:.3f} | {ratio:.2f} | {ok} / {len(rows)} |")
+    return lines, summary
+
+
+def targets(results):
+    """The issue-5 targets on the Moving AI rows: totals against pyastar2d's."""
+    kinds = [k for k in results if k.startswith("movingai")]
+    if not kinds:
+        return ["(no Moving AI rows: targets not evaluated)"], {}
+    lines = ["| engine | Moving AI rows | optimal | total s | total / pyastar2d's "
+             "| worst map type (ratio) |", "|---|---:|---:|---:|---:|---|"]
+    values = {}
+    for e in ["safenav JPS", "safenav A* (octile)", "safenav A* (euclidean)", "pyastar2d"]:
+        tot = ptot = 0.0
+        n = ok = 0
+        worst = (None, -1.0)
+        for k in kinds:
+            rows = results[k].get(e, [])
+            py = {i: s for i, s, _ in results[k].get("pyastar2d", [])}
+            et = sum(s for _, s, _ in rows)
+            pt = sum(py[i] for i, _, _ in rows if i in py)
+            tot += et
+            ptot += pt
+            n += len(rows)
+            ok += sum(o for _, _, o in rows)
+            r = et / pt if pt else float("nan")
+            if r > worst[1]:
+                worst = (k.split()[-1], r)
+        ratio = tot / ptot if ptot else float("nan")
+        values[e] = (n, ok, tot, ratio, worst)
+        lines.append(f"| {e} | {n} | {ok} | {tot:.2f} | {ratio:.3f} | {worst[0]} ({worst[1]:.2f}) |")
+    return lines, values
+
+
+# ---------------------------------------------------------------- part 2
+BIG_CHILD = textwrap.dedent("""
+    import json, sys, time
+    import numpy as np
+    import safenav as sn
+    def hwm():
+        for line in open('/proc/self/status'):
+            if line.startswith('VmHWM:'):
+                return int(line.split()[1]) * 1024
+    occ = np.load(sys.argv[1])
+    s = tuple(json.loads(sys.argv[2])); t = tuple(json.loads(sys.argv[3]))
+    kw = json.loads(sys.argv[4])
+    grid = sn.Grid(occ)
+    sn.Planner(sn.Grid(np.zeros((4, 4), bool)), **kw).plan((0, 0), (3, 3))  # load the kernels
+    h0 = hwm()
+    planner = sn.Planner(grid, **kw)
+    plan = planner.plan(s, t)
+    h1 = hwm()
+    print(json.dumps({"peak": h1 - h0, "work": planner.work_bytes, "found": plan.found}))
+""")
+
+
+def part_big(args):
+    size = 1024 if args.quick else 4096
+    out = []
+    maps = {"random clutter": _maps.random_clutter(size, 0.25, seed=1),
+            "building": _maps.building(size, seed=2)}
+    tmp = Path(tempfile.mkdtemp(prefix="safenav-bench-"))
+    import pyastar2d
+
+    for label, occ in maps.items():
+        grid = sn.Grid(occ)
+        s, t = _maps.corner_query(occ)
+        cells = (size + 2) * (size + 2)
+        rows = []
+        for name, kw in (("safenav JPS", {}), ("safenav A* (euclidean)", {"method": "astar"}),
+                         ("safenav A* (octile)", {"method": "astar", "heuristic": "octile"})):
+            t1 = time.perf_counter()
+            planner = sn.Planner(grid, **kw)
+            build = time.perf_counter() - t1
+            times = []
+            for _ in range(3 if name == "safenav JPS" else 2):
+                t1 = time.perf_counter()
+                plan = planner.plan(s, t)
+                times.append(time.perf_counter() - t1)
+            np.save(tmp / "occ.npy", occ)
+            import json
+
+            child = subprocess.run([sys.executable, "-c", BIG_CHILD, str(tmp / "occ.npy"),
+                                    json.dumps(list(s)), json.dumps(list(t)), json.dumps(kw)],
+                                   capture_output=True, text=True, check=True)
+            mem = json.loads(child.stdout.strip().splitlines()[-1])
+            rows.append((name, build, statistics.median(times), plan.length, plan.expanded,
+                         planner.work_bytes / cells, mem["peak"] / cells))
+            del planner
+        w = np.where(occ, np.inf, 1.0).astype(np.float32)
+        times = []
+        for _ in range(2):
+            t1 = time.perf_counter()
+            p = pyastar2d.astar_path(w, s, t, allow_diagonal=True)
+            times.append(time.perf_counter() - t1)
+        plen = length_under_our_rules(p, occ)
+        rows.append(("pyastar2d", float("nan"), statistics.median(times),
+                     float("nan") if plen is None else plen, -1, float("nan"), float("nan")))
+        out.append((label, occ, s, t, rows))
+        log(f"  big map {label}: done")
+    return out, size
+
+
+def part_inflate(args, occ):
+    from scipy import ndimage
+
+    grid = sn.Grid(occ)
+    rows = []
+    for label, kw in (("layers=3 (Chebyshev rings)", {"layers": 3}),
+                      ("radius=3 (Euclidean disc, 3 cells)", {"radius": 3.0}),
+                      ("radius=10 (Euclidean disc, 10 cells)", {"radius": 10.0})):
+        times = []
+        for _ in range(3):
+            t1 = time.perf_counter()
+            sn.inflate(grid, **kw)
+            times.append(time.perf_counter() - t1)
+        rows.append((f"sn.inflate({label})", statistics.median(times)))
+    # what the previous implementation did, for comparison
+    for label, fn in (("scipy maximum_filter 7x7 (previous layers=3 path)",
+                       lambda: ndimage.maximum_filter(occ, size=7, mode="constant", cval=False)),
+                      ("scipy distance_transform_edt (previous radius path)",
+                       lambda: ndimage.distance_transform_edt(~occ))):
+        t1 = time.perf_counter()
+        fn()
+        rows.append((label, time.perf_counter() - t1))
+    return rows
+
+
+# ---------------------------------------------------------------- part 4
+STARTUP = textwrap.dedent("""
+    import sys, time
+    t0 = time.perf_counter()
+    import safenav as sn
+    t1 = time.perf_counter()
+    numba_loaded = "numba" in sys.modules
+    import numpy as np
+    g = sn.Grid(np.random.default_rng(0).random((64, 64)) < 0.2)
+    free = np.argwhere(g.free)
+    s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
+    t2 = time.perf_counter()
+    p = sn.astar(g, s, t, method=sys.argv[1])
+    t3 = time.perf_counter()
+    print(t1 - t0, t3 - t2, t3 - t0, int(numba_loaded), p.method)
+""")
+
+
+def part_startup(args):
+    def run(method, env=None):
+        out = subprocess.run([sys.executable, "-c", STARTUP, method], capture_output=True,
+                             text=True, check=True, env=env).stdout.split()
+        return float(out[0]), float(out[1]), float(out[2]), int(out[3]), out[4]
+
+    rows = []
+    n = 3 if args.quick else 5
+    run("auto")  # make sure the cache is warm
+    run("astar")
+    for method in ("auto", "astar"):
+        res = [run(method) for _ in range(n)]
+        rows.append((f"warm cache, method={method!r}", statistics.median(r[0] for r in res),
+                     statistics.median(r[1] for r in res), statistics.median(r[2] for r in res),
+                     res[0][3], res[0][4]))
+    if not args.quick:
+        for method in ("auto", "astar"):
+            with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
+                env = dict(os.environ, NUMBA_CACHE_DIR=d)
+                r = run(method, env)
+            rows.append((f"cold cache (empty NUMBA_CACHE_DIR), method={method!r}", r[0], r[1],
+                         r[2], r[3], r[4]))
+    return rows
+
+
+# ------------------------------------------------------------------- report
+def versions():
+    import importlib.metadata as md
+
+    out = {"python": platform.python_version()}
+    for pkg in ("safenav", "numpy", "numba", "scipy", "networkx", "pathfinding", "pyastar2d"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            out[pkg] = "not installed"
+    return out
+
+
+def cpu_model():
+    try:
+        for line in open("/proc/cpuinfo"):
+            if line.startswith("model name"):
+                return line.split(":", 1)[1].strip()
+    except OSError:
+        pass
+    return platform.processor() or "unknown"
+
+
+def main(argv=None):
+    ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    ap.add_argument("--quick", action="store_true", help="small subsample (< 1 minute), for CI")
+    ap.add_argument("--out", type=Path, default=None,
+                    help="write the results (markdown) here, e.g. benchmarks/RESULTS.md")
+    args = ap.parse_args(argv)
+    started = dt.datetime.now().astimezone()
+    load0 = os.getloadavg()
+    t_all = time.perf_counter()
+    log(f"safenav benchmark ({'quick' if args.quick else 'full'}), {os.cpu_count()} CPUs, "
+        f"load {load0[0]:.2f}")
+    log("part 1: queries")
+    results, notes, builds = part_queries(args)
+    lines, _ = table(results)
+    tlines, tvals = targets(results)
+    log("\n".join(lines))
+    log("\n".join(tlines))
+    log("part 2: big maps")
+    big, size = part_big(args)
+    log("part 3: inflation")
+    infl = part_inflate(args, big[0][1])
+    log("part 4: start-up")
+    start = part_startup(args)
+    load1 = os.getloadavg()
+    elapsed = time.perf_counter() - t_all
+
+    md = []
+    cmd = "python benchmarks/bench_planners.py" + (" --quick" if args.quick else "") + (
+        f" --out {args.out.as_posix()}" if args.out else "")
+    md.append("# safenav planner benchmark\n")
+    md.append(f"Command: `{cmd}`  \nDate: {started:%Y-%m-%d %H:%M %Z}  \n"
+              f"Machine: {os.cpu_count()} CPUs (nproc), {cpu_model()}, {platform.system()} "
+              f"{platform.release()}; load average {load0[0]:.2f} at the start, {load1[0]:.2f} at "
+              f"the end (a shared machine: compare ratios measured in the same run, not absolute "
+              f"times across runs)  \nVersions: " + ", ".join(f"{k} {v}" for k, v in versions().items())
+              + f"  \nRun time: {elapsed / 60:.1f} min" + (" (quick mode: a subsample)" if args.quick else "")
+              + "\n")
+    md.append(textwrap.dedent("""
+        ## How it was measured
+
+        * Every engine is warmed up on each map before timing: numba compile time is **excluded**
+          (start-up and compile costs are measured separately below).
+        * safenav builds one `Planner` per map and calls `plan` per query (work arrays reused);
+          "safenav one-shot sn.astar" is `sn.astar(grid, start, goal)` per query, which builds a
+          planner (move masks, JPS bitsets, arrays) every time.  "safenav JPS" is the default
+          `method="auto"`; the A* rows are `method="astar"` (the paper's planner) with the
+          Euclidean (default) and the octile heuristic.
+        * Engines take turns on chunks of 50 queries; times are wall-clock per call
+          (`time.perf_counter`), Python wrapper included for every engine.
+        * **pyastar2d solves an easier problem**: diagonal steps cost 1 (not sqrt 2) and it cuts
+          corners.  Its paths are scored under safenav's rules, and "optimal" counts the rows where
+          its path happens to be valid and optimal under them.
+        * pathfinding (pure Python, `DiagonalMovement.only_when_no_obstacle`, `AStarFinder`, its
+          `grid.cleanup()` counted per query) and networkx (`astar_path` on a grid graph with sqrt 2
+          diagonals and no corner cutting, octile heuristic; graph built once per map, not timed)
+          run only on an evenly spread subsample of each map's rows (the "queries" column).
+        * Ratios are an engine's total time over safenav JPS's total time *on the same queries*.
+        """))
+    for n in notes:
+        md.append(f"\n**Note:** {n}\n")
+    md.append("\n## Queries\n")
+    md += lines
+    md.append("\n## Issue 5 targets (Moving AI rows)\n")
+    md += tlines
+    if tvals:
+        j, a, ae = tvals["safenav JPS"], tvals["safenav A* (octile)"], tvals["safenav A* (euclidean)"]
+        md.append("")
+        md.append(f"* Optimal on every row: JPS {j[1]} / {j[0]}, A* octile {a[1]} / {a[0]}, "
+                  f"A* euclidean {ae[1]} / {ae[0]}; pyastar2d {tvals['pyastar2d'][1]} / "
+                  f"{tvals['pyastar2d'][0]}.")
+        md.append(f"* JPS total / pyastar2d total = {j[3]:.3f} (target <= 0.5: "
+                  f"{'met' if j[3] <= 0.5 else 'NOT met'}); worst map type {j[4][0]} at "
+                  f"{j[4][1]:.2f} (target <= 1.0 on every map type: "
+                  f"{'met' if j[4][1] <= 1.0 else 'NOT met'}).")
+        md.append(f"* A* total / pyastar2d total = {a[3]:.3f} with the octile heuristic, "
+                  f"{ae[3]:.3f} with the paper's Euclidean one (target <= 1.0: "
+                  f"{'met' if a[3] <= 1.0 else 'NOT met'} for octile, "
+                  f"{'met' if ae[3] <= 1.0 else 'NOT met'} for Euclidean).")
+    md.append(f"\n## Big maps ({size} x {size}, corner to corner)\n")
+    md.append("| map | engine | planner build s | query s (median) | length | expanded | "
+              "work arrays B/cell | peak RSS of a fresh process B/cell |")
+    md.append("|---|---|---:|---:|---:|---:|---:|---:|")
+    for label, occ, s, t, rows in big:
+        for name, build, q, length, exp, wb, peak in rows:
+            md.append(f"| {label} ({100 * occ.mean():.0f} % blocked), {s} -> {t} | {name} | "
+                      + ("-" if math.isnan(build) else f"{build:.3f}") + f" | {q:.3f} | "
+                      + ("invalid under our rules" if math.isnan(length) else f"{length:.2f}")
+                      + f" | {exp if exp >= 0 else '-'} | "
+                      + ("-" if math.isnan(wb) else f"{wb:.2f}") + " | "
+                      + ("-" if math.isnan(peak) else f"{peak:.2f}") + " |")
+    md.append("\n\"work arrays\" is `Planner.work_bytes` (move mask, g, parent, state, open list "
+              "after the query, JPS bitsets) per padded cell; the peak is the growth of VmHWM in a "
+              "fresh process while it builds the planner and answers the query (temporaries "
+              "included), per padded cell.  expanded counts cells for A*, jump points for JPS.\n")
+    md.append(f"\n## Inflation ({size} x {size} random-clutter map)\n")
+    md.append("| operation | s (median of 3) |")
+    md.append("|---|---:|")
+    for label, s in infl:
+        md.append(f"| {label} | {s:.3f} |")
+    md.append("\n## Start-up (fresh processes, 64 x 64 map)\n")
+    md.append("| case | `import safenav` s | first plan s | process start to first plan s | "
+              "numba imported by `import safenav` | method that ran |")
+    md.append("|---|---:|---:|---:|---|---|")
+    for label, imp, first, total, nb, meth in start:
+        md.append(f"| {label} | {imp:.3f} | {first:.3f} | {total:.3f} | "
+                  f"{'yes' if nb else 'no'} | {meth} |")
+    if args.quick:
+        md.append("\n(quick mode: the cold-cache start-up was not measured)\n")
+    text = "\n".join(md) + "\n"
+    log(text)
+    if args.out:
+        args.out.parent.mkdir(parents=True, exist_ok=True)
+        args.out.write_text(text)
+        log(f"wrote {args.out}")
+
+
+if __name__ == "__main__":
+    main()

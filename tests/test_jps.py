@@ -1,0 +1,357 @@
+"""Jump point search (safenav._jps) against A* and the Moving AI optima.
+
+JPS must give the optimal length of A* (8-connected, sqrt 2 diagonals, no
+corner cutting) on every query, and a path with the same semantics: every
+cell, connected, on free cells, never cutting a corner, its length the sum of
+its steps.  Equally short paths may differ from A*'s.
+
+Benchmark data: N. Sturtevant, "Benchmarks for Grid-Based Pathfinding",
+IEEE TCIAIG 4(2):144-148, 2012 (Open Data Commons Attribution License).
+"""
+
+import math
+import os
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import safenav as sn
+from safenav import _jps, _kernel
+
+SQ2 = math.sqrt(2.0)
+SHARED = Path(os.environ.get("SAFENAV_SHARED_DIR", Path(__file__).resolve().parents[2] / "shared"))
+MOVINGAI = SHARED / "movingai"
+MAPS = ["dao/arena2.map", "maze/maze512-1-0.map", "random/random512-10-0.map",
+        "room/8room_000.map", "street/Berlin_0_512.map"]
+ROWS = {"dao/arena2.map": 910, "maze/maze512-1-0.map": 12120, "random/random512-10-0.map": 1780,
+        "room/8room_000.map": 2140, "street/Berlin_0_512.map": 1870}
+
+
+# ------------------------------------------------------------------ helpers
+def assert_valid_path(grid, plan):
+    """Connected, on free cells, no corner cut, length and cost the sum of the steps."""
+    p = plan.path
+    if not plan.found:
+        assert p.shape == (0, 2) and math.isinf(plan.length)
+        return
+    assert p.ndim == 2 and p.shape[1] == 2 and p.dtype.kind == "i"
+    assert tuple(p[0]) == plan.start and tuple(p[-1]) == plan.goal
+    assert not grid.blocked[p[:, 0], p[:, 1]].any()
+    d = np.diff(p, axis=0)
+    assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
+    diag = np.abs(d).sum(axis=1) == 2
+    for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag]):
+        assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc], "corner cut"
+    steps = np.where(diag, SQ2, 1.0)
+    assert abs(plan.length - steps.sum()) < 1e-9
+    assert abs(plan.cost - 10 * steps.sum()) < 1e-9
+    assert len({tuple(x) for x in p.tolist()}) == len(p), "a cell visited twice"
+
+
+def _load_map(path):
+    """The formats package's loader, or a minimal parser while it is not available."""
+    try:
+        return sn.load_map(path)
+    except (AttributeError, ImportError):
+        lines = Path(path).read_bytes().split(b"\n")
+        lines = [ln.rstrip(b"\r") for ln in lines]
+        h = int(lines[1].split()[1])
+        w = int(lines[2].split()[1])
+        chars = np.frombuffer(b"".join(lines[4:4 + h]), dtype=np.uint8).reshape(h, w)
+        return sn.Grid(~np.isin(chars, np.frombuffer(b".GS", dtype=np.uint8)))
+
+
+def _load_rows(path):
+    try:
+        return [(tuple(s.start), tuple(s.goal), s.optimal_length) for s in sn.load_scenarios(path)]
+    except (AttributeError, ImportError):
+        out = []
+        for line in Path(path).read_text().splitlines()[1:]:
+            f = line.split("\t")
+            if len(f) == 9:
+                out.append(((int(f[5]), int(f[4])), (int(f[7]), int(f[6])), float(f[8])))
+        return out
+
+
+@pytest.fixture(scope="module")
+def suite():
+    if not (MOVINGAI / "SOURCE.md").is_file():
+        pytest.skip(f"Moving AI benchmark maps not found at {MOVINGAI} (they live in ../shared "
+                    "beside the repository, or set SAFENAV_SHARED_DIR)")
+    out = {}
+    for name in MAPS:
+        out[name] = (_load_map(MOVINGAI / name), _load_rows(MOVINGAI / (name + ".scen")))
+    return out
+
+
+# ------------------------------------------------------------ Moving AI rows
+def test_all_18820_rows_are_there(suite):
+    assert {name: len(rows) for name, (_, rows) in suite.items()} == ROWS
+    assert sum(len(rows) for _, rows in suite.values()) == 18820
+
+
+@pytest.mark.parametrize("name", MAPS)
+def test_jps_is_optimal_on_every_row(suite, name):
+    """JPS on every row: the scenario's optimum to 1e-4, and the same length as A* to 1e-6.
+
+    A* runs on every row too (with the octile heuristic: any consistent
+    heuristic gives the same optimal length, this one is the fastest).
+    """
+    grid, rows = suite[name]
+    jps = sn.Planner(grid, method="jps")
+    astar = sn.Planner(grid, method="astar", heuristic="octile")
+    bad = []
+    for start, goal, best in rows:
+        p = jps.plan(start, goal)
+        q = astar.plan(start, goal)
+        assert p.method == "jps" and q.method == "astar"
+        if not (p.found and q.found and abs(p.length - best) <= 1e-4
+                and abs(q.length - best) <= 1e-4 and abs(p.length - q.length) <= 1e-6):
+            bad.append((start, goal, best, p.length, q.length))
+    assert not bad, f"{len(bad)} rows wrong, first: {bad[:3]}"
+
+
+@pytest.mark.parametrize("name", MAPS)
+def test_jps_paths_on_movingai_are_valid(suite, name):
+    grid, rows = suite[name]
+    planner = sn.Planner(grid)
+    assert planner.method == "jps"
+    for start, goal, best in rows[:: max(1, len(rows) // 60)]:
+        plan = planner.plan(start, goal)
+        assert plan.method == "jps"
+        assert_valid_path(grid, plan)
+        assert abs(plan.length - best) <= 1e-4
+
+
+# --------------------------------------------------------------- random grids
+def _random_cases():
+    """(occupied, start, goal) on >= 500 seeded grids: densities 0..0.45, sizes 1xN .. 64x64."""
+    rng = np.random.default_rng(20260807)
+    shapes = [(1, 1), (1, 2), (2, 1), (2, 2), (1, 17), (17, 1), (1, 64), (64, 1), (3, 3), (2, 40),
+              (40, 2)]
+    cases = []
+    for i in range(620):
+        if i < 3 * len(shapes):
+            shape = shapes[i % len(shapes)]
+        else:
+            shape = tuple(int(x) for x in rng.integers(1, 65, size=2))
+        density = [0.0, 0.05, 0.1, 0.2, 0.3, 0.4, 0.45][i % 7]
+        occ = rng.random(shape) < density
+        free = np.argwhere(~occ)
+        if len(free) == 0:
+            occ[0, 0] = False
+            free = np.argwhere(~occ)
+        s = tuple(int(x) for x in free[rng.integers(len(free))])
+        t = s if i % 25 == 0 else tuple(int(x) for x in free[rng.integers(len(free))])
+        cases.append((occ, s, t))
+    return cases
+
+
+CASES = _random_cases()
+
+
+def test_random_cases_cover_the_corners():
+    shapes = {occ.shape for occ, _, _ in CASES}
+    assert {(1, 1), (2, 2), (1, 17), (17, 1)} <= shapes and len(CASES) >= 500
+    assert sum(s == t for _, s, t in CASES) >= 20
+
+
+def test_jps_equals_astar_on_random_grids():
+    found = unreachable = 0
+    for occ, s, t in CASES:
+        g = sn.Grid(occ)
+        p = sn.astar(g, s, t, method="jps")
+        q = sn.astar(g, s, t, method="astar")
+        assert p.found == q.found, (occ.shape, s, t)
+        assert p.method == "jps"
+        assert_valid_path(g, p)
+        if q.found:
+            assert abs(p.length - q.length) <= 1e-6, (occ.shape, s, t, p.length, q.length)
+            assert p.reason == q.reason
+            found += 1
+        else:
+            assert p.reason == "no_path" and math.isinf(p.length)
+            unreachable += 1
+    assert found > 300 and unreachable > 20
+
+
+def test_jps_with_each_heuristic_and_reused_planner():
+    rng = np.random.default_rng(3)
+    occ = rng.random((48, 61)) < 0.3
+    g = sn.Grid(occ)
+    free = [tuple(int(x) for x in f) for f in np.argwhere(~occ)]
+    pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), size=(60, 2))]
+    ref = [sn.astar(g, s, t, method="astar").length for s, t in pairs]
+    for h in ("euclidean", "octile", "zero"):
+        planner = sn.Planner(g, method="jps", heuristic=h)
+        for (s, t), want, plan in zip(pairs, ref, planner.plan_many(pairs)):
+            assert plan.length == pytest.approx(want, abs=1e-6) if math.isfinite(want) else not plan.found
+            assert_valid_path(g, plan)
+
+
+def test_jps_is_deterministic():
+    rng = np.random.default_rng(9)
+    g = sn.Grid(rng.random((60, 60)) < 0.2)
+    free = np.argwhere(g.free)
+    s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
+    paths = {tuple(map(tuple, sn.astar(g, s, t).path.tolist())) for _ in range(3)}
+    planner = sn.Planner(g)
+    paths |= {tuple(map(tuple, planner.plan(s, t).path.tolist())) for _ in range(3)}
+    assert len(paths) == 1
+
+
+def test_open_grid_needs_few_jump_points():
+    g = sn.Grid(np.zeros((300, 400), bool))
+    p = sn.astar(g, (0, 0), (299, 399))
+    assert p.method == "jps" and p.length == pytest.approx(299 * SQ2 + 100)
+    assert p.expanded <= 3 and len(p.path) == 400
+    q = sn.astar(g, (150, 0), (150, 399))
+    assert q.expanded <= 2 and q.path[:, 0].tolist() == [150] * 400
+
+
+def test_forced_neighbours_without_corner_cutting():
+    # a wall with a gap: the path must turn at the cell beside the opening, never cut it
+    occ = np.zeros((7, 9), bool)
+    occ[3, :] = True
+    occ[3, 6] = False
+    g = sn.Grid(occ)
+    p = sn.astar(g, (0, 0), (6, 0), method="jps")
+    q = sn.astar(g, (0, 0), (6, 0), method="astar")
+    assert p.length == pytest.approx(q.length) and p.found
+    assert_valid_path(g, p)
+    assert [3, 6] in p.path.tolist()
+
+
+# ------------------------------------------------------------------ methods
+def test_auto_picks_jps_only_when_valid():
+    g = sn.Grid(np.zeros((5, 5), bool))
+    assert sn.Planner(g).method == "jps"
+    assert sn.astar(g, (0, 0), (4, 4)).method == "jps"
+    assert sn.Planner(g, corner_cutting=True).method == "astar"
+    assert sn.Planner(g, connectivity=4).method == "astar"
+    assert sn.Planner(g, weights=np.ones((5, 5))).method == "astar"
+    assert sn.Planner(g, method="astar").method == "astar"
+    assert sn.astar(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
+
+
+@pytest.mark.parametrize("kwargs, fragment", [
+    (dict(corner_cutting=True), "corner_cutting"),
+    (dict(connectivity=4), "connectivity"),
+    (dict(weights=np.ones((3, 3))), "weights"),
+])
+def test_jps_refuses_invalid_options(kwargs, fragment):
+    g = sn.Grid(np.zeros((3, 3), bool))
+    with pytest.raises(sn.InvalidGridError, match=fragment) as err:
+        sn.Planner(g, method="jps", **kwargs)
+    assert "method='astar'" in str(err.value)
+
+
+def test_jps_start_is_goal_and_blocked_ends():
+    g = sn.Grid.from_codes([[0, 0, 1], [0, 1, 0], [1, 0, 0]])
+    p = sn.astar(g, (1, 0), (1, 0), method="jps")
+    assert p.found and p.reason == "start_is_goal" and p.path.tolist() == [[1, 0]] and p.length == 0
+    q = sn.astar(g, (0, 0), (2, 2), method="jps")  # the diagonal would cut two corners
+    assert not q.found and q.reason == "no_path" and q.path.shape == (0, 2)
+    iso = sn.Grid.from_codes([[0, 1, 0]])
+    assert not sn.astar(iso, (0, 0), (0, 2), method="jps").found
+
+
+def test_jps_respects_virtual_cells_and_escape_falls_back_to_astar():
+    base = sn.Grid.from_codes([[0] * 9, [0, 1] + [0] * 7] + [[0] * 9] * 3)
+    g = sn.inflate(base, layers=1)
+    p = sn.astar(g, (4, 0), (0, 8))
+    assert p.method == "jps" and p.found
+    assert not g.virtual[p.path[:, 0], p.path[:, 1]].any()
+    assert_valid_path(g, p)
+    with pytest.raises(sn.InvalidQueryError):
+        sn.astar(g, (1, 2), (4, 8))
+    e = sn.astar(g, (1, 2), (4, 8), on_virtual="escape")
+    assert e.found and e.method == "astar" and e.escaped >= 1
+    # escape allowed but not needed: JPS still runs
+    assert sn.astar(g, (4, 0), (0, 8), on_virtual="escape").method == "jps"
+
+
+def test_expanded_counts_jump_points_and_message_says_so():
+    g = sn.Grid(np.zeros((50, 50), bool))
+    p = sn.astar(g, (0, 0), (49, 20))
+    q = sn.astar(g, (0, 0), (49, 20), method="astar")
+    assert p.expanded < q.expanded and "jump points" in p.message
+
+
+# -------------------------------------------------------- tables and growth
+def test_stop_bitsets_match_a_cell_by_cell_scan():
+    rng = np.random.default_rng(5)
+    for shape in [(1, 1), (1, 70), (70, 1), (13, 130), (131, 7)]:
+        occ = rng.random(shape) < 0.25
+        mask = _kernel.move_masks(~occ)
+        rows_p, cols_p = shape[0] + 2, shape[1] + 2
+        bits = _jps.jps_tables(mask, rows_p, cols_p)
+        we, ws = (cols_p + 63) // 64, (rows_p + 63) // 64
+        m = mask.reshape(rows_p, cols_p)
+
+        def bit(base, line, words, pos):
+            return (int(bits[base + line * words + pos // 64]) >> (pos % 64)) & 1
+
+        for r in range(rows_p):
+            for c in range(cols_p):
+                v = int(m[r, c])
+                want = [not (v >> 1) & 1 or _jps.JUMP_POINT[1, v],
+                        not (v >> 3) & 1 or _jps.JUMP_POINT[3, v],
+                        not (v >> 2) & 1 or _jps.JUMP_POINT[2, v],
+                        not v & 1 or _jps.JUMP_POINT[0, v]]
+                got = [bit(0, r, we, c), bit(rows_p * we, r, we, cols_p - 1 - c),
+                       bit(2 * rows_p * we, c, ws, r),
+                       bit(2 * rows_p * we + cols_p * ws, c, ws, rows_p - 1 - r)]
+                assert [bool(x) for x in got] == [bool(x) for x in want], (shape, r, c)
+
+
+def test_forced_neighbour_tables():
+    # moving east (d=1): north (0) free and north-west (7) illegal -> turn north / north-east
+    m = (1 << 0) | (1 << 1) | (1 << 3)  # N, E, W legal; NW not
+    assert _jps.JUMP_POINT[1, m] == 1
+    assert _jps.SUCC[1, m] & m == (1 << 1) | (1 << 0)
+    m2 = m | (1 << 7)  # NW legal: (r-1, c-1) is free, nothing forced
+    assert _jps.JUMP_POINT[1, m2] == 0 and _jps.SUCC[1, m2] == 1 << 1
+    # diagonals have no forced neighbours: their two components and themselves
+    assert all(_jps.SUCC[4, v] == (1 << 4) | 1 | 2 for v in range(256))
+
+
+def test_move_masks_match_the_numpy_reference():
+    rng = np.random.default_rng(8)
+    for shape in [(1, 1), (1, 9), (9, 1), (23, 31)]:
+        passable = rng.random(shape) < 0.7
+        for conn in (4, 8):
+            for cc in (False, True):
+                assert np.array_equal(
+                    _kernel.move_masks(passable, connectivity=conn, corner_cutting=cc),
+                    _kernel.move_masks_numpy(passable, connectivity=conn, corner_cutting=cc))
+
+
+@pytest.mark.parametrize("method", ["jps", "astar"])
+def test_open_list_growth_resumes_the_search(method):
+    """A full heap or stack is enlarged and the search carries on, with the same result."""
+    rng = np.random.default_rng(4)
+    g = sn.Grid(rng.random((120, 150)) < 0.25)
+    free = np.argwhere(g.free)
+    s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
+    want = sn.astar(g, s, t, method=method)
+    planner = sn.Planner(g, method=method)
+    margin = len(planner._stack[0]) - 256
+    planner._heap = [a[: margin + 20].copy() for a in planner._heap]
+    planner._stack = [a[: margin + 2].copy() for a in planner._stack]
+    got = planner.plan(s, t)
+    assert len(planner._heap[0]) > margin + 20
+    assert got.found == want.found and got.length == want.length
+    assert np.array_equal(got.path, want.path) and got.expanded == want.expanded
+
+
+def test_work_arrays_are_about_17_bytes_per_cell():
+    g = sn.Grid(np.zeros((400, 500), bool))
+    cells = 402 * 502
+    jps = sn.Planner(g)
+    astar = sn.Planner(g, method="astar")
+    assert jps._parent.dtype == np.int32
+    # g 8 + parent 4 + state 4 + mask 1 (+ 0.5 bitsets), plus the open list
+    assert astar.work_bytes / cells < 17.5
+    assert jps.work_bytes / cells < 18.5
