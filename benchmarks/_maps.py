@@ -38,7 +38,7 @@ def random_clutter(size, density=0.25, seed=0):
     discs = {r: (yy * yy + xx * xx <= r * r) for r in range(2, 16)}
     blocked = 0
     while blocked < target:
-        batch = 2000
+        batch = max(20, min(2000, int(target - blocked) // 300))
         kinds = rng.random(batch) < 0.6
         rows = rng.integers(0, size, batch)
         cols = rng.integers(0, size, batch)

@@ -115,15 +115,13 @@ class Engines:
         if name == "safenav JPS":
             planner = sn.Planner(grid)  # method="auto": JPS for these options
             assert planner.method == "jps"
-            return lambda s, t: planner.plan(s, t).path
+            return planner.plan
         if name == "safenav A* (euclidean)":
-            planner = sn.Planner(grid, method="astar")
-            return lambda s, t: planner.plan(s, t).path
+            return sn.Planner(grid, method="astar").plan
         if name == "safenav A* (octile)":
-            planner = sn.Planner(grid, method="astar", heuristic="octile")
-            return lambda s, t: planner.plan(s, t).path
+            return sn.Planner(grid, method="astar", heuristic="octile").plan
         if name == "safenav one-shot sn.astar":
-            return lambda s, t: sn.astar(grid, s, t).path
+            return lambda s, t: sn.astar(grid, s, t)
         if name == "pyastar2d":
             import pyastar2d
 
@@ -181,7 +179,8 @@ def run_map(kind, grid, queries, optima, plan_sets):
     """Time every engine on its queries of one map, in turns of CHUNK queries.
 
     ``plan_sets`` maps engine name -> list of query indices.  Returns
-    ``{engine: [(index, seconds, optimal), ...]}`` and the engines' build times.
+    ``{engine: [(index, seconds, optimal, expanded), ...]}`` (expanded is -1 for the
+    other libraries) and the engines' build times.
     """
     occ = grid.occupied
     names = [n for n in EVERY + SAMPLED if plan_sets.get(n)]
@@ -204,12 +203,16 @@ def run_map(kind, grid, queries, optima, plan_sets):
                 t1 = time.perf_counter()
                 path = fn(s, t)
                 dt_ = time.perf_counter() - t1
+                expanded = -1
+                if isinstance(path, sn.Plan):
+                    expanded = path.expanded
+                    path = path.path
                 if math.isfinite(optima[i]):
                     length = None if path is None else length_under_our_rules(path, occ)
                     ok = length is not None and abs(length - optima[i]) <= 1e-4
                 else:
                     ok = path is None or len(path) == 0
-                out[n].append((i, dt_, ok))
+                out[n].append((i, dt_, ok, expanded))
     return out, eng.build
 
 
@@ -278,7 +281,7 @@ def part_queries(args):
                 sets["networkx"] = [] if args.quick else idx[:2]
             res, _ = run_map(label, sn.Grid(occ), queries, optima, sets)
             for e, rows in res.items():
-                merged.setdefault(e, []).extend((m * 10000 + i, s, ok) for i, s, ok in rows)
+                merged.setdefault(e, []).extend((m * 10000 + i, *rest) for i, *rest in rows)
         results[label] = merged
         log(f"  {label:24s} {nmaps} maps x {nq} queries  {time.perf_counter() - t:6.1f} s")
     return results, notes, builds
@@ -291,15 +294,15 @@ def table(results):
              "|---|---|---:|---:|---:|---:|---:|"]
     summary = {}
     for kind, res in results.items():
-        base = {i: s for i, s, _ in res.get(BASE, [])}
+        base = {i: s for i, s, *_ in res.get(BASE, [])}
         for e in EVERY + SAMPLED:
             rows = res.get(e)
             if not rows:
                 continue
-            times = [s for _, s, _ in rows]
+            times = [s for _, s, *_ in rows]
             tot = sum(times)
-            btot = sum(base[i] for i, _, _ in rows if i in base)
-            ok = sum(o for _, _, o in rows)
+            btot = sum(base[i] for i, *_ in rows if i in base)
+            ok = sum(r[2] for r in rows)
             ratio = tot / btot if btot > 0 else float("nan")
             summary[(kind, e)] = (len(rows), statistics.median(times) * 1e3, tot, ratio, ok)
             lines.append(f"| {kind} | {e} | {len(rows)} | {statistics.median(times) * 1e3:.3f} | "
@@ -313,27 +316,31 @@ def targets(results):
     if not kinds:
         return ["(no Moving AI rows: targets not evaluated)"], {}
     lines = ["| engine | Moving AI rows | optimal | total s | total / pyastar2d's "
-             "| worst map type (ratio) |", "|---|---:|---:|---:|---:|---|"]
+             "| worst map type (ratio) | expanded (sum) |", "|---|---:|---:|---:|---:|---|---:|"]
     values = {}
     for e in ["safenav JPS", "safenav A* (octile)", "safenav A* (euclidean)", "pyastar2d"]:
         tot = ptot = 0.0
-        n = ok = 0
+        n = ok = exp = 0
         worst = (None, -1.0)
+        per = {}
         for k in kinds:
             rows = results[k].get(e, [])
-            py = {i: s for i, s, _ in results[k].get("pyastar2d", [])}
-            et = sum(s for _, s, _ in rows)
-            pt = sum(py[i] for i, _, _ in rows if i in py)
+            py = {i: s for i, s, *_ in results[k].get("pyastar2d", [])}
+            et = sum(r[1] for r in rows)
+            pt = sum(py[r[0]] for r in rows if r[0] in py)
             tot += et
             ptot += pt
             n += len(rows)
-            ok += sum(o for _, _, o in rows)
+            ok += sum(r[2] for r in rows)
+            exp += sum(max(r[3], 0) for r in rows)
             r = et / pt if pt else float("nan")
+            per[k.split()[-1]] = r
             if r > worst[1]:
                 worst = (k.split()[-1], r)
         ratio = tot / ptot if ptot else float("nan")
-        values[e] = (n, ok, tot, ratio, worst)
-        lines.append(f"| {e} | {n} | {ok} | {tot:.2f} | {ratio:.3f} | {worst[0]} ({worst[1]:.2f}) |")
+        values[e] = (n, ok, tot, ratio, worst, exp, per)
+        lines.append(f"| {e} | {n} | {ok} | {tot:.2f} | {ratio:.3f} | {worst[0]} ({worst[1]:.2f}) | "
+                     + (f"{exp}" if e != "pyastar2d" else "-") + " |")
     return lines, values
 
 
@@ -464,6 +471,12 @@ def part_startup(args):
         rows.append((f"warm cache, method={method!r}", statistics.median(r[0] for r in res),
                      statistics.median(r[1] for r in res), statistics.median(r[2] for r in res),
                      res[0][3], res[0][4]))
+    numba_alone = statistics.median(float(subprocess.run(
+        [sys.executable, "-c", "import time; t = time.perf_counter(); import numba; "
+         "print(time.perf_counter() - t)"], capture_output=True, text=True, check=True).stdout)
+        for _ in range(n))
+    rows.append(("`import numba` alone (for comparison)", float("nan"), float("nan"), numba_alone,
+                 0, "-"))
     if not args.quick:
         for method in ("auto", "astar"):
             with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
@@ -575,6 +588,16 @@ def main(argv=None):
                   f"{ae[3]:.3f} with the paper's Euclidean one (target <= 1.0: "
                   f"{'met' if a[3] <= 1.0 else 'NOT met'} for octile, "
                   f"{'met' if ae[3] <= 1.0 else 'NOT met'} for Euclidean).")
+        md.append("* A* per map type against pyastar2d: " + "; ".join(
+            f"{k} {a[6][k]:.2f} (octile) / {ae[6][k]:.2f} (Euclidean)" for k in a[6]) + ".")
+        md.append(f"* Where A* is slower than pyastar2d, the two do not solve the same problem: "
+                  f"pyastar2d prices a diagonal at 1 and cuts corners (its answers are valid and "
+                  f"optimal under safenav's rules on {tvals['pyastar2d'][1]} of "
+                  f"{tvals['pyastar2d'][0]} rows), so it searches a different graph.  safenav A* "
+                  f"expanded {a[5]} cells with the octile heuristic and {ae[5]} "
+                  f"({ae[5] / max(a[5], 1):.2f}x) with the paper's Euclidean heuristic, which "
+                  f"underestimates the 8-connected distance; JPS took {j[5]} jump points off its "
+                  f"open list.")
     md.append(f"\n## Big maps ({size} x {size}, corner to corner)\n")
     md.append("| map | engine | planner build s | query s (median) | length | expanded | "
               "work arrays B/cell | peak RSS of a fresh process B/cell |")
@@ -587,22 +610,56 @@ def main(argv=None):
                       + f" | {exp if exp >= 0 else '-'} | "
                       + ("-" if math.isnan(wb) else f"{wb:.2f}") + " | "
                       + ("-" if math.isnan(peak) else f"{peak:.2f}") + " |")
-    md.append("\n\"work arrays\" is `Planner.work_bytes` (move mask, g, parent, state, open list "
-              "after the query, JPS bitsets) per padded cell; the peak is the growth of VmHWM in a "
-              "fresh process while it builds the planner and answers the query (temporaries "
-              "included), per padded cell.  expanded counts cells for A*, jump points for JPS.\n")
+    md.append("\n\"work arrays\" is `Planner.work_bytes` (move mask 1, g 8, parent 4 (int32), "
+              "state 4 bytes per cell, the open list as grown by the query, JPS's stop bitsets "
+              "0.5) per padded cell; the peak is the growth of VmHWM in a fresh process while it "
+              "builds the planner and answers the query (temporaries included), per padded cell; "
+              "it can be below the work arrays because pages a query never touches are never "
+              "resident.  expanded counts cells for A*, jump points for JPS.\n")
+    for label, occ, s, t, rows in big:
+        q = {r[0]: r[2] for r in rows}
+        wb = max(r[5] for r in rows if not math.isnan(r[5]))
+        md.append(f"* {label}: JPS {q['safenav JPS']:.3f} s (target well under 1 s: "
+                  f"{'met' if q['safenav JPS'] < 0.5 else 'NOT met'}); A* "
+                  f"{q['safenav A* (octile)']:.3f} s (octile) / {q['safenav A* (euclidean)']:.3f} s "
+                  f"(Euclidean): " + ("under 1 s" if max(q['safenav A* (octile)'],
+                                                        q['safenav A* (euclidean)']) < 1 else
+                                      "A* is not under a second on this map: it expands every cell "
+                                      "of F below the optimum (the expanded column), JPS only "
+                                      "jump points")
+                  + f"; work arrays at most {wb:.2f} B/cell (target < 20: "
+                  f"{'met' if wb < 20 else 'NOT met'}).")
     md.append(f"\n## Inflation ({size} x {size} random-clutter map)\n")
     md.append("| operation | s (median of 3) |")
     md.append("|---|---:|")
     for label, s in infl:
         md.append(f"| {label} | {s:.3f} |")
+    worst = max(v for k, v in infl if k.startswith("sn.inflate"))
+    md.append(f"\n* slowest `sn.inflate` {worst:.3f} s (target < 0.5 s: "
+              f"{'met' if worst < 0.5 else 'NOT met'}).  Rings and discs are dilations of the "
+              "obstacles on rows packed 64 cells to a uint64 word (a disc is one centred run of "
+              "cells per row offset); discs wider than 64 cells fall back to the distance "
+              "transform.")
     md.append("\n## Start-up (fresh processes, 64 x 64 map)\n")
     md.append("| case | `import safenav` s | first plan s | process start to first plan s | "
               "numba imported by `import safenav` | method that ran |")
     md.append("|---|---:|---:|---:|---|---|")
     for label, imp, first, total, nb, meth in start:
+        if math.isnan(imp):
+            md.append(f"| {label} | - | - | {total:.3f} | - | - |")
+            continue
         md.append(f"| {label} | {imp:.3f} | {first:.3f} | {total:.3f} | "
                   f"{'yes' if nb else 'no'} | {meth} |")
+    warm = [r for r in start if r[0].startswith("warm")]
+    numba_alone = [r for r in start if r[0].startswith("`import numba`")][0][3]
+    slow = max(r[3] for r in warm)
+    md.append(f"\n* `import safenav` imports no numba; with a warm numba cache the slowest "
+              f"process start to first plan is {slow:.3f} s (target < 1 s: "
+              f"{'met' if slow < 1 else 'NOT met'}), of which importing numba alone takes "
+              f"{numba_alone:.3f} s; the rest is the first call itself: numba loading the cached "
+              "kernels (and setting itself up), building the planner and searching.  The "
+              "first-ever call (cold cache) compiles the kernels it needs and writes them to the "
+              "cache.")
     if args.quick:
         md.append("\n(quick mode: the cold-cache start-up was not measured)\n")
     text = "\n".join(md) + "\n"

@@ -87,6 +87,10 @@ _EXPORTS = {
     # plotting
     "plot_grid": "plotting",
     "save_figure": "plotting",
+    "style": "plotting",
+    # widgets
+    "explore": "widgets",
+    "inflation_explorer": "widgets",
 }
 
 __all__ = sorted(_EXPORTS) + ["__version__"]

@@ -5,11 +5,14 @@ has to cross virtual cells to get out; one whose goal lies inside a zone has
 to cross them to get in.  This search lets a path do exactly that and no
 more:
 
-* after the start it may step from a virtual cell only to a cell strictly
-  *farther* from the nearest real obstacle (it backs out of the zone);
-* before the goal it may step onto a virtual cell only from the free space or
-  from a virtual cell strictly *farther* from the nearest real obstacle (it
-  heads into the zone), so in between it travels on free cells only.
+* after its first step it may step from a virtual cell only to a free cell
+  or to one strictly *farther* from the nearest real obstacle (it backs out
+  of the zone);
+* it may step onto a virtual cell only from the free space or from a virtual
+  cell strictly *farther* from the nearest real obstacle (it heads into the
+  goal's zone), except for its last step, which may enter the goal from any
+  side (a goal in the corner of a pocket is a local maximum of the distance);
+* in between it travels on free cells only.
 
 A path therefore never travels *along* a zone, and escaping cannot reopen a
 passage that the rings closed.  The state is ``(phase, cell)``: phase 0 is
@@ -78,16 +81,16 @@ def escape_kernel(cls, dist, weights, use_weights, cols_p, connectivity, corner_
             if phase == 0:
                 if cv == 1:
                     nphase = 1
-                elif dist[v] > dist[u]:
+                elif dist[v] > dist[u] or u == start:
                     nphase = 0
-                elif dist[v] < dist[u]:
+                elif dist[v] < dist[u] or v == goal:
                     nphase = 2
                 else:
                     continue
             elif phase == 1:
                 nphase = 1 if cv == 1 else 2
             else:
-                if cv != 2 or not dist[v] < dist[u]:
+                if cv != 2 or not (dist[v] < dist[u] or v == goal):
                     continue
                 nphase = 2
             if d >= 4 and not corner_cutting:

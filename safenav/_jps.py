@@ -34,10 +34,16 @@ north/south, mirrored for west and north so that every scan looks for the
 next set bit at a higher position.  A scan is then a count of trailing zeros
 per 64 cells.  The bitsets take 4 bits per cell.
 
-The open list is the 4-ary heap with the tie stack of :mod:`safenav._kernel`,
-on exact fixed-point integer costs (see
-:func:`safenav._kernel.fixed_point_units`): ties are real ties, and the
-lengths compared are exact sums of steps.
+Diagonal jumps use intermediate pruning (see :func:`jps_kernel`).  The open
+list is the 4-ary heap with the tie stack of :mod:`safenav._kernel` (smallest
+``f``, then largest ``g``, then last in first out), on exact fixed-point
+integer costs (:func:`safenav._kernel.fixed_point_units`), with the octile
+heuristic: ties are real ties and the lengths compared are exact sums of
+steps.  The returned path lists every cell (jump points and the cells between
+them), so it has the semantics of A*'s: connected, on free cells, never
+cutting a corner, its length the sum of its steps.  These rules are checked
+against A* on all 18,820 Moving AI rows and on 620 random grids
+(``tests/test_jps.py``).
 
 ``expanded`` counts jump points taken off the open list; one JPS expansion
 scans many cells, so it is not comparable one-to-one with A*'s count.
@@ -45,9 +51,9 @@ scans many cells, so it is not comparable one-to-one with A*'s count.
 
 import numpy as np
 from numba import njit
+from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
 from ._kernel import _ctz
-from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
 __all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
@@ -316,7 +322,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             if size > 0:
                 i = 0
                 c0 = 1
-                while c0 < size:  # the best of four children, without branches
+                while c0 < size:  # the best of four children
                     f0 = hf[U(c0)]
                     f1 = hf[U(c0 + 1)]
                     f2 = hf[U(c0 + 2)]
@@ -325,18 +331,16 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     g1 = hg[U(c0 + 1)]
                     g2 = hg[U(c0 + 2)]
                     g3 = hg[U(c0 + 3)]
-                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
-                    fa = f1 if t else f0
-                    ga = g1 if t else g0
-                    ia = c0 + 1 if t else c0
-                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
-                    fb = f3 if t else f2
-                    gb = g3 if t else g2
-                    ib = c0 + 3 if t else c0 + 2
-                    t = (fb < fa) | ((fb == fa) & (gb > ga))
-                    bf = fb if t else fa
-                    bg = gb if t else ga
-                    best = ib if t else ia
+                    # comparisons turned into index arithmetic: no unpredictable branches
+                    ia = c0 + np.int64((f1 < f0) | ((f1 == f0) & (g1 > g0)))
+                    ib = c0 + 2 + np.int64((f3 < f2) | ((f3 == f2) & (g3 > g2)))
+                    fa = hf[U(ia)]
+                    ga = hg[U(ia)]
+                    fb = hf[U(ib)]
+                    gb = hg[U(ib)]
+                    best = ia + (ib - ia) * np.int64((fb < fa) | ((fb == fa) & (gb > ga)))
+                    bf = hf[U(best)]
+                    bg = hg[U(best)]
                     if bf < lf or (bf == lf and bg > lg):
                         hf[U(i)] = bf
                         hg[U(i)] = bg
@@ -431,7 +435,14 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             parent[U(v)] = u
             state[U(v)] = stamp
             f = buf[U(j + 2)]
-            if f == fu:
+            # at least as good as the best open entry (the stack's top and the heap's
+            # root; the root is a sentinel when the heap is empty): onto the LIFO stack
+            if ssize > 0:
+                tf = sf[U(ssize - 1)]
+                top = f < tf or (f == tf and gv >= sg[U(ssize - 1)])
+            else:
+                top = True
+            if top and (f < hf[0] or (f == hf[0] and gv >= hg[0])):
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
                 sn[U(ssize)] = pk

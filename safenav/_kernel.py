@@ -1,32 +1,41 @@
-"""The compiled A* kernel (numba).
+"""The compiled A* kernels (numba).
 
 The grid is searched as a flat array with a one-cell blocked border, so a
 neighbour is ``u + offset[d]`` with no bounds check.  Which of the eight moves
 are legal from each cell is precomputed once per map as a bit mask
-(:func:`move_masks`), so the inner loop tests one bit per move; the
-corner-cutting rule lives entirely in that mask.
+(:func:`move_masks`), so the inner loop visits only the set bits of one byte;
+the corner-cutting rule lives entirely in that mask.
 
 Moves, in the order of their bits::
 
     bit  0  1  2  3  4   5   6   7
     dir  N  E  S  W  NE  SE  SW  NW
 
-The open list is a 4-ary min-heap with lazy deletion, ordered by ``f`` and,
-among equal ``f``, by larger ``g`` (the node nearer the goal first), plus a
-LIFO *tie stack*: a successor whose ``f`` equals the ``f`` of the node being
-expanded goes onto the stack instead of the heap, and the stack is popped
-before the heap whenever its top is at least as good.  This is the same
-order as the heap alone would give (see :func:`astar_kernel`), at the cost of
-a few array writes instead of a sift-up and a sift-down.
+Two kernels: :func:`astar_fixed_kernel` for unweighted grids, on exact
+fixed-point integer costs (:func:`fixed_point_units`), and
+:func:`astar_kernel` in float64 for weighted ones.  Both expand cells in the
+same order: smallest ``f = g + h`` first, among equal ``f`` the larger ``g``
+(the cell nearer the goal).  The open list is a 4-ary min-heap with lazy
+deletion (four sentinel keys after the last entry let the sift-down pick the
+best of four children without branches) plus a LIFO *tie stack*: a successor
+whose ``f`` equals the ``f`` of the cell being expanded goes onto the stack
+instead of the heap, and the stack is popped first while its top is at least
+as good as the heap's root.  This is exactly the heap's order (the argument
+is in :func:`astar_kernel`), for a few array writes instead of a sift-up and
+a sift-down.
 
-Work arrays (``g``, ``parent``, ``state``) belong to the caller and are
-reused across queries: ``state[v] == stamp`` means "g[v] valid, open",
-``stamp + 1`` means "closed", anything else "unseen", so nothing is cleared
-between queries.  ``parent`` may be ``int32`` (maps of fewer than 2**31
-padded cells) or ``int64``.
+Everything a search writes belongs to the caller and is reused across
+queries: the work arrays ``g``, ``parent`` and ``state`` (``state[v] ==
+stamp`` means "g[v] valid, open", ``stamp + 1`` "closed", anything else
+"unseen", so nothing is cleared between queries; ``parent`` may be
+``int32``), and the open list's arrays.  When the open list is full the kernel
+returns status 2 with its sizes; the caller enlarges the arrays and calls
+again with ``resume`` to carry on where it stopped.  Open-list entries hold
+``(row << 32) | col``, so an expansion needs no division.  Hot arrays are
+indexed with ``uint64`` (``U(i)``): numba then emits no negative-index
+wrap-around code, which measurably speeds up the loops (the indices are never
+negative).
 """
-
-from heapq import heappop as heapq_pop, heappush as heapq_push
 
 import numpy as np
 from llvmlite import ir
@@ -36,7 +45,7 @@ from numba.extending import intrinsic
 
 __all__ = ["DR", "DC", "STEP", "H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
            "move_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel",
-           "astar_fixed_kernel", "escape_kernel", "unflatten", "path_steps"]
+           "astar_fixed_kernel", "unflatten", "path_steps"]
 
 DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)
 DC = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
@@ -298,7 +307,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
             if size > 0:  # move the last entry to the root and sift it down
                 i = 0
                 c0 = 1
-                while c0 < size:  # the best of four children, without branches
+                while c0 < size:  # the best of four children
                     f0 = hf[U(c0)]
                     f1 = hf[U(c0 + 1)]
                     f2 = hf[U(c0 + 2)]
@@ -307,18 +316,16 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
                     g1 = hg[U(c0 + 1)]
                     g2 = hg[U(c0 + 2)]
                     g3 = hg[U(c0 + 3)]
-                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
-                    fa = f1 if t else f0
-                    ga = g1 if t else g0
-                    ia = c0 + 1 if t else c0
-                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
-                    fb = f3 if t else f2
-                    gb = g3 if t else g2
-                    ib = c0 + 3 if t else c0 + 2
-                    t = (fb < fa) | ((fb == fa) & (gb > ga))
-                    bf = fb if t else fa
-                    bg = gb if t else ga
-                    best = ib if t else ia
+                    # comparisons turned into index arithmetic: no unpredictable branches
+                    ia = c0 + np.int64((f1 < f0) | ((f1 == f0) & (g1 > g0)))
+                    ib = c0 + 2 + np.int64((f3 < f2) | ((f3 == f2) & (g3 > g2)))
+                    fa = hf[U(ia)]
+                    ga = hg[U(ia)]
+                    fb = hf[U(ib)]
+                    gb = hg[U(ib)]
+                    best = ia + (ib - ia) * np.int64((fb < fa) | ((fb == fa) & (gb > ga)))
+                    bf = hf[U(best)]
+                    bg = hg[U(best)]
                     if bf < lf or (bf == lf and bg > lg):
                         hf[U(i)] = bf
                         hg[U(i)] = bg
@@ -363,7 +370,14 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind,
             vc = uc + DC[d]
             pv = (vr << 32) | vc
             f = gv + _heuristic(vr, vc, gr, gc, hkind)
-            if f == fu:  # ties the node being expanded: onto the LIFO stack
+            # at least as good as the best open entry (the stack's top and the heap's
+            # root; the root is a sentinel when the heap is empty): onto the LIFO stack
+            if ssize > 0:
+                tf = sf[U(ssize - 1)]
+                top = f < tf or (f == tf and gv >= sg[U(ssize - 1)])
+            else:
+                top = True
+            if top and (f < hf[0] or (f == hf[0] and gv >= hg[0])):
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
                 sn[U(ssize)] = pv
@@ -447,7 +461,7 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
             if size > 0:  # move the last entry to the root and sift it down
                 i = 0
                 c0 = 1
-                while c0 < size:  # the best of four children, without branches
+                while c0 < size:  # the best of four children
                     f0 = hf[U(c0)]
                     f1 = hf[U(c0 + 1)]
                     f2 = hf[U(c0 + 2)]
@@ -456,18 +470,16 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
                     g1 = hg[U(c0 + 1)]
                     g2 = hg[U(c0 + 2)]
                     g3 = hg[U(c0 + 3)]
-                    t = (f1 < f0) | ((f1 == f0) & (g1 > g0))
-                    fa = f1 if t else f0
-                    ga = g1 if t else g0
-                    ia = c0 + 1 if t else c0
-                    t = (f3 < f2) | ((f3 == f2) & (g3 > g2))
-                    fb = f3 if t else f2
-                    gb = g3 if t else g2
-                    ib = c0 + 3 if t else c0 + 2
-                    t = (fb < fa) | ((fb == fa) & (gb > ga))
-                    bf = fb if t else fa
-                    bg = gb if t else ga
-                    best = ib if t else ia
+                    # comparisons turned into index arithmetic: no unpredictable branches
+                    ia = c0 + np.int64((f1 < f0) | ((f1 == f0) & (g1 > g0)))
+                    ib = c0 + 2 + np.int64((f3 < f2) | ((f3 == f2) & (g3 > g2)))
+                    fa = hf[U(ia)]
+                    ga = hg[U(ia)]
+                    fb = hf[U(ib)]
+                    gb = hg[U(ib)]
+                    best = ia + (ib - ia) * np.int64((fb < fa) | ((fb == fa) & (gb > ga)))
+                    bf = hf[U(best)]
+                    bg = hg[U(best)]
                     if bf < lf or (bf == lf and bg > lg):
                         hf[U(i)] = bf
                         hg[U(i)] = bg
@@ -509,7 +521,14 @@ def astar_fixed_kernel(mask, cols_p, start, goal, hkind, unit, diag,
             vc = uc + DC[d]
             pv = (vr << 32) | vc
             f = gv + _heuristic_fixed(vr, vc, gr, gc, hkind, unit, diag, unit_f)
-            if f == fu:  # ties the node being expanded: onto the LIFO stack
+            # at least as good as the best open entry (the stack's top and the heap's
+            # root; the root is a sentinel when the heap is empty): onto the LIFO stack
+            if ssize > 0:
+                tf = sf[U(ssize - 1)]
+                top = f < tf or (f == tf and gv >= sg[U(ssize - 1)])
+            else:
+                top = True
+            if top and (f < hf[0] or (f == hf[0] and gv >= hg[0])):
                 sf[U(ssize)] = f
                 sg[U(ssize)] = gv
                 sn[U(ssize)] = pv
@@ -550,97 +569,3 @@ def _trace(parent, start, goal):
         path[i] = v
         v = parent[U(v)]
     return path
-
-
-@njit(cache=True, nogil=True)
-def escape_kernel(cls, weights, use_weights, cols_p, connectivity, corner_cutting,
-                  start, goal, hkind):
-    """A* that may use virtual cells only at the two ends of the path.
-
-    ``cls`` is the padded flat cell class: 0 real obstacle (or border),
-    1 free, 2 virtual.  The search state is ``(phase, cell)``: phase 0 is the
-    stretch of virtual cells that leaves the start, phase 1 free cells,
-    phase 2 the stretch of virtual cells that enters the goal.  A diagonal
-    move needs both orthogonal neighbours free, or merely not real obstacles
-    when the move touches a virtual cell (unless corner cutting is allowed).
-
-    Returns ``(found, expanded, path)`` as :func:`astar_kernel`.
-    """
-    n = cls.shape[0]
-    off = np.empty(8, np.int64)
-    for d in range(8):
-        off[d] = DR[d] * cols_p + DC[d]
-    ndir = 8 if connectivity == 8 else 4
-    gr = goal // cols_p
-    gc = goal - gr * cols_p
-    g = np.full(3 * n, np.inf)
-    parent = np.full(3 * n, -1, np.int64)
-    done = np.zeros(3 * n, np.bool_)
-    s0 = (0 if cls[start] == 2 else 1) * n + start
-    g[s0] = 0.0
-    sr = start // cols_p
-    heap = [(_heuristic(sr, start - sr * cols_p, gr, gc, hkind), 0.0, s0)]
-    expanded = 0
-    end = -1
-    while len(heap) > 0:
-        item = heapq_pop(heap)
-        gu = -item[1]
-        s = item[2]
-        if done[s] or gu > g[s]:
-            continue
-        done[s] = True
-        expanded += 1
-        phase = s // n
-        u = s - phase * n
-        if u == goal:
-            end = s
-            break
-        for d in range(ndir):
-            v = u + off[d]
-            cv = cls[v]
-            if cv == 0:
-                continue
-            if phase == 0:
-                nphase = 0 if cv == 2 else 1
-            elif phase == 1:
-                nphase = 1 if cv == 1 else 2
-            else:
-                if cv != 2:
-                    continue
-                nphase = 2
-            if d >= 4 and not corner_cutting:
-                a = u + off[0 if DR[d] < 0 else 2]
-                b = u + off[1 if DC[d] > 0 else 3]
-                touches_virtual = cls[u] == 2 or cv == 2
-                need = 1 if not touches_virtual else 2
-                ca = cls[a]
-                cb = cls[b]
-                if ca == 0 or cb == 0:
-                    continue
-                if need == 1 and (ca != 1 or cb != 1):
-                    continue
-            step = 1.0 if d < 4 else 1.4142135623730951
-            if use_weights:
-                step *= weights[v]
-            t = nphase * n + v
-            gv = gu + step
-            if done[t] or gv >= g[t]:
-                continue
-            g[t] = gv
-            parent[t] = s
-            vr = v // cols_p
-            f = gv + _heuristic(vr, v - vr * cols_p, gr, gc, hkind)
-            heapq_push(heap, (f, -gv, t))
-    if end < 0:
-        return False, expanded, np.empty(0, np.int64)
-    m = 0
-    s = end
-    while s >= 0:
-        m += 1
-        s = parent[s]
-    path = np.empty(m, np.int64)
-    s = end
-    for i in range(m - 1, -1, -1):
-        path[i] = s % n
-        s = parent[s]
-    return True, expanded, path

@@ -14,12 +14,21 @@ change paths:
   cannot squeeze between two obstacles that touch at a corner.  The paper's
   literal rule checks only the target cell (``corner_cutting=True``).
 * **Ties.**  Among open cells of equal ``F = G + H`` the one with the larger
-  ``G`` (nearer the goal) is expanded first; remaining ties are broken by the
-  deterministic order of the heap, so a query always gives the same path.
+  ``G`` (nearer the goal) is expanded first; cells equal in both come off a
+  last-in first-out tie stack, so a query always gives the same path.
+  Unweighted searches compute ``F`` exactly (fixed-point integers), so cells
+  whose ``F`` is mathematically equal are ties.
 
-The kernel is compiled by numba on first use (cached on disk afterwards).
-A :class:`Planner` prepares a map once (legal-move masks and work arrays) and
-answers many queries on it; :func:`astar` is the one-query shortcut.
+With the default ``method="auto"``, unweighted 8-connected searches without
+corner cutting run **jump point search** (:mod:`safenav._jps`): the same
+optimal length as A*, far fewer cells touched, but among equally short paths
+it may return another one than A*, and ``Plan.expanded`` counts jump points.
+``method="astar"`` is always the paper's A*; ``Plan.method`` says which ran.
+
+The kernels are compiled by numba on first use (cached on disk afterwards);
+``import safenav`` imports neither them nor numba.  A :class:`Planner`
+prepares a map once (legal-move masks, JPS bitsets, work arrays) and answers
+many queries on it; :func:`astar` is the one-query shortcut.
 """
 
 from dataclasses import dataclass, field
@@ -63,13 +72,17 @@ class Plan:
         The paper's cost ``G(goal)``: ten times the sum of the steps, each
         multiplied by the weight of the cell it enters; ``inf`` when not found.
     expanded : int
-        Cells taken off the open list and expanded.
+        Cells taken off the open list and expanded (for JPS: jump points,
+        each standing for a scan over many cells, so not comparable
+        one-to-one with A*'s count).
     reason : str
         ``"found"``, ``"start_is_goal"`` or ``"no_path"``.
     message : str
         A sentence saying what happened, fit to show a user.
     method : str
-        The algorithm that ran (``"astar"`` or ``"jps"``).
+        The algorithm that ran (``"astar"`` or ``"jps"``).  For JPS,
+        ``expanded`` counts jump points, each standing for a scan over many
+        cells: not comparable one-to-one with A*'s count.
     escaped : int
         Virtual cells the path crosses at its ends under
         ``on_virtual="escape"`` (0 otherwise).
@@ -143,6 +156,9 @@ class Planner:
         What to do when the start or goal lies on a virtual cell.
         ``"raise"`` (default) raises :class:`InvalidQueryError` naming the
         cell and its ring; ``"escape"`` lets the path cross virtual cells,
+        moving strictly away from the nearest real obstacle after the start
+        and strictly towards it before the goal (never along a zone, so a
+        passage the rings closed stays closed; see :mod:`safenav._escape`),
         but only in the stretch that leaves the start and the stretch that
         enters the goal (``Plan.escaped`` counts them).
     method : {"auto", "astar", "jps"}
@@ -371,12 +387,19 @@ class Planner:
     def _escape(self, s, t, start, goal):
         grid = self.grid
         if self._cls is None:
+            from .inflation import obstacle_distance
+
             cls = np.zeros((self._rows_p, self._cols_p), np.uint8)
             cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
             self._cls = cls.ravel()
-        found, expanded, flat = self._kernel.escape_kernel(
-            self._cls, self._w if self._w is not None else _ONE, self._w is not None, self._cols_p, self.connectivity,
-            self.corner_cutting, s, t, self._hkind)
+            dist = np.zeros((self._rows_p, self._cols_p))
+            dist[1:-1, 1:-1] = obstacle_distance(grid, metric="euclidean")
+            self._dist = dist.ravel()
+        from ._escape import escape_kernel
+
+        found, expanded, flat = escape_kernel(
+            self._cls, self._dist, self._w if self._w is not None else _ONE, self._w is not None,
+            self._cols_p, self.connectivity, self.corner_cutting, s, t, self.heuristic != "zero")
         return self._result(found, expanded, flat if found else None, start, goal, "astar")
 
     def plan_many(self, pairs):

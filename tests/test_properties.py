@@ -98,3 +98,26 @@ def test_escape_paths_use_virtual_cells_only_at_the_ends(q):
         j -= 1
     assert not inside[i:j].any()
     assert not g.occupied[plan.path[:, 0], plan.path[:, 1]].any()
+
+
+@settings(max_examples=150, deadline=None)
+@given(queries(max_side=14), st.integers(1, 3))
+def test_escape_climbs_out_and_descends_in(q, k):
+    """Virtual stretches move strictly away from obstacles after the start, towards them before the goal."""
+    occ, s, t = q
+    g = sn.inflate(sn.Grid(occ), layers=k)
+    plan = sn.astar(g, s, t, on_virtual="escape")
+    if not plan.found:
+        return
+    p = plan.path
+    dist = sn.obstacle_distance(sn.Grid(occ))[p[:, 0], p[:, 1]]
+    inside = g.virtual[p[:, 0], p[:, 1]]
+    if inside.all():
+        return  # start and goal in one zone: climb then descend, checked by the run test
+    a = int(np.argmin(inside))  # first free cell
+    b = len(inside) - int(np.argmin(inside[::-1]))  # one past the last free cell
+    assert not inside[a:b].any()
+    # the climb: after the first step strictly increasing distance
+    assert (np.diff(dist[1:a]) > 0).all() if a > 2 else True
+    # the descent: strictly decreasing until the step into the goal
+    assert (np.diff(dist[b:len(p) - 1]) < 0).all() if len(p) - 1 - b > 1 else True
