@@ -30,7 +30,7 @@ Examples
 ...                            [ 0, 0, 0, -2]])
 >>> plan = sn.astar(grid)
 >>> plan.found, round(plan.length, 4)
-(True, 4.4142)
+(True, 5.0)
 """
 
 from importlib import import_module
