@@ -43,13 +43,12 @@ from numba import njit, types
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 from numba.extending import intrinsic
 
-__all__ = ["DR", "DC", "STEP", "H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
+__all__ = ["DR", "DC", "H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
            "move_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel",
-           "astar_fixed_kernel", "unflatten", "path_steps"]
+           "astar_fixed_kernel"]
 
 DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)
 DC = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
-STEP = np.array([1.0] * 4 + [np.sqrt(2.0)] * 4)
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
 
@@ -145,22 +144,6 @@ def move_masks(passable, *, connectivity=8, corner_cutting=False):
     """
     passable = np.ascontiguousarray(passable, dtype=np.bool_)
     return _move_masks(passable, connectivity == 8, bool(corner_cutting))
-
-
-def unflatten(flat, cols):
-    """Flat padded indices to an ``(n, 2)`` array of ``(row, col)``."""
-    wp = cols + 2
-    flat = np.asarray(flat, dtype=np.int64)
-    return np.stack([flat // wp - 1, flat % wp - 1], axis=1)
-
-
-def path_steps(path):
-    """``(straight, diagonal)`` step counts of an ``(n, 2)`` cell path."""
-    if len(path) < 2:
-        return 0, 0
-    d = np.abs(np.diff(path, axis=0)).sum(axis=1)
-    diag = int(np.count_nonzero(d == 2))
-    return len(path) - 1 - diag, diag
 
 
 @njit(cache=True, inline="always")
