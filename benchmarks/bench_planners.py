@@ -450,7 +450,7 @@ STARTUP = textwrap.dedent("""
     free = np.argwhere(g.free)
     s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
     t2 = time.perf_counter()
-    p = sn.astar(g, s, t, method=sys.argv[1])
+    p = sn.shortest_path(g, s, t, method=sys.argv[1])
     t3 = time.perf_counter()
     print(t1 - t0, t3 - t2, t3 - t0, int(numba_loaded), p.method)
 """)

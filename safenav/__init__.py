@@ -8,19 +8,23 @@ built on them.
 
 The layout of the package follows the flow of data, low to high::
 
-    errors, grid          the grid and its codes
-    formats               map files in and out (Moving AI, ROS, images, text)
-    inflation, costmap    virtual obstacles (hard rings) and soft costs
-    search, _kernel, jps  the search: Planner / astar, the numba kernels
-    stepwise              the paper's step-by-step A* (for teaching)
-    metrics, robot        path length, clearance, collisions
-    bottleneck            the largest inflation that still leaves a path
-    generators, study     random maps and the sweep over them
-    plotting, figures     figures, and the paper's figures
-    widgets               ipywidgets front-ends
+    errors, grid              the grid, its codes, the exceptions
+    formats                   map files in and out (Moving AI, ROS, images, text)
+    inflation, costmap        virtual obstacles (hard rings) and soft costs
+    search                    astar / shortest_path / Planner
+    _kernel, _jps, _escape    the numba kernels behind search (private)
+    stepwise                  the paper's step-by-step A* (for teaching)
+    metrics, robot            path length, clearance, collisions
+    bottleneck                the largest inflation that still leaves a path
+    generators, paper         random maps; the paper's environment and tables
+    study, study_plots        the random-map study and its plots
+    plotting, figures         plot functions; the paper's figures and their writer
+    widgets                   ipywidgets front-ends
+    paths, reproduce          where files live; the main job (notebooks, figures)
 
 Names are imported lazily, so ``import safenav`` compiles nothing and does not
-import matplotlib.
+import matplotlib.  The submodules named above (``sn.paper``, ``sn.paths``,
+``sn.figures``, ...) are attributes too, loaded on first use.
 
 Examples
 --------
@@ -33,9 +37,9 @@ Examples
 (True, 5.0)
 """
 
-from importlib import import_module
+import importlib as _importlib
 
-__version__ = "0.1.0"
+__version__ = "0.2.0"
 
 _EXPORTS = {
     # errors
@@ -44,6 +48,7 @@ _EXPORTS = {
     "InvalidGridError": "errors",
     "InvalidQueryError": "errors",
     "MapTooLargeError": "errors",
+    "InvalidOptionError": "errors",
     # grid
     "Grid": "grid",
     "FREE": "grid",
@@ -63,6 +68,7 @@ _EXPORTS = {
     "nav2_costs": "costmap",
     # search
     "astar": "search",
+    "shortest_path": "search",
     "Planner": "search",
     "Plan": "search",
     "paper_astar": "stepwise",
@@ -93,17 +99,25 @@ _EXPORTS = {
     "inflation_explorer": "widgets",
 }
 
+#: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
+_SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
+               "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
+               "plotting", "figures", "widgets", "paths", "reproduce")
+
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
 
 def __getattr__(name):
-    module = _EXPORTS.get(name)
-    if module is None:
-        raise AttributeError(f"module 'safenav' has no attribute {name!r}")
-    value = getattr(import_module(f".{module}", __name__), name)
+    if name in _SUBMODULES:
+        value = _importlib.import_module(f".{name}", __name__)
+    else:
+        module = _EXPORTS.get(name)
+        if module is None:
+            raise AttributeError(f"module 'safenav' has no attribute {name!r}")
+        value = getattr(_importlib.import_module(f".{module}", __name__), name)
     globals()[name] = value
     return value
 
 
 def __dir__():
-    return sorted(set(globals()) | set(__all__))
+    return sorted((set(globals()) | set(__all__) | set(_SUBMODULES)) - {"_importlib"})

@@ -36,7 +36,7 @@ from heapq import heappop, heappush
 from numba import njit
 
 from .errors import InvalidGridError
-from .grid import Grid
+from .grid import require_grid
 from .inflation import _check_metric, obstacle_distance
 
 __all__ = ["bottleneck_value", "max_safe_inflation", "max_safe_radius"]
@@ -99,8 +99,7 @@ def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=Fa
         cells (or one is on an obstacle), ``inf`` when the grid has no
         obstacle.
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     _check_metric(metric)
     start = grid.cell(start, "start")
     goal = grid.cell(goal, "goal")

@@ -47,7 +47,7 @@ import numbers
 import numpy as np
 
 from .errors import InvalidGridError
-from .grid import Grid
+from .grid import require_grid
 
 __all__ = ["nav2_costs", "soft_costmap", "LETHAL", "INSCRIBED", "MAX_NON_OBSTACLE"]
 
@@ -89,8 +89,7 @@ def nav2_costs(grid, *, inscribed_radius=0.0, cost_scaling_factor=3.0, inflation
     -------
     ndarray of uint8
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     if units not in ("cells", "m"):
         raise InvalidGridError(f"units must be 'cells' or 'm', got {units!r}")
     scale = grid.resolution if units == "m" else 1.0

@@ -11,6 +11,8 @@ __all__ = [
     "InvalidGridError",
     "InvalidQueryError",
     "MapTooLargeError",
+    "InvalidOptionError",
+    "check_choice",
 ]
 
 
@@ -19,7 +21,14 @@ class SafenavError(ValueError):
 
 
 class InvalidGridError(SafenavError):
-    """An array or parameter does not describe a valid grid or option."""
+    """An array or a grid parameter (shape, codes, resolution) is not a valid grid."""
+
+
+class InvalidOptionError(SafenavError):
+    """A keyword option has a value outside what it accepts (a method name, a count, a seed).
+
+    A value of the wrong *type* raises :class:`TypeError` instead.
+    """
 
 
 class InvalidQueryError(SafenavError):
@@ -51,3 +60,25 @@ class MapFormatError(SafenavError):
         if line is not None:
             where = f"{where}, line {line}"
         super().__init__(f"{where}: {message}")
+
+
+def check_choice(value, options, name):
+    """Return ``value`` if it is one of ``options``, else raise :class:`InvalidOptionError`.
+
+    Examples
+    --------
+    >>> check_choice("octile", ("euclidean", "octile"), "heuristic")
+    'octile'
+    >>> check_choice("l2", ("euclidean", "octile"), "heuristic")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: heuristic must be one of ('euclidean', 'octile'), got 'l2'
+    """
+    if isinstance(value, str) and value in options:
+        return value
+    if not isinstance(value, str) and any(value is o or (type(value) is type(o) and value == o) for o in options):
+        return value
+    shown = repr(value)
+    if len(shown) > 60:
+        shown = shown[:57] + "..."
+    raise InvalidOptionError(f"{name} must be one of {tuple(options)}, got {shown}")

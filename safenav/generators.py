@@ -30,7 +30,7 @@ import numpy as np
 from scipy import ndimage
 
 from .errors import InvalidGridError, InvalidQueryError
-from .grid import Grid, check_size
+from .grid import Grid, check_size, require_grid
 
 __all__ = ["SHAPES", "random_map", "random_queries", "free_region", "as_rng"]
 
@@ -254,8 +254,7 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
     ...
     safenav.errors.InvalidQueryError: no two cells of the largest free region (5 cells) are at least 5 cells apart...
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     if isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Integral) or n < 0:
         raise InvalidQueryError(f"n must be a non-negative int, got {n!r}")
     if min_distance is None:

@@ -13,6 +13,7 @@ import numpy as np
 from .errors import InvalidGridError, InvalidQueryError, MapTooLargeError
 
 __all__ = [
+    "require_grid",
     "FREE",
     "OBSTACLE",
     "VIRTUAL",
@@ -356,3 +357,19 @@ class Grid:
         if self.name:
             parts.append(f"name={self.name!r}")
         return f"Grid({', '.join(parts)})"
+
+
+def require_grid(grid, what="grid"):
+    """Return ``grid`` if it is a :class:`Grid`, else raise :class:`TypeError` naming ``what``.
+
+    Examples
+    --------
+    >>> require_grid([[0, 1]])
+    Traceback (most recent call last):
+    ...
+    TypeError: grid must be a safenav.Grid (build one with Grid.from_codes or load_map), got list
+    """
+    if not isinstance(grid, Grid):
+        raise TypeError(f"{what} must be a safenav.Grid (build one with Grid.from_codes or "
+                        f"load_map), got {type(grid).__name__}")
+    return grid

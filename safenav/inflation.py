@@ -24,7 +24,7 @@ import numpy as np
 from scipy import ndimage
 
 from .errors import InvalidGridError
-from .grid import Grid
+from .grid import require_grid
 
 __all__ = ["inflate", "obstacle_distance", "METRICS"]
 
@@ -75,8 +75,7 @@ def obstacle_distance(grid, *, metric="euclidean"):
     >>> sn.obstacle_distance(g).tolist()
     [[0.0, 1.0, 2.0, 3.0]]
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     _check_metric(metric)
     occ = grid.occupied
     if not occ.any():
@@ -240,8 +239,7 @@ def inflate(grid, layers=None, *, radius=None, metric=None):
      [0 0 2 1 2 0 0]
      [0 0 2 2 2 0 0]]
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     if (layers is None) == (radius is None):
         raise InvalidGridError("give exactly one of layers= (rings of cells) or radius= (metres)")
     if layers is not None:

@@ -12,7 +12,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from .errors import InvalidGridError, InvalidQueryError
-from .grid import Grid
+from .grid import require_grid
 from .inflation import obstacle_distance
 
 __all__ = ["Clearance", "clearance", "path_length", "as_path"]
@@ -119,8 +119,7 @@ def clearance(grid, path, *, distance=None):
     >>> c.min, round(c.mean, 3)
     (2.0, 2.355)
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     p = as_path(path, grid.shape)
     if distance is None:
         distance = obstacle_distance(grid, metric="euclidean")

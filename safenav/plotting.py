@@ -19,7 +19,7 @@ from pathlib import Path
 
 import numpy as np
 
-from .grid import Grid
+from .grid import require_grid
 from .inflation import obstacle_distance
 
 __all__ = ["STYLE", "OKABE_ITO", "CELL_COLORS", "PATH_STYLES", "style", "new_figure",
@@ -167,8 +167,7 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     >>> fig
     <Figure size 350x390 with 1 Axes>
     """
-    if not isinstance(grid, Grid):
-        raise TypeError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     if units not in ("cells", "m"):
         raise ValueError(f"units must be 'cells' or 'm', got {units!r}")
     if hasattr(paths, "path") or (isinstance(paths, np.ndarray) and paths.ndim == 2):

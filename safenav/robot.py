@@ -44,7 +44,7 @@ import numpy as np
 from numba import njit
 
 from .errors import InvalidGridError, InvalidQueryError
-from .grid import Grid
+from .grid import require_grid
 from .metrics import as_path
 
 __all__ = ["DiscRobot", "body_clearance", "collides", "collision_probability",
@@ -253,8 +253,7 @@ def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
 
 # ------------------------------------------------------------- public
 def _check(grid, path):
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     p = as_path(path, grid.shape)
     if len(p) == 0:
         raise InvalidQueryError("the path is empty (no path was found?)")

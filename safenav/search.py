@@ -1,4 +1,4 @@
-"""Optimal grid search: :class:`Planner` and :func:`astar`.
+"""Optimal grid search: :func:`astar`, :func:`shortest_path` and :class:`Planner`.
 
 The search is the paper's A*: 8-connected moves, a straight step costing 1
 and a diagonal step sqrt(2) (the paper's 10 and 14.14 in its own units), the
@@ -19,11 +19,19 @@ change paths:
   Unweighted searches compute ``F`` exactly (fixed-point integers), so cells
   whose ``F`` is mathematically equal are ties.
 
-With the default ``method="auto"``, unweighted 8-connected searches without
-corner cutting run **jump point search** (:mod:`safenav._jps`): the same
-optimal length as A*, far fewer cells touched, but among equally short paths
-it may return another one than A*, and ``Plan.expanded`` counts jump points.
-``method="astar"`` is always the paper's A*; ``Plan.method`` says which ran.
+Three front doors, named for what they run:
+
+* :func:`astar` always runs the paper's A* (``Plan.expanded`` counts the
+  cells A* expands, the tie rule above picks among equally short paths).
+* :func:`shortest_path` picks the fastest optimal method for the options
+  (``method="auto"``): unweighted 8-connected searches without corner
+  cutting run **jump point search** (:mod:`safenav._jps`), the same optimal
+  length as A* with far fewer cells touched, but among equally short paths
+  it may return another one, and ``Plan.expanded`` counts jump points.
+* :class:`Planner` prepares a map once for many queries, with the same
+  ``method`` choice.
+
+``Plan.method`` always says which algorithm ran.
 
 The kernels are compiled by numba on first use (cached on disk afterwards);
 ``import safenav`` imports neither them nor numba.  A :class:`Planner`
@@ -35,10 +43,10 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import InvalidGridError, InvalidQueryError
-from .grid import Grid, check_size
+from .errors import InvalidOptionError, InvalidQueryError, check_choice
+from .grid import check_size, require_grid
 
-__all__ = ["Plan", "Planner", "astar", "HEURISTICS", "METHODS", "PAPER_COST_SCALE"]
+__all__ = ["Plan", "Planner", "astar", "shortest_path", "HEURISTICS", "METHODS", "PAPER_COST_SCALE"]
 
 #: Heuristics accepted by :class:`Planner`.
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
@@ -108,22 +116,16 @@ class Plan:
         return len(self.path)
 
 
-def _check_choice(value, options, name):
-    if value not in options:
-        raise InvalidGridError(f"{name} must be one of {options}, got {value!r}")
-    return value
-
-
 def _check_weights(weights, shape):
     if weights is None:
         return None
     w = np.asarray(weights, dtype=np.float64)
     if w.shape != shape:
-        raise InvalidGridError(f"weights has shape {w.shape}, the grid has {shape}")
+        raise InvalidOptionError(f"weights has shape {w.shape}, the grid has {shape}")
     bad = ~np.isfinite(w) | (w < 1.0)
     if bad.any():
         r, c = np.argwhere(bad)[0]
-        raise InvalidGridError(
+        raise InvalidOptionError(
             f"weights must be finite and >= 1 (they multiply the step cost); cell ({r}, {c}) is {w[r, c]!r}"
         )
     return w
@@ -205,16 +207,15 @@ class Planner:
 
     def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
                  weights=None, on_virtual="raise", method="auto"):
-        if not isinstance(grid, Grid):
-            raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+        require_grid(grid)
         if connectivity not in (4, 8) or isinstance(connectivity, bool):
-            raise InvalidGridError(f"connectivity must be 4 or 8, got {connectivity!r}")
-        _check_choice(heuristic, HEURISTICS, "heuristic")
+            raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
+        check_choice(heuristic, HEURISTICS, "heuristic")
         if heuristic == "manhattan" and connectivity == 8:
-            raise InvalidGridError("the manhattan heuristic overestimates on an 8-connected grid; "
+            raise InvalidOptionError("the manhattan heuristic overestimates on an 8-connected grid; "
                                    "use connectivity=4 or the euclidean/octile heuristic")
-        _check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
-        _check_choice(method, METHODS, "method")
+        check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
+        check_choice(method, METHODS, "method")
         self.grid = grid
         self.connectivity = int(connectivity)
         self.corner_cutting = bool(corner_cutting)
@@ -282,7 +283,7 @@ class Planner:
         if self.weights is not None:
             why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
         if method == "jps" and why:
-            raise InvalidGridError("method='jps' is not valid with " + "; ".join(why)
+            raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
                                    + ". Use method='astar' or method='auto'.")
         if method == "astar" or why:
             return "astar"
@@ -313,8 +314,9 @@ class Planner:
         if self._virtual[cell] and self.on_virtual == "raise":
             ring = self._ring_of(cell)
             where = f" (ring {ring}: {ring} cell{'s' if ring != 1 else ''} from the nearest real obstacle)" if ring else ""
+            lies = "the robot starts" if what == "start" else "the goal lies"
             raise InvalidQueryError(
-                f"{what} {cell} is on a virtual obstacle{where}; the robot starts inside the "
+                f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
                 "inflation zone. Use fewer layers, a smaller radius, or on_virtual='escape'."
             )
         return cell
@@ -408,8 +410,12 @@ class Planner:
 
     def _result(self, found, expanded, flat, start, goal, method, reason=None):
         if not found:
-            msg = (f"no path exists from {start} to {goal}"
-                   f" ({expanded} cells explored; real and virtual obstacles block every route)")
+            what = "jump point" if method == "jps" else "cell"
+            n = int(expanded)
+            blockers = ("real and virtual obstacles" if self._virtual.any() else "obstacles")
+            msg = (f"no path exists from {start} to {goal}: the search used up every cell "
+                   f"reachable from the start ({n} {what}{'' if n == 1 else 's'} expanded) "
+                   f"without reaching the goal; {blockers} close off every route")
             return Plan(False, _EMPTY_PATH, _INF, _INF, _INF, int(expanded),
                         "no_path", msg, start, goal, method, 0)
         res = self.grid.resolution
@@ -430,8 +436,10 @@ class Planner:
             escaped = int(self._virtual[path[:, 0], path[:, 1]].sum())
         reason = reason or "found"
         unit = "jump points" if method == "jps" else "cells"
-        msg = (f"path of {len(path)} cells, length {length:.4g} cells ({length * res:.4g} m), "
-               f"{expanded} {unit} expanded")
+        if expanded == 1:
+            unit = unit[:-1]
+        msg = (f"path of {len(path)} cell{'' if len(path) == 1 else 's'}, length {length:.4g} cells "
+               f"({length * res:.4g} m), {expanded} {unit} expanded")
         if escaped:
             msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
         path.setflags(write=False)
@@ -454,8 +462,13 @@ def _grown(arrays, keep):
     return out
 
 
-def astar(grid, start=None, goal=None, **options):
-    """Shortest path on ``grid`` with A* (the paper's planner).
+def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
+          heuristic="euclidean", weights=None, on_virtual="raise", method=None):
+    """Shortest path on ``grid`` with A*, the paper's planner.
+
+    Always A* (``Plan.method == "astar"``), whatever faster method
+    :func:`shortest_path` would pick, so ``Plan.expanded`` counts the cells
+    the paper's search expands.
 
     Parameters
     ----------
@@ -463,14 +476,26 @@ def astar(grid, start=None, goal=None, **options):
         Real and virtual obstacles are blocked.
     start, goal : (int, int), optional
         ``(row, col)``; default ``grid.start`` and ``grid.goal``.
-    **options
-        Keyword-only options of :class:`Planner`: ``connectivity``,
-        ``corner_cutting``, ``heuristic``, ``weights``, ``on_virtual``,
-        ``method``.
+    connectivity, corner_cutting, heuristic, weights, on_virtual
+        As for :class:`Planner`.
+    method : None
+        Not an option of this function (it always runs A*); kept only so
+        that old calls such as ``astar(grid, method="jps")`` fail with a
+        message naming :func:`shortest_path` instead of silently running A*.
 
     Returns
     -------
     Plan
+
+    Raises
+    ------
+    TypeError
+        ``grid`` is not a :class:`Grid`.
+    InvalidOptionError
+        An option value is not accepted (``method="jps"`` among them).
+    InvalidQueryError
+        A start or goal is missing, outside, on a real obstacle, or on a
+        virtual cell with ``on_virtual="raise"``.
 
     Examples
     --------
@@ -481,8 +506,8 @@ def astar(grid, start=None, goal=None, **options):
     >>> plan = sn.astar(grid)
     >>> plan.path.tolist()
     [[0, 0], [0, 1], [0, 2], [1, 2], [2, 2], [2, 1], [2, 0]]
-    >>> plan.length, plan.cost, plan.reason
-    (6.0, 60.0, 'found')
+    >>> plan.length, plan.cost, plan.reason, plan.method
+    (6.0, 60.0, 'found', 'astar')
 
     With the paper's literal rule the path squeezes past the corners:
 
@@ -493,4 +518,52 @@ def astar(grid, start=None, goal=None, **options):
     >>> p.found, p.reason, p.path.shape
     (False, 'no_path', (0, 2))
     """
-    return Planner(grid, **options).plan(start, goal)
+    if method not in (None, "astar"):
+        raise InvalidOptionError(
+            f"sn.astar always runs A* and takes no method (got method={method!r}); "
+            f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
+    return Planner(grid, connectivity=connectivity, corner_cutting=corner_cutting,
+                   heuristic=heuristic, weights=weights, on_virtual=on_virtual,
+                   method="astar").plan(start, goal)
+
+
+def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
+                  corner_cutting=False, heuristic="euclidean", weights=None, on_virtual="raise"):
+    """Shortest path on ``grid`` by the fastest optimal method for the options.
+
+    The front door for planning: ``method="auto"`` runs jump point search
+    on unweighted 8-connected grids without corner cutting and A*
+    otherwise; both give the optimal length, ``Plan.method`` says which
+    ran.  Use :func:`astar` for the paper's algorithm (its expansion counts
+    and tie rule) and :class:`Planner` for many queries on one map.
+
+    Parameters
+    ----------
+    grid : Grid
+        Real and virtual obstacles are blocked.
+    start, goal : (int, int), optional
+        ``(row, col)``; default ``grid.start`` and ``grid.goal``.
+    method : {"auto", "astar", "jps"}
+        As for :class:`Planner`.
+    connectivity, corner_cutting, heuristic, weights, on_virtual
+        As for :class:`Planner`.
+
+    Returns
+    -------
+    Plan
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[-1, 0, 0, 0],
+    ...                            [ 0, 1, 1, 0],
+    ...                            [ 0, 0, 0, -2]])
+    >>> plan = sn.shortest_path(grid)
+    >>> plan.method, round(plan.length, 4)
+    ('jps', 5.0)
+    >>> sn.shortest_path(grid, corner_cutting=True).method
+    'astar'
+    """
+    return Planner(grid, connectivity=connectivity, corner_cutting=corner_cutting,
+                   heuristic=heuristic, weights=weights, on_virtual=on_virtual,
+                   method=method).plan(start, goal)

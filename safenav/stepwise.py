@@ -32,8 +32,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import InvalidGridError, InvalidQueryError
-from .grid import Grid
+from .errors import InvalidQueryError
+from .grid import Grid, require_grid
 
 __all__ = ["NEIGHBOURS", "PaperResult", "paper_astar", "backtrack", "check_against_astar"]
 
@@ -146,8 +146,7 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
     >>> first["node"], first["G"], first["H"], first["F"], first["added"]
     ((0, 0), 0.0, 20.0, 20.0, ((0, 1),))
     """
-    if not isinstance(grid, Grid):
-        raise InvalidGridError(f"expected a safenav.Grid, got {type(grid).__name__}")
+    require_grid(grid)
     start = grid.check_endpoint(grid.start if start is None else start, "start")
     goal = grid.check_endpoint(grid.goal if goal is None else goal, "goal")
     for cell, what in ((start, "start"), (goal, "goal")):
@@ -253,7 +252,7 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
     import pandas as pd
 
     from .inflation import inflate
-    from .search import astar
+    from .search import shortest_path
 
     rows = []
     while len(rows) < n:
@@ -263,7 +262,7 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
             continue
         s, g = (tuple(int(v) for v in free[i]) for i in rng.choice(len(free), 2, replace=False))
         slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
-        fast = astar(grid, s, g, corner_cutting=corner_cutting, method=method)
+        fast = shortest_path(grid, s, g, corner_cutting=corner_cutting, method=method)
         agree = slow.found == fast.found and (not slow.found or abs(slow.cost - fast.cost) <= 1e-9)
         rows.append({"start": s, "goal": g, "found": slow.found, "cost_stepwise": slow.cost,
                      "cost_astar": fast.cost, "agree": bool(agree)})

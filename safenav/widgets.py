@@ -40,7 +40,7 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     -------
     (Figure, pandas.DataFrame)
         The map with the path, and one row of numbers (as in
-        :func:`safenav.figures.path_numbers`; ``gap`` says why no path was
+        :func:`safenav.paper.path_numbers`; ``gap`` says why no path was
         searched when the start or goal falls inside the rings).
 
     Examples
@@ -52,7 +52,8 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     (True, 5.414)
     """
     from . import plotting
-    from .figures import _table, astar, not_searched, path_numbers
+    from .paper import not_searched, numbers_table, path_numbers
+    from .search import astar
 
     if mode not in MODES:
         raise ValueError(f"mode must be one of {tuple(MODES)}, got {mode!r}")
@@ -77,7 +78,7 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     with plotting.style():
         fig = plotting.plot_grid(inflated, paths, labels=labels, ax=ax, units=units, title=title,
                                  mark_min=True)
-    return fig, _table([row])
+    return fig, numbers_table([row])
 
 
 def inflation_explorer(grid, *, max_layers=6, units="m"):

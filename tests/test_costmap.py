@@ -65,5 +65,5 @@ def test_soft_keeps_a_gap_open_that_one_ring_closes():
 def test_validation(kwargs):
     with pytest.raises(sn.InvalidGridError):
         soft_costmap(sn.Grid.from_codes([[1, 0, 0]]), **kwargs)
-    with pytest.raises(sn.InvalidGridError):
+    with pytest.raises(TypeError):
         soft_costmap(np.zeros((3, 3)))

@@ -8,7 +8,7 @@ import pytest
 from matplotlib.figure import Figure
 
 import safenav as sn
-from safenav import figures
+from safenav import figures, paper
 from safenav.paths import data_dir, figures_dir
 
 COLUMNS = ["layers", "found", "length", "length_m", "clear_min", "clear_min_m", "clear_mean",
@@ -17,20 +17,20 @@ COLUMNS = ["layers", "found", "length", "length_m", "clear_min", "clear_min_m", 
 
 @pytest.fixture(scope="module")
 def grid():
-    return figures.paper_grid()
+    return paper.paper_grid()
 
 
 @pytest.fixture(scope="module")
 def plans(grid):
-    return {k: sn.astar(sn.inflate(grid, layers=k), method="astar") for k in range(5)}
+    return {k: sn.astar(sn.inflate(grid, layers=k)) for k in range(5)}
 
 
 # ------------------------------------------------------------ the environment
 def test_committed_map_is_the_generator_output(grid):
-    assert (data_dir() / "paper_env.txt").read_text(encoding="utf-8") == figures.paper_env_text()
-    assert grid == figures.paper_environment()
-    assert grid.shape == (50, 50) and grid.resolution == figures.RESOLUTION == 0.1
-    assert grid.start == figures.START and grid.goal == figures.GOAL
+    assert (data_dir() / "paper_env.txt").read_text(encoding="utf-8") == paper.paper_env_text()
+    assert grid == paper.paper_environment()
+    assert grid.shape == (50, 50) and grid.resolution == paper.RESOLUTION == 0.1
+    assert grid.start == paper.START and grid.goal == paper.GOAL
     assert not grid.virtual.any()
     codes = set(np.unique(grid.codes()).tolist())
     assert codes == {-2, -1, 0, 1}
@@ -42,7 +42,7 @@ def test_map_file_in_paper_encoding():
     assert len(body) == 50
     rows = np.array([[int(v) for v in ln.split()] for ln in body])
     assert rows.shape == (50, 50)
-    assert np.array_equal(rows, figures.paper_environment().codes())
+    assert np.array_equal(rows, paper.paper_environment().codes())
     assert sum(ln.startswith("#") for ln in lines) >= 10          # the design is described
 
 
@@ -62,10 +62,10 @@ def test_border_walls_and_shapes(grid):
 
 
 def test_gaps_close_one_after_another(grid):
-    table = figures.gap_table(grid)
+    table = paper.gap_table(grid)
     assert table["width"].tolist() == [3, 5, 7]
     assert table["closes_at"].tolist() == [2, 3, 4]                # open while 2k + 1 <= width
-    for name, (lo, hi) in figures.GAPS.items():
+    for name, (lo, hi) in paper.GAPS.items():
         assert not grid.occupied[lo:hi + 1, 24:26].any()
         assert grid.occupied[lo - 1, 24:26].all() and grid.occupied[hi + 1, 24:26].all()
 
@@ -75,7 +75,7 @@ def test_classical_path_touches_and_squeezes(grid, plans):
     assert p.found
     c = sn.clearance(grid, p.path)
     assert c.min == 1.0                                            # touching an obstacle
-    assert figures.route_of(p) == "A"                              # the 3-cell gap
+    assert paper.route_of(p) == "A"                              # the 3-cell gap
     touching = p.path[c.values <= 1.0]
     # it touches the disc, a jamb of gap A and the diagonal wall
     assert any(c_ < 20 for _, c_ in touching) and any(22 <= c_ <= 27 for _, c_ in touching)
@@ -86,12 +86,12 @@ def test_one_ring_is_safe_on_the_same_route(grid, plans):
     p0, p1 = plans[0], plans[1]
     c1 = sn.clearance(grid, p1.path)
     assert p1.found and c1.min >= 2.0
-    assert figures.route_of(p1) == "A"
+    assert paper.route_of(p1) == "A"
     assert p0.length < p1.length < 1.1 * p0.length
 
 
 def test_two_rings_change_route_three_detour_four_block(grid, plans):
-    assert figures.route_of(plans[2]) == "B" and figures.route_of(plans[3]) == "C"
+    assert paper.route_of(plans[2]) == "B" and paper.route_of(plans[3]) == "C"
     lengths = [plans[k].length for k in range(4)]
     assert lengths == sorted(lengths) and len(set(lengths)) == 4
     for k in (2, 3):
@@ -105,32 +105,32 @@ def test_two_rings_change_route_three_detour_four_block(grid, plans):
 
 
 def test_second_query_slides_along_the_l(grid):
-    g = grid.with_endpoints(*figures.SECOND_QUERY)
+    g = grid.with_endpoints(*paper.SECOND_QUERY)
     for method in ("astar", "auto"):
-        p = sn.astar(g, method=method)
+        p = sn.shortest_path(g, method=method)
         c = sn.clearance(g, p.path)
         assert c.min == 1.0 and int((c.values < 1.5).sum()) >= 8
         under_foot = [(r, c_) for r, c_ in p.path.tolist() if r == 21 and 26 <= c_ <= 33]
-        assert len(under_foot) >= 6 and figures.route_of(p) == "B"
+        assert len(under_foot) >= 6 and paper.route_of(p) == "B"
 
 
 def test_touching_is_forced_not_a_tie_break(grid):
     # no path of the same length keeps more than one cell of clearance
-    assert figures.best_clearance(grid) == 1.0
-    assert figures.best_clearance(grid.with_endpoints(*figures.SECOND_QUERY)) == 1.0
+    assert paper.best_clearance(grid) == 1.0
+    assert paper.best_clearance(grid.with_endpoints(*paper.SECOND_QUERY)) == 1.0
     one = sn.inflate(grid, layers=1)
-    assert figures.best_clearance(one) >= 2.0
+    assert paper.best_clearance(one) >= 2.0
 
 
 def test_layer_table(grid):
-    t = figures.layer_table(grid, max_layers=5)
+    t = paper.layer_table(grid, max_layers=5)
     assert list(t.columns) == COLUMNS
     assert t["found"].tolist() == [True, True, True, True, False, False]
     assert t["gap"].tolist() == ["A", "A", "B", "C", "-", "start/goal inside rings"]
     assert t.loc["k=0", "clear_min"] == 1.0 and t.loc["k=1", "clear_min"] == 2.0
     assert t.loc["k=0", "adjacent"] > 0 and (t["adjacent"].iloc[1:] == 0).all()
     assert t.loc["k=1", "length_m"] == pytest.approx(0.1 * t.loc["k=1", "length"])
-    cmp = figures.comparison(grid)
+    cmp = paper.comparison(grid)
     assert cmp.loc["k=1", "clearance_x"] == 2.0 and 0 < cmp.loc["k=1", "longer_pct"] < 10
 
 
@@ -153,9 +153,9 @@ def test_fig1_steps_and_fig2_paper_cells():
     _, cells = figures.fig2()
     assert cells["equals paper Fig. 2"].all()
     assert cells.loc["one ring"].tolist()[:3] == [12, 10, 13]
-    ring = sn.inflate(sn.Grid.from_codes(np.where(np.array(figures.PAPER_FIG2) == 2, 0,
-                                                  figures.PAPER_FIG2)), layers=1)
-    assert ring.codes().tolist() == [list(r) for r in figures.PAPER_FIG2]
+    ring = sn.inflate(sn.Grid.from_codes(np.where(np.array(paper.PAPER_FIG2) == 2, 0,
+                                                  paper.PAPER_FIG2)), layers=1)
+    assert ring.codes().tolist() == [list(r) for r in paper.PAPER_FIG2]
 
 
 def test_fig3_stepwise_agrees(grid):

@@ -136,7 +136,7 @@ def test_queries_impossible_and_edge_cases():
                    dict(min_distance=float("inf"))):
         with pytest.raises(sn.InvalidQueryError):
             random_queries(g, **{"n": 1, "min_distance": 1, **kwargs})
-    with pytest.raises(sn.InvalidGridError):
+    with pytest.raises(TypeError):
         random_queries(np.zeros((3, 3)), 1)
 
 

@@ -100,7 +100,7 @@ def test_bad_inflation_arguments(kwargs, fragment):
 
 
 def test_inflate_needs_a_grid():
-    with pytest.raises(sn.InvalidGridError, match="Grid"):
+    with pytest.raises(TypeError, match="Grid"):
         sn.inflate(np.zeros((3, 3)), layers=1)
 
 

@@ -194,8 +194,8 @@ def test_jps_equals_astar_on_random_grids():
     found = unreachable = 0
     for occ, s, t in CASES:
         g = sn.Grid(occ)
-        p = sn.astar(g, s, t, method="jps")
-        q = sn.astar(g, s, t, method="astar")
+        p = sn.shortest_path(g, s, t, method="jps")
+        q = sn.astar(g, s, t)
         assert p.found == q.found, (occ.shape, s, t)
         assert p.method == "jps"
         assert_valid_path(g, p)
@@ -215,7 +215,7 @@ def test_jps_with_each_heuristic_and_reused_planner():
     g = sn.Grid(occ)
     free = [tuple(int(x) for x in f) for f in np.argwhere(~occ)]
     pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), size=(60, 2))]
-    ref = [sn.astar(g, s, t, method="astar").length for s, t in pairs]
+    ref = [sn.astar(g, s, t).length for s, t in pairs]
     for h in ("euclidean", "octile", "zero"):
         planner = sn.Planner(g, method="jps", heuristic=h)
         for (s, t), want, plan in zip(pairs, ref, planner.plan_many(pairs)):
@@ -228,7 +228,7 @@ def test_jps_is_deterministic():
     g = sn.Grid(rng.random((60, 60)) < 0.2)
     free = np.argwhere(g.free)
     s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
-    paths = {tuple(map(tuple, sn.astar(g, s, t).path.tolist())) for _ in range(3)}
+    paths = {tuple(map(tuple, sn.shortest_path(g, s, t).path.tolist())) for _ in range(3)}
     planner = sn.Planner(g)
     paths |= {tuple(map(tuple, planner.plan(s, t).path.tolist())) for _ in range(3)}
     assert len(paths) == 1
@@ -236,10 +236,10 @@ def test_jps_is_deterministic():
 
 def test_open_grid_needs_few_jump_points():
     g = sn.Grid(np.zeros((300, 400), bool))
-    p = sn.astar(g, (0, 0), (299, 399))
+    p = sn.shortest_path(g, (0, 0), (299, 399))
     assert p.method == "jps" and p.length == pytest.approx(299 * SQ2 + 100)
     assert p.expanded <= 3 and len(p.path) == 400
-    q = sn.astar(g, (150, 0), (150, 399))
+    q = sn.shortest_path(g, (150, 0), (150, 399))
     assert q.expanded <= 2 and q.path[:, 0].tolist() == [150] * 400
 
 
@@ -249,8 +249,8 @@ def test_forced_neighbours_without_corner_cutting():
     occ[3, :] = True
     occ[3, 6] = False
     g = sn.Grid(occ)
-    p = sn.astar(g, (0, 0), (6, 0), method="jps")
-    q = sn.astar(g, (0, 0), (6, 0), method="astar")
+    p = sn.shortest_path(g, (0, 0), (6, 0), method="jps")
+    q = sn.astar(g, (0, 0), (6, 0))
     assert p.length == pytest.approx(q.length) and p.found
     assert_valid_path(g, p)
     assert [3, 6] in p.path.tolist()
@@ -260,12 +260,12 @@ def test_forced_neighbours_without_corner_cutting():
 def test_auto_picks_jps_only_when_valid():
     g = sn.Grid(np.zeros((5, 5), bool))
     assert sn.Planner(g).method == "jps"
-    assert sn.astar(g, (0, 0), (4, 4)).method == "jps"
+    assert sn.shortest_path(g, (0, 0), (4, 4)).method == "jps"
     assert sn.Planner(g, corner_cutting=True).method == "astar"
     assert sn.Planner(g, connectivity=4).method == "astar"
     assert sn.Planner(g, weights=np.ones((5, 5))).method == "astar"
     assert sn.Planner(g, method="astar").method == "astar"
-    assert sn.astar(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
+    assert sn.shortest_path(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
 
 
 @pytest.mark.parametrize("kwargs, fragment", [
@@ -275,40 +275,40 @@ def test_auto_picks_jps_only_when_valid():
 ])
 def test_jps_refuses_invalid_options(kwargs, fragment):
     g = sn.Grid(np.zeros((3, 3), bool))
-    with pytest.raises(sn.InvalidGridError, match=fragment) as err:
+    with pytest.raises(sn.InvalidOptionError, match=fragment) as err:
         sn.Planner(g, method="jps", **kwargs)
     assert "method='astar'" in str(err.value)
 
 
 def test_jps_start_is_goal_and_blocked_ends():
     g = sn.Grid.from_codes([[0, 0, 1], [0, 1, 0], [1, 0, 0]])
-    p = sn.astar(g, (1, 0), (1, 0), method="jps")
+    p = sn.shortest_path(g, (1, 0), (1, 0), method="jps")
     assert p.found and p.reason == "start_is_goal" and p.path.tolist() == [[1, 0]] and p.length == 0
-    q = sn.astar(g, (0, 0), (2, 2), method="jps")  # the diagonal would cut two corners
+    q = sn.shortest_path(g, (0, 0), (2, 2), method="jps")  # the diagonal would cut two corners
     assert not q.found and q.reason == "no_path" and q.path.shape == (0, 2)
     iso = sn.Grid.from_codes([[0, 1, 0]])
-    assert not sn.astar(iso, (0, 0), (0, 2), method="jps").found
+    assert not sn.shortest_path(iso, (0, 0), (0, 2), method="jps").found
 
 
 def test_jps_respects_virtual_cells_and_escape_falls_back_to_astar():
     base = sn.Grid.from_codes([[0] * 9, [0, 1] + [0] * 7] + [[0] * 9] * 3)
     g = sn.inflate(base, layers=1)
-    p = sn.astar(g, (4, 0), (0, 8))
+    p = sn.shortest_path(g, (4, 0), (0, 8))
     assert p.method == "jps" and p.found
     assert not g.virtual[p.path[:, 0], p.path[:, 1]].any()
     assert_valid_path(g, p)
     with pytest.raises(sn.InvalidQueryError):
-        sn.astar(g, (1, 2), (4, 8))
-    e = sn.astar(g, (1, 2), (4, 8), on_virtual="escape")
+        sn.shortest_path(g, (1, 2), (4, 8))
+    e = sn.shortest_path(g, (1, 2), (4, 8), on_virtual="escape")
     assert e.found and e.method == "astar" and e.escaped >= 1
     # escape allowed but not needed: JPS still runs
-    assert sn.astar(g, (4, 0), (0, 8), on_virtual="escape").method == "jps"
+    assert sn.shortest_path(g, (4, 0), (0, 8), on_virtual="escape").method == "jps"
 
 
 def test_expanded_counts_jump_points_and_message_says_so():
     g = sn.Grid(np.zeros((50, 50), bool))
-    p = sn.astar(g, (0, 0), (49, 20))
-    q = sn.astar(g, (0, 0), (49, 20), method="astar")
+    p = sn.shortest_path(g, (0, 0), (49, 20))
+    q = sn.astar(g, (0, 0), (49, 20))
     assert p.expanded < q.expanded and "jump points" in p.message
 
 
@@ -368,7 +368,7 @@ def test_open_list_growth_resumes_the_search(method):
     g = sn.Grid(rng.random((120, 150)) < 0.25)
     free = np.argwhere(g.free)
     s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
-    want = sn.astar(g, s, t, method=method)
+    want = sn.shortest_path(g, s, t, method=method)
     planner = sn.Planner(g, method=method)
     margin = len(planner._stack[0]) - 256
     planner._heap = [a[: margin + 20].copy() for a in planner._heap]

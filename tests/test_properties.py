@@ -47,7 +47,7 @@ def assert_valid(grid, plan, corner_cutting=False):
 def test_paths_are_valid(q, corner_cutting, method):
     occ, s, t = q
     g = sn.Grid(occ)
-    plan = sn.astar(g, s, t, corner_cutting=corner_cutting,
+    plan = sn.shortest_path(g, s, t, corner_cutting=corner_cutting,
                     method="astar" if corner_cutting else method)
     assert_valid(g, plan, corner_cutting)
 

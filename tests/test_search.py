@@ -23,7 +23,7 @@ def test_diagonal_costs_sqrt2_and_paper_units():
         S..
         ...
         ..G""")
-    p = sn.astar(g, method="astar")
+    p = sn.astar(g)
     assert p.path.tolist() == [[0, 0], [1, 1], [2, 2]]
     assert p.length == pytest.approx(2 * SQ2)
     assert p.cost == pytest.approx(20 * SQ2)  # the paper's 10 x Euclidean per step
@@ -34,11 +34,11 @@ def test_detour_around_wall_exact_path():
         S.#..
         ..#..
         ....G""")
-    p = sn.astar(g, method="astar")
+    p = sn.astar(g)
     # (1, 1) -> (2, 2) would cut the wall's corner at (1, 2)
     assert p.path.tolist() == [[0, 0], [1, 1], [2, 1], [2, 2], [2, 3], [2, 4]]
     assert p.length == pytest.approx(SQ2 + 4)
-    literal = sn.astar(g, corner_cutting=True, method="astar")
+    literal = sn.astar(g, corner_cutting=True)
     assert literal.path.tolist() == [[0, 0], [1, 1], [2, 2], [2, 3], [2, 4]]
 
 
@@ -55,8 +55,8 @@ def test_corner_cutting_difference():
     g2 = grid_from_text("""
         S#.
         ..G""")
-    assert sn.astar(g2, method="astar").path.tolist() == [[0, 0], [1, 0], [1, 1], [1, 2]]
-    assert sn.astar(g2, corner_cutting=True, method="astar").path.tolist() == [[0, 0], [1, 1], [1, 2]]
+    assert sn.astar(g2).path.tolist() == [[0, 0], [1, 0], [1, 1], [1, 2]]
+    assert sn.astar(g2, corner_cutting=True).path.tolist() == [[0, 0], [1, 1], [1, 2]]
     g3 = grid_from_text("""
         S#.
         .#G
@@ -70,7 +70,7 @@ def test_four_connectivity():
         S..
         ...
         ..G""")
-    p = sn.astar(g, connectivity=4, method="astar")
+    p = sn.astar(g, connectivity=4)
     assert p.length == 4.0 and len(p.path) == 5
     steps = np.abs(np.diff(p.path, axis=0)).sum(axis=1)
     assert (steps == 1).all()
@@ -86,7 +86,7 @@ def test_no_path_is_explicit():
     assert p.path.shape == (0, 2) and p.path.dtype.kind == "i"
     assert np.isinf(p.length) and np.isinf(p.cost)
     assert p.reason == "no_path" and "no path" in p.message
-    assert sn.astar(g, method="astar").expanded == 4
+    assert sn.astar(g).expanded == 4
 
 
 def test_start_equals_goal():
@@ -101,7 +101,7 @@ def test_virtual_cells_block_the_search():
         S.v.G
         ..v..
         .....""")
-    p = sn.astar(g, method="astar")
+    p = sn.astar(g)
     assert not g.virtual[p.path[:, 0], p.path[:, 1]].any()
     assert p.path.tolist() == [[0, 0], [1, 1], [2, 1], [2, 2], [2, 3], [1, 4], [0, 4]]
     assert p.length == pytest.approx(4 + 2 * SQ2)
@@ -113,14 +113,14 @@ def test_weights_change_the_route_not_the_length_units():
         .....""")
     w = np.ones(g.shape)
     w[0, 1:4] = 5.0
-    p = sn.astar(g, weights=w, method="astar")
+    p = sn.astar(g, weights=w)
     assert p.path.tolist() == [[0, 0], [1, 1], [1, 2], [1, 3], [0, 4]]
     assert p.length == pytest.approx(2 + 2 * SQ2)
     assert p.cost == pytest.approx(10 * (2 + 2 * SQ2))
     # weights multiply the step that enters a cell
     w2 = np.ones(g.shape)
     w2[0, 4] = 3.0
-    p2 = sn.astar(g, weights=w2, method="astar")
+    p2 = sn.astar(g, weights=w2)
     assert p2.cost == pytest.approx(10 * (3 + 3))
 
 
@@ -133,16 +133,16 @@ def test_bad_weights(weights, fragment):
     g = grid_from_text("""
         S...G
         .....""")
-    with pytest.raises(sn.InvalidGridError, match=fragment):
+    with pytest.raises(sn.InvalidOptionError, match=fragment):
         sn.astar(g, weights=weights)
 
 
 def test_tie_breaking_is_deterministic_and_prefers_larger_g():
     g = sn.Grid(np.zeros((9, 9), bool))
-    paths = {tuple(map(tuple, sn.astar(g, start=(0, 0), goal=(4, 8), method="astar").path)) for _ in range(5)}
+    paths = {tuple(map(tuple, sn.astar(g, start=(0, 0), goal=(4, 8)).path)) for _ in range(5)}
     assert len(paths) == 1
     # with larger-G-first ties A* runs straight to the goal: only path cells are expanded
-    p = sn.astar(g, start=(0, 0), goal=(0, 8), method="astar")
+    p = sn.astar(g, start=(0, 0), goal=(0, 8))
     assert p.expanded == 9
 
 
@@ -176,8 +176,21 @@ def test_missing_start_or_goal():
     (dict(method="dstar"), "method"),
 ])
 def test_invalid_options(kwargs, fragment):
-    with pytest.raises(sn.InvalidGridError, match=fragment):
-        sn.astar(grid_from_text("S.G"), **kwargs)
+    with pytest.raises(sn.InvalidOptionError, match=fragment):
+        sn.shortest_path(grid_from_text("S.G"), **kwargs)
+
+
+def test_astar_always_runs_astar_and_refuses_another_method():
+    g = grid_from_text("S...G")
+    assert sn.astar(g).method == "astar"
+    assert sn.shortest_path(g).method == "jps"
+    with pytest.raises(sn.InvalidOptionError, match="shortest_path"):
+        sn.astar(g, method="jps")
+
+
+def test_not_a_grid_is_a_type_error():
+    with pytest.raises(TypeError, match="safenav.Grid"):
+        sn.astar([[0, 0]])
 
 
 def test_start_on_virtual_cell_raises_naming_cell_and_ring():
@@ -228,7 +241,7 @@ def test_planner_reuses_work_arrays_across_queries():
     pairs = [((0, 0), (39, 39)), ((0, 39), (39, 39)), ((0, 0), (0, 39))] * 3
     batch = planner.plan_many(pairs)
     for (s, t), p in zip(pairs, batch):
-        q = sn.astar(g, start=s, goal=t, method="astar")
+        q = sn.astar(g, start=s, goal=t)
         assert q.found == p.found and q.length == p.length
         assert np.array_equal(q.path, p.path)
 
@@ -293,9 +306,9 @@ def test_optimal_against_independent_dijkstra(seed):
         heuristic = ["euclidean", "octile", "zero"][i % 3]
         method = "astar" if weights is not None or i % 2 else "auto"
         g = sn.Grid(occ)
-        plan = sn.astar(g, s, t, connectivity=connectivity, corner_cutting=corner_cutting,
-                        weights=weights, heuristic=heuristic,
-                        method=method if (connectivity == 8 and not corner_cutting) else "astar")
+        plan = sn.shortest_path(g, s, t, connectivity=connectivity, corner_cutting=corner_cutting,
+                                weights=weights, heuristic=heuristic,
+                                method=method if (connectivity == 8 and not corner_cutting) else "astar")
         want = oracle_lengths(occ, s, connectivity=connectivity, corner_cutting=corner_cutting,
                               weights=weights)[t]
         if np.isinf(want):

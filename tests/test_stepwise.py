@@ -151,7 +151,7 @@ def test_random_grids_match_astar(corner_cutting):
         s, g = (tuple(int(v) for v in free[j]) for j in rng.choice(len(free), 2, replace=False))
         slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
         for method in ("astar", "auto"):
-            fast = sn.astar(grid, s, g, corner_cutting=corner_cutting, method=method)
+            fast = sn.shortest_path(grid, s, g, corner_cutting=corner_cutting, method=method)
             assert slow.found == fast.found, (i, s, g, method)
             if slow.found:
                 assert slow.cost == pytest.approx(fast.cost, abs=1e-9), (i, s, g, method)

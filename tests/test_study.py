@@ -56,7 +56,7 @@ def test_rows_match_a_direct_plan(serial):
                          rng=np.random.Generator(np.random.PCG64(
                              np.random.SeedSequence(5, spawn_key=(int(row.map_id),)).spawn(3)[0])))
     s, t = (int(row.start_r), int(row.start_c)), (int(row.goal_r), int(row.goal_c))
-    plan = sn.astar(sn.inflate(grid, layers=1), s, t, method="astar")  # the study's planner
+    plan = sn.astar(sn.inflate(grid, layers=1), s, t)  # the study's planner
     assert plan.length == pytest.approx(row.length) and plan.expanded == row.expanded
     assert sn.clearance(grid, plan.path).min == pytest.approx(row.min_clearance)
     from safenav.robot import body_clearance
