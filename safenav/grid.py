@@ -10,7 +10,7 @@ import os
 
 import numpy as np
 
-from .errors import InvalidGridError, InvalidQueryError, MapTooLargeError
+from .errors import InvalidGridError, InvalidOptionError, InvalidQueryError, MapTooLargeError
 
 __all__ = [
     "require_grid",
@@ -22,6 +22,8 @@ __all__ = [
     "CODES",
     "Grid",
     "check_size",
+    "RESOLUTION_RANGE",
+    "check_resolution",
 ]
 
 FREE = 0
@@ -34,6 +36,37 @@ CODES = (GOAL, START, FREE, OBSTACLE, VIRTUAL)
 
 #: Bytes per cell that loading, inflating and searching a map may need at peak.
 BYTES_PER_CELL = 64
+#: The resolutions (metres per cell) a grid accepts: a nanometre to a million kilometres.
+#: Anything outside is a typo or a hostile file, and would overflow a radius-to-cells conversion.
+RESOLUTION_RANGE = (1e-9, 1e9)
+
+
+def check_resolution(resolution, what="resolution"):
+    """``resolution`` as a float in :data:`RESOLUTION_RANGE`, else :class:`InvalidGridError`.
+
+    The loaders and the :class:`Grid` constructor apply the same rule.
+
+    Examples
+    --------
+    >>> check_resolution("0.05")
+    0.05
+    >>> check_resolution(1e-320)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidGridError: resolution must be a number of metres per cell in [1e-09, 1000000000.0], got 1e-320
+    """
+    if isinstance(resolution, (bool, np.bool_)):
+        raise InvalidGridError(f"{what} must be a number of metres per cell, got {resolution!r}")
+    try:
+        res = float(resolution)
+    except (TypeError, ValueError, OverflowError):
+        shown = repr(resolution) if len(repr(resolution)) <= 60 else type(resolution).__name__
+        raise InvalidGridError(f"{what} must be a number of metres per cell, got {shown}") from None
+    lo, hi = RESOLUTION_RANGE
+    if not (lo <= res <= hi):  # also refuses nan and inf
+        raise InvalidGridError(f"{what} must be a number of metres per cell in [{lo!r}, {hi!r}], "
+                               f"got {res!r}")
+    return res
 
 
 def _available_memory():
@@ -106,6 +139,26 @@ def _as_cell(cell, shape, what):
     return (r, c)
 
 
+def _as_occupancy(occupancy, shape):
+    """``occupancy`` as a read-only int8 array of -1..100, or None."""
+    if occupancy is None:
+        return None
+    a = np.asarray(occupancy)
+    if a.shape != shape:
+        raise InvalidGridError(f"occupancy has shape {a.shape}, expected {shape}")
+    if a.dtype.kind not in "iu":
+        if a.dtype.kind != "f" or not np.isfinite(a).all() or (a != np.round(a)).any():
+            raise InvalidGridError(f"occupancy must hold integers -1..100, got dtype {a.dtype}")
+    bad = (a < -1) | (a > 100)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise InvalidGridError(f"occupancy must be -1 (unknown) or 0..100; cell ({r}, {c}) is "
+                               f"{a[r, c].item()!r}")
+    out = np.array(a, dtype=np.int8, copy=True)
+    out.setflags(write=False)
+    return out
+
+
 def _as_bool_layer(array, name, shape=None):
     a = np.asarray(array)
     if a.ndim != 2:
@@ -151,6 +204,13 @@ class Grid:
         kept so that a ROS map round-trips.  Default ``(0, 0, 0)``.
     name : str, optional
         A label (the file a map came from, say).
+    occupancy : array_like of int, optional
+        The graded occupancy a ROS map file gives each cell, as map_server
+        publishes it: ``0`` free .. ``100`` occupied, ``-1`` unknown
+        (``int8``, read-only).  Kept for information and for soft costs
+        (:meth:`occupancy_weights`); planning uses ``occupied`` and
+        ``virtual`` only.  ``None`` (the default) for maps without one.
+        :meth:`replace` keeps it; ``==`` ignores it.
 
     Attributes
     ----------
@@ -173,10 +233,10 @@ class Grid:
     [[-1, 0, 1], [0, 0, 1], [0, 0, -2]]
     """
 
-    __slots__ = ("occupied", "virtual", "start", "goal", "resolution", "origin", "name")
+    __slots__ = ("occupied", "virtual", "start", "goal", "resolution", "origin", "name", "occupancy")
 
     def __init__(self, occupied, *, virtual=None, start=None, goal=None,
-                 resolution=1.0, origin=(0.0, 0.0, 0.0), name=None):
+                 resolution=1.0, origin=(0.0, 0.0, 0.0), name=None, occupancy=None):
         occ = _as_bool_layer(occupied, "occupied")
         check_size(occ.shape, what=name or "grid", bytes_per_cell=1)
         if virtual is None:
@@ -187,12 +247,7 @@ class Grid:
             if (virt & occ).any():
                 virt = virt & ~occ
                 virt.setflags(write=False)
-        try:
-            res = float(resolution)
-        except (TypeError, ValueError):
-            raise InvalidGridError(f"resolution must be a number, got {resolution!r}") from None
-        if not np.isfinite(res) or res <= 0:
-            raise InvalidGridError(f"resolution must be a positive finite number of metres per cell, got {resolution!r}")
+        res = check_resolution(resolution)
         try:
             org = tuple(float(v) for v in origin)
         except (TypeError, ValueError):
@@ -208,6 +263,7 @@ class Grid:
         object.__setattr__(self, "resolution", res)
         object.__setattr__(self, "origin", org)
         object.__setattr__(self, "name", None if name is None else str(name))
+        object.__setattr__(self, "occupancy", _as_occupancy(occupancy, occ.shape))
 
     def __setattr__(self, key, value):
         raise AttributeError("Grid is immutable; use Grid.replace(...) for a modified copy")
@@ -308,13 +364,55 @@ class Grid:
     def replace(self, **changes):
         """A copy with some fields replaced (``virtual=``, ``start=``, ...)."""
         fields = {k: getattr(self, k) for k in ("occupied", "virtual", "start", "goal",
-                                               "resolution", "origin", "name")}
+                                               "resolution", "origin", "name", "occupancy")}
         unknown = set(changes) - set(fields)
         if unknown:
             raise TypeError(f"Grid.replace got unknown fields {sorted(unknown)}")
         fields.update(changes)
         occupied = fields.pop("occupied")
         return Grid(occupied, **fields)
+
+    def occupancy_weights(self, *, alpha=1.0):
+        """Per-cell weights for the soft-cost planner from :attr:`occupancy`.
+
+        ``weight = 1 + alpha * occupancy / 100`` on cells with an occupancy
+        0..100, and ``1 + alpha`` on unknown cells (-1), so that
+        ``sn.astar(grid, weights=grid.occupancy_weights(alpha=4))`` prefers
+        cells a ROS scale-mode map calls freer.
+
+        Parameters
+        ----------
+        alpha : float
+            Extra cost, in multiples of a free step, of a fully occupied cell
+            (finite, >= 0).
+
+        Returns
+        -------
+        ndarray of float64, shape ``grid.shape``
+
+        Raises
+        ------
+        InvalidGridError
+            When the grid has no occupancy layer.
+        InvalidOptionError
+            For a negative or non-finite ``alpha`` (:class:`TypeError` for a non-number).
+
+        Examples
+        --------
+        >>> g = Grid([[0, 0, 1]], occupancy=[[0, 50, 100]])
+        >>> g.occupancy_weights(alpha=2).tolist()
+        [[1.0, 2.0, 3.0]]
+        """
+        if isinstance(alpha, (bool, np.bool_)) or not isinstance(alpha, (int, float, np.integer, np.floating)):
+            raise TypeError(f"alpha must be a number, got {type(alpha).__name__}")
+        a = float(alpha)
+        if not np.isfinite(a) or a < 0:
+            raise InvalidOptionError(f"alpha must be a finite number >= 0, got {alpha!r}")
+        if self.occupancy is None:
+            raise InvalidGridError("this grid has no occupancy layer (only ROS map files give one)")
+        occ = self.occupancy.astype(np.float64)
+        occ[self.occupancy < 0] = 100.0
+        return 1.0 + a * occ / 100.0
 
     def with_endpoints(self, start=None, goal=None):
         """A copy with a new start and/or goal (``None`` keeps the current one)."""

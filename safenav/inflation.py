@@ -8,9 +8,13 @@ obstacles (:mod:`scipy.ndimage`), never from a loop over cells and obstacles:
 * ``layers=k`` with the default Chebyshev metric marks every free cell within
   ``k`` king moves of an obstacle: ``k`` square rings, exactly the paper's
   Fig. 2 for ``k = 1``; ``layers=0`` is the classical planner.
-* ``radius=r`` (metres, via ``grid.resolution``) with the Euclidean metric
+* ``radius_m=r`` (metres, via ``grid.resolution``) with the Euclidean metric
   marks a disc of radius ``r`` around every obstacle cell centre, the
   footprint of a round robot.
+
+Any amount larger than the map is the same as the map's own size (every cell
+is then within reach of every obstacle), so it is clamped before any work:
+``layers=10**9`` or ``radius_m=1e300`` answer as fast as ``layers=max(shape)``.
 
 Inflation is always recomputed from the real obstacles: virtual cells already
 in the grid are replaced, so ``inflate(inflate(g, layers=3), layers=1)`` equals
@@ -23,34 +27,88 @@ import numbers
 import numpy as np
 from scipy import ndimage
 
-from .errors import InvalidGridError
+from .errors import InvalidOptionError
 from .grid import require_grid
 
-__all__ = ["inflate", "obstacle_distance", "METRICS"]
+__all__ = ["inflate", "obstacle_distance", "check_metric", "radius_to_cells", "METRICS"]
 
 #: Metrics accepted by :func:`inflate` and :func:`obstacle_distance`.
 METRICS = ("chebyshev", "euclidean")
 
 
-def _check_metric(metric):
+def check_metric(metric):
+    """Return ``metric`` if it is one of :data:`METRICS`.
+
+    Raises
+    ------
+    TypeError
+        For a metric that is not a string.
+    InvalidOptionError
+        For an unknown metric name.
+
+    Examples
+    --------
+    >>> check_metric("euclidean")
+    'euclidean'
+    >>> check_metric("manhattan")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: metric must be one of ('chebyshev', 'euclidean'), got 'manhattan'
+    """
+    if not isinstance(metric, str):
+        raise TypeError(f"metric must be a string, one of {METRICS}, got {type(metric).__name__}")
     if metric not in METRICS:
-        raise InvalidGridError(f"metric must be one of {METRICS}, got {metric!r}")
+        shown = repr(metric) if len(metric) <= 40 else repr(metric[:40]) + "..."
+        raise InvalidOptionError(f"metric must be one of {METRICS}, got {shown}")
     return metric
 
 
 def _check_amount(value, name, *, integer):
+    """``value`` as a finite number >= 0 (an int for ``integer``), never overflowing."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise InvalidGridError(f"{name} must be a {'whole ' if integer else ''}number, got {value!r}")
-    v = float(value)
+        raise TypeError(f"{name} must be a {'whole ' if integer else ''}number, got "
+                        f"{type(value).__name__}")
+    if integer and isinstance(value, numbers.Integral):
+        v = int(value)
+        if v < 0:
+            raise InvalidOptionError(f"{name} must be >= 0, got {v if v.bit_length() < 64 else 'a huge negative int'}")
+        return v
+    try:
+        v = float(value)
+    except OverflowError:  # a huge Fraction or similar: larger than any map
+        return math.inf
     if math.isnan(v) or math.isinf(v):
-        raise InvalidGridError(f"{name} must be finite, got {value!r}")
+        raise InvalidOptionError(f"{name} must be finite, got {value!r}")
     if v < 0:
-        raise InvalidGridError(f"{name} must be >= 0, got {value!r}")
+        raise InvalidOptionError(f"{name} must be >= 0, got {value!r}")
     if integer:
         if not v.is_integer():
-            raise InvalidGridError(f"{name} must be a whole number of rings, got {value!r}")
+            raise InvalidOptionError(f"{name} must be a whole number of rings, got {value!r}")
         return int(v)
     return v
+
+
+def radius_to_cells(radius_m, resolution, limit):
+    """``radius_m / resolution`` (cells), clamped to ``limit`` without ever overflowing.
+
+    A radius of more than ``limit`` cells (the map's own extent) inflates
+    exactly as ``limit`` does, so it is returned as ``limit``; the division
+    is never done when it could overflow (a resolution of 1e-300, a radius of
+    1e300).
+
+    Examples
+    --------
+    >>> radius_to_cells(0.25, 0.05, 100)
+    5.0
+    >>> radius_to_cells(1e300, 1e-9, 100)
+    100.0
+    """
+    r, res, limit = float(radius_m), float(resolution), float(limit)
+    if not (res > 0 and math.isfinite(res)):
+        raise InvalidOptionError(f"resolution must be positive and finite, got {resolution!r}")
+    if r >= limit * res:  # limit * res cannot overflow: limit is a map extent, res <= 1e9
+        return limit
+    return r / res
 
 
 def obstacle_distance(grid, *, metric="euclidean"):
@@ -76,7 +134,7 @@ def obstacle_distance(grid, *, metric="euclidean"):
     [[0.0, 1.0, 2.0, 3.0]]
     """
     require_grid(grid)
-    _check_metric(metric)
+    check_metric(metric)
     occ = grid.occupied
     if not occ.any():
         return np.full(grid.shape, np.inf)
@@ -187,11 +245,11 @@ def _ring_mask(occ, k, metric):
     return _unpack_rows(out, occ.shape[1])
 
 
-def inflate(grid, layers=None, *, radius=None, metric=None):
+def inflate(grid, layers=None, *, radius_m=None, metric=None, **removed):
     """Mark virtual obstacles (code 2) around every real obstacle.
 
     Give exactly one of ``layers`` (a whole number of rings, in cells) or
-    ``radius`` (metres, converted with ``grid.resolution``).
+    ``radius_m`` (metres, converted with ``grid.resolution``).
 
     Parameters
     ----------
@@ -201,13 +259,15 @@ def inflate(grid, layers=None, *, radius=None, metric=None):
     layers : int, optional
         Number of rings.  A free cell becomes virtual when its distance to the
         nearest obstacle cell is at most ``layers``.  ``0`` gives no virtual
-        cells (the classical planner).
-    radius : float, optional
-        Inflation radius in metres.
+        cells (the classical planner).  Any number beyond the map's size is
+        clamped to it (same result, no extra work).
+    radius_m : float, optional
+        Inflation radius in metres (``radius_m / grid.resolution`` cells,
+        clamped to the map's diagonal).
     metric : {"chebyshev", "euclidean"}, optional
         Distance between cell centres.  Default: ``"chebyshev"`` with
-        ``layers`` (the paper's square rings), ``"euclidean"`` with ``radius``
-        (a disc).
+        ``layers`` (the paper's square rings), ``"euclidean"`` with
+        ``radius_m`` (a disc).
 
     Returns
     -------
@@ -218,9 +278,12 @@ def inflate(grid, layers=None, *, radius=None, metric=None):
 
     Raises
     ------
-    InvalidGridError
+    InvalidOptionError
         For a negative, non-finite or (for ``layers``) fractional amount, for
-        both or neither of ``layers`` and ``radius``, or an unknown metric.
+        both or neither of ``layers`` and ``radius_m``, or an unknown metric.
+    TypeError
+        For a non-Grid, a non-numeric amount, or the old ``radius=`` keyword
+        (renamed ``radius_m=``).
 
     Examples
     --------
@@ -238,17 +301,29 @@ def inflate(grid, layers=None, *, radius=None, metric=None):
      [0 0 2 1 2 0 0]
      [0 0 2 1 2 0 0]
      [0 0 2 2 2 0 0]]
+
+    A huge amount is clamped to the map: every free cell becomes virtual.
+
+    >>> int(sn.inflate(g, layers=10**9).virtual.sum()), int(g.free.sum())
+    (25, 25)
     """
+    if removed:
+        if "radius" in removed:
+            raise TypeError("inflate() no longer takes radius=; the radius is in metres: "
+                            "use radius_m= (e.g. inflate(grid, radius_m=0.3))")
+        raise TypeError(f"inflate() got unexpected keyword arguments {sorted(removed)}")
     require_grid(grid)
-    if (layers is None) == (radius is None):
-        raise InvalidGridError("give exactly one of layers= (rings of cells) or radius= (metres)")
+    if (layers is None) == (radius_m is None):
+        raise InvalidOptionError("give exactly one of layers= (rings of cells) or radius_m= (metres)")
+    rows, cols = grid.shape
     if layers is not None:
         k = _check_amount(layers, "layers", integer=True)
-        metric = _check_metric(metric or "chebyshev")
+        metric = check_metric("chebyshev" if metric is None else metric)
+        k = min(k, math.ceil(math.hypot(rows, cols)))  # a ball this big covers the map
     else:
-        r = _check_amount(radius, "radius", integer=False)
-        metric = _check_metric(metric or "euclidean")
-        k = r / grid.resolution
+        r = _check_amount(radius_m, "radius_m", integer=False)
+        metric = check_metric("euclidean" if metric is None else metric)
+        k = radius_to_cells(r, grid.resolution, float(math.hypot(rows, cols)))
     occ = grid.occupied
     if k == 0 or not occ.any():
         virtual = np.zeros(grid.shape, dtype=bool)

@@ -15,20 +15,29 @@ suffix                 format                                    keeps
 =====================  ========================================  ============
 
 Every loader raises :class:`~safenav.errors.MapFormatError` (naming the file
-and, where it applies, the line) for a missing or malformed file.  A writer
+and, where it applies, the key and the line) for a missing or malformed file.
+
+Hostile files are refused quickly and in bounded memory: only regular files
+are read (a FIFO, ``/dev/zero`` or a directory is refused before a byte is
+read, so nothing hangs), a map may have at most :data:`MAX_CELLS` cells
+(50,000,000 by default; ``load_map(path, max_cells=...)`` raises it), which is
+checked on the size a header declares before anything is decoded, a map file
+may have at most ``8 * max_cells`` bytes + 1 MiB (a ROS YAML 1 MiB), and
+error messages show a bounded excerpt of a bad value, never its full repr.  A writer
 whose format cannot hold virtual cells refuses a grid that has some unless
 ``virtual="free"`` (or ``"occupied"``) is passed.
 """
 
 from ..errors import MapFormatError
-from ._common import as_path, check_grid
+from ._common import MAX_CELLS, as_path, check_grid, check_max_cells
 from .codes import read_codes, write_codes
 from .image import read_image, write_image
 from .movingai import Scenario, load_scenarios, read_movingai, save_scenarios, write_movingai
 from .npy import read_npy, write_npy
 from .ros import read_ros, write_ros
 
-__all__ = ["load_map", "save_map", "load_scenarios", "save_scenarios", "Scenario", "SUFFIXES"]
+__all__ = ["load_map", "save_map", "load_scenarios", "save_scenarios", "Scenario", "SUFFIXES",
+           "MAX_CELLS"]
 
 _FORMATS = {
     ".map": (read_movingai, write_movingai),
@@ -54,7 +63,7 @@ def _format(path):
     return _FORMATS[suffix]
 
 
-def load_map(path, *, resolution=None, **opts):
+def load_map(path, *, resolution=None, max_cells=MAX_CELLS, **opts):
     """Load a map file into a :class:`~safenav.grid.Grid`, choosing the format by suffix.
 
     Parameters
@@ -65,9 +74,12 @@ def load_map(path, *, resolution=None, **opts):
         the working directory; a ROS YAML's image is relative to the YAML.
     resolution : float, optional
         Metres per cell, overriding what the file says (or the default 1.0).
+    max_cells : int
+        Ceiling on the map's cells (default :data:`MAX_CELLS`, 50,000,000),
+        checked on the size the file declares before anything is decoded.
     **opts
-        Passed to the format's reader: ``unknown="occupied"|"free"`` for ROS
-        maps, ``threshold=128`` for images.
+        Passed to the format's reader: ``unknown="occupied"|"free"`` and
+        ``rule="ros1"|"nav2"`` for ROS maps, ``threshold=128`` for images.
 
     Returns
     -------
@@ -77,8 +89,10 @@ def load_map(path, *, resolution=None, **opts):
     Raises
     ------
     MapFormatError
-        For an unknown suffix, a missing file ("file not found") or a
-        malformed one.
+        For an unknown suffix, a missing file ("file not found"), a path that
+        is not a regular file, a map above the ceiling, or a malformed file.
+    TypeError
+        For a path that is not a str or os.PathLike (a BytesIO, say).
 
     Examples
     --------
@@ -95,8 +109,9 @@ def load_map(path, *, resolution=None, **opts):
     safenav.errors.MapFormatError: nowhere.map: file not found
     """
     path = as_path(path)
+    max_cells = check_max_cells(max_cells)
     reader, _ = _format(path)
-    grid = reader(path, **opts)
+    grid = reader(path, max_cells=max_cells, **opts)
     if resolution is not None:
         grid = grid.replace(resolution=resolution)
     return grid

@@ -16,7 +16,8 @@ import numpy as np
 
 from ..errors import MapFormatError
 from ..grid import CODES
-from ._common import as_path, check_grid, decode_text, from_codes, read_bytes, sized
+from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, decode_text,
+                      from_codes, max_bytes_for, read_bytes, sized)
 
 __all__ = ["read_codes", "write_codes"]
 
@@ -45,12 +46,14 @@ def _header(path, lineno, key, value, meta):
         meta["origin"] = tuple(numbers)
 
 
-def read_codes(path):
+def read_codes(path, *, max_cells=MAX_CELLS):
     """Read a text file of paper codes.
 
     Parameters
     ----------
     path : str or os.PathLike
+    max_cells : int
+        Ceiling on the map's cells (default :data:`~safenav.formats.MAX_CELLS`).
 
     Returns
     -------
@@ -78,9 +81,10 @@ def read_codes(path):
     ([[-1, 0, 1], [0, 2, -2]], 0.5, (0, 0), (1, 2))
     """
     path = as_path(path)
-    text = decode_text(path, read_bytes(path))
+    max_cells = check_max_cells(max_cells)
+    text = decode_text(path, read_bytes(path, max_bytes=max_bytes_for(max_cells)))
     rows, meta, width = [], {}, None
-    for lineno, line in enumerate(text.splitlines(), start=1):
+    for lineno, line in enumerate(_lines(text), start=1):
         stripped = line.strip()
         if stripped.startswith("#"):
             m = _HEADER.fullmatch(stripped)
@@ -88,6 +92,10 @@ def read_codes(path):
                 _header(path, lineno, m.group(1).lower(), m.group(2), meta)
             continue
         content = line.split("#", 1)[0]
+        if len(content) > 4 * max_cells + 64:
+            raise MapFormatError(path, f"line of {len(content):,} characters holds more cells than "
+                                 f"the ceiling of {max_cells:,}; pass max_cells= to raise it",
+                                 line=lineno)
         tokens = list(_TOKEN.finditer(content))
         if not tokens:
             continue
@@ -106,11 +114,23 @@ def read_codes(path):
         elif len(row) != width:
             raise MapFormatError(path, f"got {len(row)} values, expected {width} (as in the first "
                                  "row)", line=lineno)
-        rows.append(row)
+        rows.append(np.array(row, dtype=np.int8))
+        if len(rows) * width > max_cells:
+            sized(path, (len(rows), width), max_cells=max_cells, line=lineno)
     if not rows:
         raise MapFormatError(path, f"empty: no rows of codes ({_LEGEND})")
-    sized(path, (len(rows), width))
-    return from_codes(path, np.array(rows, dtype=np.int8), **meta)
+    sized(path, (len(rows), width), max_cells=max_cells)
+    return from_codes(path, np.stack(rows), **meta)
+
+
+def _lines(text):
+    """The lines of ``text`` one at a time (never a list of them all)."""
+    start = 0
+    for m in re.finditer(r"\r\n|\n|\r", text):
+        yield text[start:m.start()]
+        start = m.end()
+    if start < len(text):
+        yield text[start:]
 
 
 def write_codes(grid, path):

@@ -27,7 +27,8 @@ import numpy as np
 
 from ..errors import MapFormatError
 from ..grid import Grid
-from ._common import as_path, check_grid, check_virtual, decode_text, read_bytes, sized
+from ._common import (MAX_CELLS, MAX_TEXT_BYTES, as_path, check_grid, check_max_cells,
+                      check_virtual, decode_text, max_bytes_for, read_bytes, sized)
 
 __all__ = ["Scenario", "read_movingai", "write_movingai", "load_scenarios", "save_scenarios"]
 
@@ -55,7 +56,7 @@ def _show(raw, limit=40):
     return repr(text if len(text) <= limit else text[:limit] + "...")
 
 
-def _header(path, lines):
+def _header(path, lines, max_cells=MAX_CELLS):
     """Parse the header; return ``(height, width, index of the first row)``."""
     def line_at(i, expected):
         if i >= len(lines):
@@ -81,17 +82,19 @@ def _header(path, lines):
     words = line_at(3, "'map'")
     if [w.lower() for w in words] != [b"map"]:
         raise MapFormatError(path, f"expected 'map', got {_show(lines[3])}", line=4)
-    sized(path, (dims["height"], dims["width"]), line=3)
+    sized(path, (dims["height"], dims["width"]), line=3, max_cells=max_cells)
     return dims["height"], dims["width"], 4
 
 
-def read_movingai(path):
+def read_movingai(path, *, max_cells=MAX_CELLS):
     """Read a Moving AI ``.map`` file.
 
     Parameters
     ----------
     path : str or os.PathLike
         The ``.map`` file.
+    max_cells : int
+        Ceiling on height x width (default :data:`~safenav.formats.MAX_CELLS`).
 
     Returns
     -------
@@ -117,11 +120,20 @@ def read_movingai(path):
     ([[0, 1, 0], [0, 0, 1]], 'tiny.map')
     """
     path = as_path(path)
-    lines = read_bytes(path).split(b"\n")
+    max_cells = check_max_cells(max_cells)
+    data = read_bytes(path, max_bytes=max_bytes_for(max_cells))
+    head = data[:1 << 16].split(b"\n", 4)  # the header, before the body is split into rows
+    head = [ln[:-1] if ln.endswith(b"\r") else ln for ln in head[:4]]
+    height, width, _ = _header(path, head, max_cells)
+    if len(data) > height * (width + 2) + (1 << 16):
+        raise MapFormatError(path, f"file of {len(data):,} bytes is far longer than the {height} "
+                             f"rows of {width} cells its header declares")
+    lines = data.split(b"\n")
+    del data
     if lines[-1] == b"":
         lines.pop()  # the final newline
     lines = [ln[:-1] if ln.endswith(b"\r") else ln for ln in lines]
-    height, width, first = _header(path, lines)
+    height, width, first = _header(path, lines, max_cells)
     body = lines[first:]
     while body and not body[-1].strip():
         body.pop()
@@ -303,7 +315,7 @@ def load_scenarios(path):
     ((159, 99), (162, 101), 3.82842712)
     """
     path = as_path(path)
-    lines = decode_text(path, read_bytes(path)).splitlines()
+    lines = decode_text(path, read_bytes(path, max_bytes=MAX_TEXT_BYTES)).splitlines()
     if not lines or lines[0].split() not in (["version", "1"], ["version", "1.0"]):
         got = repr(lines[0][:40]) if lines else "an empty file"
         raise MapFormatError(path, f"expected 'version 1' on the first line, got {got}", line=1)

@@ -11,7 +11,8 @@ import io
 import numpy as np
 
 from ..errors import MapFormatError
-from ._common import as_path, check_grid, from_codes, read_bytes, sized
+from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, from_codes,
+                      max_bytes_for, read_bytes, sized)
 
 __all__ = ["read_npy", "write_npy"]
 
@@ -19,12 +20,14 @@ _READERS = {(1, 0): np.lib.format.read_array_header_1_0,
             (2, 0): np.lib.format.read_array_header_2_0}
 
 
-def read_npy(path):
+def read_npy(path, *, max_cells=MAX_CELLS):
     """Read a ``.npy`` array of paper codes or booleans.
 
     Parameters
     ----------
     path : str or os.PathLike
+    max_cells : int
+        Ceiling on the array's cells (default :data:`~safenav.formats.MAX_CELLS`).
 
     Returns
     -------
@@ -48,7 +51,8 @@ def read_npy(path):
     ((0, 0), (1, 1), [[False, False], [True, False]])
     """
     path = as_path(path)
-    data = read_bytes(path)
+    max_cells = check_max_cells(max_cells)
+    data = read_bytes(path, max_bytes=max_bytes_for(max_cells))
     fp = io.BytesIO(data)
     try:
         version = np.lib.format.read_magic(fp)
@@ -61,7 +65,7 @@ def read_npy(path):
         raise MapFormatError(path, f"expected an integer or boolean array, got dtype {dtype}")
     if len(shape) != 2:
         raise MapFormatError(path, f"expected a 2-D array, got shape {shape}")
-    sized(path, shape)
+    sized(path, shape, max_cells=max_cells)
     count = shape[0] * shape[1]
     body = memoryview(data)[fp.tell():]
     if len(body) < count * dtype.itemsize:
