@@ -11,7 +11,7 @@ from hypothesis import strategies as st
 from PIL import Image
 
 import safenav as sn
-from safenav.errors import MapFormatError, InvalidGridError
+from safenav.errors import InvalidGridError, InvalidOptionError, MapFormatError
 from safenav.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
 
 MOVINGAI = Path(os.environ.get("SAFENAV_SHARED_DIR",
@@ -129,8 +129,10 @@ def test_options_reach_the_reader_and_bad_options(tmp_path):
     assert load_map(p, threshold=50).occupied.tolist() == [[True, False, False]]
     with pytest.raises(TypeError):
         load_map(p, unknown="free")
-    with pytest.raises(InvalidGridError):
+    with pytest.raises(TypeError, match="threshold"):
         load_map(p, threshold="dark")
+    with pytest.raises(InvalidOptionError, match="threshold"):
+        load_map(p, threshold=300)
 
 
 def test_save_map_needs_a_grid(tmp_path):
@@ -182,7 +184,7 @@ def test_movingai_write_drops_endpoints_and_refuses_virtual(tmp_path, coded):
     assert back.start is None and back.goal is None and not back.virtual.any()
     back = load_map(save_map(coded, tmp_path / "o.map", virtual="occupied"))
     assert back.occupied.tolist() == coded.blocked.tolist()
-    with pytest.raises(InvalidGridError):
+    with pytest.raises(InvalidOptionError, match="virtual"):
         save_map(coded, tmp_path / "x.map", virtual="maybe")
 
 
@@ -233,7 +235,8 @@ def test_movingai_absurd_header_refused_up_front(tmp_path, h, w):
     p = write(tmp_path / "huge.map", f"type octile\nheight {h}\nwidth {w}\nmap\n...\n")
     with pytest.raises(MapFormatError) as e:
         load_map(p)
-    assert_error(e, p, 3, "would need", f"{h} x {w}")
+    shown = "about 10^400" if h > 10**30 else f"{h:,}"
+    assert_error(e, p, 3, "ceiling of 50,000,000 cells", "max_cells=", f"{shown} x {w:,}")
 
 
 def test_movingai_too_many_digits(tmp_path):
@@ -328,7 +331,7 @@ def test_ros_tiny_semantics(tmp_path):
     free = load_map(p, unknown="free")
     # 89 -> p=0.651 occupied, 90 -> p=0.647 unknown, 204 -> p=0.2 unknown
     assert free.occupied.astype(int).tolist() == [[1, 0, 0, 0], [1, 0, 0, 0]]
-    with pytest.raises(InvalidGridError):
+    with pytest.raises(InvalidOptionError, match="unknown"):
         load_map(p, unknown="maybe")
 
 
@@ -340,11 +343,16 @@ def test_ros_negate(tmp_path):
 def test_ros_modes(tmp_path):
     pixels = [[0, 100, 255, 60]]
     scale = ros_files(tmp_path, pixels, extra="mode: scale\n")
-    assert load_map(scale, unknown="free").occupied.tolist() == [[True, False, False, True]]
-    raw = ros_files(tmp_path, [[0, 100, 66, 255, 10]], extra="mode: raw\n", yaml_name="r.yaml")
-    # raw: the value is the occupancy percent; >100 is unknown
-    assert load_map(raw).occupied.tolist() == [[False, True, True, True, False]]
-    assert load_map(raw, unknown="free").occupied.tolist() == [[False, True, True, False, False]]
+    # scale (ROS 1): 0 -> occ 1.0 > 0.65 -> 100; 100 -> occ 0.608, graded; 255 -> 0; 60 -> 0.765 -> 100
+    g = load_map(scale)
+    assert g.occupied.tolist() == [[True, False, False, True]]
+    assert g.occupancy.tolist() == [[100, int(1 + 98 * (155 / 255 - 0.196) / (0.65 - 0.196)), 0, 100]]
+    raw = ros_files(tmp_path, [[0, 100, 66, 255, 10, 101]], extra="mode: raw\n", yaml_name="r.yaml")
+    # raw: the value is the occupancy percent (ROS 1: int(v)); above 100 is unknown; only 100 blocks
+    r = load_map(raw)
+    assert r.occupancy.tolist() == [[0, 100, 66, -1, 10, -1]]
+    assert r.occupied.tolist() == [[False, True, False, True, False, True]]
+    assert load_map(raw, unknown="free").occupied.tolist() == [[False, True, False, False, False, False]]
 
 
 def test_ros_rgb_and_alpha(tmp_path):
@@ -353,13 +361,16 @@ def test_ros_rgb_and_alpha(tmp_path):
     Image.fromarray(rgb).save(img)
     y = write(tmp_path / "c.yaml", ROS_YAML.format(image="c.png", negate=0))
     assert load_map(y).occupied.tolist() == [[True, False, True]]
-    rgba = np.array([[[255, 255, 255, 255], [255, 255, 255, 0]]], np.uint8)
+    rgba = np.array([[[255, 255, 255, 255], [255, 255, 255, 0], [150, 150, 150, 0],
+                      [150, 150, 150, 1]]], np.uint8)
     Image.fromarray(rgba).save(img)
-    # trinary: alpha is averaged in (map_server quirk): (255*3 + 0)/4 -> p = 0.25, unknown
-    assert load_map(y, unknown="free").occupied.tolist() == [[False, False]]
-    assert load_map(y).occupied.tolist() == [[False, True]]
+    # trinary: alpha is averaged in (map_server): (255*3 + 0)/4 -> occ = 0.25, unknown
+    assert load_map(y).occupancy.tolist() == [[0, -1, -1, -1]]
     write(y, ROS_YAML.format(image="c.png", negate=0) + "mode: scale\n")
-    assert load_map(y).occupied.tolist() == [[False, True]]  # transparent is unknown
+    # scale, ROS 1: thresholds first; only alpha == 0 makes an in-between value unknown
+    assert load_map(y).occupancy.tolist() == [[0, 0, -1, 47]]
+    # scale, Nav2: any alpha < 255 is unknown, before the thresholds
+    assert load_map(y, rule="nav2").occupancy.tolist() == [[0, -1, -1, -1]]
 
 
 @pytest.mark.parametrize("suffix", [".yaml", ".yml"])
@@ -598,9 +609,11 @@ def test_image_huge_size_refused_before_decoding(tmp_path, monkeypatch):
 
 def test_image_bad_threshold(tmp_path):
     p = write(tmp_path / "m.png", png_bytes([[0]]))
-    for bad in (-1, 300, None):
-        with pytest.raises(InvalidGridError):
+    for bad in (-1, 300, float("nan")):
+        with pytest.raises(InvalidOptionError):
             load_map(p, threshold=bad)
+    with pytest.raises(TypeError):
+        load_map(p, threshold=None)
 
 
 # ---------------------------------------------------------------- codes text
@@ -747,7 +760,7 @@ def raw_npy(header):
     (npy_bytes(np.zeros((3, 3), np.int8))[:20], ["not a readable .npy"]),
     (npz_bytes(), ["not a readable .npy"]),
     (raw_npy(b"{'descr': '|i1', 'fortran_order': False, 'shape': (1000000, 1000000), }"),
-     ["would need"]),
+     ["1,000,000 x 1,000,000", "ceiling", "max_cells="]),
     (raw_npy(b"{'descr': '|i1', 'fortran_order': False, 'shape': (-2, 2), }"), []),
     (raw_npy(b"{'descr': '|i1', 'fortran_order': False, 'shape': (2, 2) "), []),
     (raw_npy(b"{'descr': 'zz', 'fortran_order': False, 'shape': (2, 2), }"), []),

@@ -52,6 +52,13 @@ def test_bad_codes(codes, fragment):
     (dict(resolution=0), "resolution"),
     (dict(resolution=float("nan")), "resolution"),
     (dict(resolution="x"), "resolution"),
+    (dict(resolution=1e-320), "resolution"),
+    (dict(resolution=1e10), "resolution"),
+    (dict(resolution=10**400), "resolution"),
+    (dict(resolution=True), "resolution"),
+    (dict(occupancy=[[0, 101], [0, 0]]), "occupancy"),
+    (dict(occupancy=[[0, 0]]), "shape"),
+    (dict(occupancy=[[0.5, 0], [0, 0]]), "integers"),
     (dict(start=(5, 0)), "outside the grid"),
     (dict(goal=(0, -1)), "outside the grid"),
     (dict(start=(0.5, 0)), "integer"),
@@ -112,3 +119,25 @@ def test_import_is_light():
     code = "import sys, safenav; print(sorted(m for m in ('numba', 'matplotlib', 'scipy', 'pandas') if m in sys.modules))"
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
+
+
+def test_occupancy_layer_and_weights():
+    g = sn.Grid([[0, 0, 1]], occupancy=[[0, 40, 100]], resolution="0.05")
+    assert g.occupancy.dtype == np.int8 and g.occupancy.tolist() == [[0, 40, 100]]
+    assert g.resolution == 0.05
+    with pytest.raises(ValueError):
+        g.occupancy[0, 0] = 5
+    assert g.replace(start=(0, 0)).occupancy.tolist() == [[0, 40, 100]]
+    assert g == sn.Grid([[0, 0, 1]], resolution=0.05)  # == ignores the annotation
+    assert g.occupancy_weights(alpha=5).tolist() == [[1.0, 3.0, 6.0]]
+    u = sn.Grid([[0, 0]], occupancy=[[-1, 0]])
+    assert u.occupancy_weights(alpha=1).tolist() == [[2.0, 1.0]]
+    with pytest.raises(sn.InvalidGridError, match="occupancy"):
+        sn.Grid([[0]]).occupancy_weights()
+    with pytest.raises(sn.InvalidOptionError):
+        g.occupancy_weights(alpha=-1)
+    with pytest.raises(TypeError):
+        g.occupancy_weights(alpha="1")
+    plan = sn.astar(sn.Grid(np.zeros((3, 5), bool), occupancy=[[0] * 5, [0, 99, 99, 99, 0], [0] * 5]),
+                    (1, 0), (1, 4), weights=None)
+    assert plan.found

@@ -40,19 +40,19 @@ def test_two_rings_single_obstacle():
 
 def test_euclidean_radius_is_a_disc_in_metres():
     g = sn.Grid.from_codes(np.pad([[1]], 3), resolution=0.1)
-    v = sn.inflate(g, radius=0.2).virtual  # 2 cells, euclidean
+    v = sn.inflate(g, radius_m=0.2).virtual  # 2 cells, euclidean
     rr, cc = np.mgrid[:7, :7]
     d2 = (rr - 3) ** 2 + (cc - 3) ** 2
     assert (v == ((d2 <= 4) & (d2 > 0))).all()
     # radius exactly reaching a diagonal neighbour (sqrt 2 cells) includes it
-    v2 = sn.inflate(g, radius=np.sqrt(2) * 0.1).virtual
+    v2 = sn.inflate(g, radius_m=np.sqrt(2) * 0.1).virtual
     assert v2[2, 2] and not v2[1, 3]
 
 
 def test_euclidean_layers_and_chebyshev_radius():
     g = sn.Grid.from_codes(np.pad([[1]], 3))
     assert sn.inflate(g, layers=1, metric="euclidean").virtual.sum() == 4
-    assert sn.inflate(g, radius=1.5, metric="chebyshev").virtual.sum() == 8
+    assert sn.inflate(g, radius_m=1.5, metric="chebyshev").virtual.sum() == 8
 
 
 def test_rings_match_brute_force_on_random_maps():
@@ -82,21 +82,81 @@ def test_no_obstacles():
 
 @pytest.mark.parametrize("kwargs, fragment", [
     (dict(layers=-1), ">= 0"),
+    (dict(layers=-10**400), ">= 0"),
     (dict(layers=1.5), "whole number"),
     (dict(layers=float("nan")), "finite"),
-    (dict(layers="2"), "number"),
-    (dict(layers=True), "number"),
-    (dict(radius=-0.1), ">= 0"),
-    (dict(radius=float("inf")), "finite"),
+    (dict(radius_m=-0.1), ">= 0"),
+    (dict(radius_m=float("inf")), "finite"),
     (dict(), "exactly one"),
-    (dict(layers=1, radius=1.0), "exactly one"),
+    (dict(layers=1, radius_m=1.0), "exactly one"),
     (dict(layers=1, metric="manhattan"), "metric"),
 ])
 def test_bad_inflation_arguments(kwargs, fragment):
     g = sn.Grid.from_codes(FIG2_IN)
-    with pytest.raises(sn.InvalidGridError) as err:
+    with pytest.raises(sn.InvalidOptionError) as err:
         sn.inflate(g, **kwargs)
     assert fragment in str(err.value)
+
+
+@pytest.mark.parametrize("kwargs, fragment", [
+    (dict(layers="2"), "number"),
+    (dict(layers=True), "number"),
+    (dict(radius_m="0.3"), "number"),
+    (dict(layers=1, metric=2), "metric"),
+    (dict(radius=0.3), "radius_m"),
+    (dict(colour=1), "colour"),
+])
+def test_inflation_argument_types(kwargs, fragment):
+    g = sn.Grid.from_codes(FIG2_IN)
+    with pytest.raises(TypeError) as err:
+        sn.inflate(g, **kwargs)
+    assert fragment in str(err.value)
+
+
+def test_check_metric_is_public():
+    from safenav.inflation import METRICS, check_metric
+
+    assert all(check_metric(m) == m for m in METRICS)
+    with pytest.raises(sn.InvalidOptionError):
+        check_metric("l1")
+
+
+@pytest.mark.timeout(20)
+@pytest.mark.parametrize("shape", [(5, 6), (3, 3), (1, 1), (1, 200), (70, 2)])
+@pytest.mark.parametrize("kwargs", [dict(layers=10**9), dict(layers=10**400),
+                                    dict(radius_m=1e9, metric="chebyshev"), dict(radius_m=1e300),
+                                    dict(layers=10**9, metric="euclidean")])
+def test_inflation_beyond_the_map_is_clamped_and_fast(shape, kwargs):
+    import time
+
+    occ = np.zeros(shape, bool)
+    occ[0, 0] = True
+    g = sn.Grid(occ, resolution=0.05)
+    t0 = time.perf_counter()
+    out = sn.inflate(g, **kwargs)
+    assert time.perf_counter() - t0 < 2.0
+    # every free cell is within reach: the same as inflating by the map's own size
+    assert (out.virtual == ~occ).all()
+    full = max(shape) if "layers" in kwargs and kwargs.get("metric") != "euclidean" else None
+    if full is not None:
+        assert out == sn.inflate(g, layers=full, metric=kwargs.get("metric"))
+
+
+@pytest.mark.timeout(20)
+def test_radius_conversion_never_overflows():
+    from safenav.grid import RESOLUTION_RANGE
+    from safenav.inflation import radius_to_cells
+
+    lo, hi = RESOLUTION_RANGE
+    g = sn.Grid.from_codes(FIG2_IN, resolution=lo)
+    assert (sn.inflate(g, radius_m=0.2).virtual == g.free).all()   # 2e8 cells: the whole map
+    assert not sn.inflate(g, radius_m=1e-10).virtual.any()          # 0.1 cell: nothing
+    h = sn.Grid.from_codes(FIG2_IN, resolution=hi)
+    assert not sn.inflate(h, radius_m=1e300 / 1e300).virtual.any()
+    assert radius_to_cells(1.7976931348623157e308, lo, 10.0) == 10.0
+    for tiny in (1e-320, 1e-300, 0.0, -1.0):
+        with pytest.raises(sn.InvalidGridError, match="resolution"):
+            sn.Grid.from_codes(FIG2_IN, resolution=tiny)
 
 
 def test_inflate_needs_a_grid():

@@ -199,7 +199,9 @@ def show(value, limit=40):
     if isinstance(value, numbers.Integral):
         v = int(value)
         if v.bit_length() > 128:
-            return f"an integer of {math.floor(math.log10(abs(v))) + 1} digits"
+            if v.bit_length() > 14_000:  # beyond Python's int-to-str limit
+                return f"an integer of about {math.floor(v.bit_length() * math.log10(2)):,} digits"
+            return f"an integer of {len(str(abs(v)))} digits"
         return repr(v)
     if isinstance(value, float):
         return repr(value)

@@ -123,6 +123,8 @@ def read_movingai(path, *, max_cells=MAX_CELLS):
     max_cells = check_max_cells(max_cells)
     data = read_bytes(path, max_bytes=max_bytes_for(max_cells))
     head = data[:1 << 16].split(b"\n", 4)  # the header, before the body is split into rows
+    if len(head) <= 4 and head[-1] == b"":
+        head.pop()  # the final newline
     head = [ln[:-1] if ln.endswith(b"\r") else ln for ln in head[:4]]
     height, width, _ = _header(path, head, max_cells)
     if len(data) > height * (width + 2) + (1 << 16):
