@@ -268,6 +268,10 @@ class Grid:
     def __setattr__(self, key, value):
         raise AttributeError("Grid is immutable; use Grid.replace(...) for a modified copy")
 
+    def __reduce__(self):  # pickle and copy.deepcopy rebuild through the constructor
+        return (_rebuild_grid, (self.occupied, self.virtual, self.start, self.goal,
+                                self.resolution, self.origin, self.name, self.occupancy))
+
     # ------------------------------------------------------------------ codes
     @classmethod
     def from_codes(cls, codes, *, resolution=1.0, origin=(0.0, 0.0, 0.0), name=None):
@@ -455,6 +459,11 @@ class Grid:
         if self.name:
             parts.append(f"name={self.name!r}")
         return f"Grid({', '.join(parts)})"
+
+
+def _rebuild_grid(occupied, virtual, start, goal, resolution, origin, name, occupancy):
+    return Grid(occupied, virtual=virtual, start=start, goal=goal, resolution=resolution,
+                origin=origin, name=name, occupancy=occupancy)
 
 
 def require_grid(grid, what="grid"):

@@ -141,3 +141,14 @@ def test_occupancy_layer_and_weights():
     plan = sn.astar(sn.Grid(np.zeros((3, 5), bool), occupancy=[[0] * 5, [0, 99, 99, 99, 0], [0] * 5]),
                     (1, 0), (1, 4), weights=None)
     assert plan.found
+
+
+def test_grid_pickles_and_deep_copies():
+    import copy
+    import pickle
+
+    g = sn.Grid.from_codes([[-1, 2, 1], [0, 0, -2]], resolution=0.05, origin=(1.0, 2.0, 0.5),
+                           name="m").replace(occupancy=[[0, 50, 100], [-1, 0, 0]])
+    for h in (pickle.loads(pickle.dumps(g)), copy.deepcopy(g)):
+        assert h == g and h.name == "m" and h.occupancy.tolist() == g.occupancy.tolist()
+        assert not h.occupied.flags.writeable

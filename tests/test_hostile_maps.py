@@ -220,6 +220,12 @@ def test_resolution_outside_the_range(tmp_path, resolution):
     refused(ros_yaml(tmp_path, resolution=resolution), key="resolution", line=2)
 
 
+def test_codes_header_resolution_outside_the_range(tmp_path):
+    p = tmp_path / "m.txt"
+    p.write_text("# a map\n# resolution: 1e-320\n0 1\n")
+    refused(p, "resolution", line=2)
+
+
 # ---------------------------------------------------------------- numeric strings (map_server's yaml-cpp)
 
 

@@ -14,10 +14,10 @@ import re
 
 import numpy as np
 
-from ..errors import MapFormatError
-from ..grid import CODES
+from ..errors import InvalidGridError, MapFormatError
+from ..grid import CODES, check_resolution
 from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, decode_text,
-                      from_codes, max_bytes_for, read_bytes, sized)
+                      from_codes, max_bytes_for, read_bytes, show, sized)
 
 __all__ = ["read_codes", "write_codes"]
 
@@ -37,12 +37,15 @@ def _header(path, lineno, key, value, meta):
     if key == "resolution":
         if len(numbers) != 1 or not math.isfinite(numbers[0]) or numbers[0] <= 0:
             raise MapFormatError(path, f"header '# resolution:' must give a positive number, got "
-                                 f"{value.strip()!r}", line=lineno)
-        meta["resolution"] = numbers[0]
+                                 f"{show(value.strip())}", line=lineno)
+        try:
+            meta["resolution"] = check_resolution(numbers[0])
+        except InvalidGridError as exc:
+            raise MapFormatError(path, f"header '# resolution:' {exc}", line=lineno) from None
     else:
         if len(numbers) not in (2, 3) or not all(map(math.isfinite, numbers)):
             raise MapFormatError(path, f"header '# origin:' must give numbers x, y, yaw, got "
-                                 f"{value.strip()!r}", line=lineno)
+                                 f"{show(value.strip())}", line=lineno)
         meta["origin"] = tuple(numbers)
 
 

@@ -223,10 +223,15 @@ def read_image(path, *, threshold=128, max_cells=MAX_CELLS):
     formats = FORMATS.get(path.suffix.lower())
     im = open_image(path, read_bytes(path, max_bytes=max_bytes_for(max_cells)), formats=formats,
                     max_cells=max_cells)
-    samples, bands = image_samples(path, im)
+    if im.mode in _SIXTEEN_BIT:
+        gray = image_samples(path, im)[0]
+    else:  # Pillow's own conversion: the formula of luminance(), in C, without a copy per band
+        try:
+            gray = np.asarray(im if im.mode == "L" else im.convert("L"), dtype=np.uint8)
+        except Exception as exc:
+            raise MapFormatError(path, f"cannot convert the {im.mode} image to grey "
+                                 f"({type(exc).__name__}: {_scrub(exc)})") from None
     im.close()
-    gray = luminance(samples, bands)
-    del samples
     return Grid(gray < threshold, name=path.name)
 
 
