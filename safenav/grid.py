@@ -10,20 +10,25 @@ import os
 
 import numpy as np
 
-from .errors import InvalidGridError, InvalidOptionError, InvalidQueryError, MapTooLargeError
+from .errors import (
+    InvalidGridError,
+    InvalidOptionError,
+    InvalidQueryError,
+    MapTooLargeError,
+)
 
 __all__ = [
-    "require_grid",
-    "FREE",
-    "OBSTACLE",
-    "VIRTUAL",
-    "START",
-    "GOAL",
     "CODES",
-    "Grid",
-    "check_size",
+    "FREE",
+    "GOAL",
+    "OBSTACLE",
     "RESOLUTION_RANGE",
+    "START",
+    "VIRTUAL",
+    "Grid",
     "check_resolution",
+    "check_size",
+    "require_grid",
 ]
 
 FREE = 0
@@ -53,7 +58,7 @@ def check_resolution(resolution, what="resolution"):
     >>> check_resolution(1e-320)
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidGridError: resolution must be a number of metres per cell in [1e-09, 1000000000.0], got 1e-320
+    safenav.errors.InvalidGridError: resolution must be a number of metres per cell in [...], got 1e-320
     """
     if isinstance(resolution, (bool, np.bool_)):
         raise InvalidGridError(f"{what} must be a number of metres per cell, got {resolution!r}")
@@ -233,7 +238,7 @@ class Grid:
     [[-1, 0, 1], [0, 0, 1], [0, 0, -2]]
     """
 
-    __slots__ = ("occupied", "virtual", "start", "goal", "resolution", "origin", "name", "occupancy")
+    __slots__ = ("goal", "name", "occupancy", "occupied", "origin", "resolution", "start", "virtual")
 
     def __init__(self, occupied, *, virtual=None, start=None, goal=None,
                  resolution=1.0, origin=(0.0, 0.0, 0.0), name=None, occupancy=None):
@@ -296,7 +301,7 @@ class Grid:
         >>> Grid.from_codes([[0, 3]])
         Traceback (most recent call last):
         ...
-        safenav.errors.InvalidGridError: code 3 at cell (0, 1) is not one of -2 (goal), -1 (start), 0 (free), 1 (obstacle), 2 (virtual)
+        safenav.errors.InvalidGridError: code 3 at cell (0, 1) is not one of -2 (goal), -1 (start), ...
         """
         a = np.asarray(codes)
         if a.dtype == object:
@@ -331,7 +336,8 @@ class Grid:
             cells = np.argwhere(a == code)
             if len(cells) > 1:
                 listed = ", ".join(str(tuple(int(x) for x in rc)) for rc in cells[:4])
-                raise InvalidGridError(f"{len(cells)} {label} cells (code {code}) at {listed}; expected at most one")
+                raise InvalidGridError(f"{len(cells)} {label} cells (code {code}) at {listed}; "
+                                       "expected at most one")
             ends[label] = tuple(int(x) for x in cells[0]) if len(cells) else None
         return cls(a == OBSTACLE, virtual=a == VIRTUAL, start=ends["start"], goal=ends["goal"],
                    resolution=resolution, origin=origin, name=name)
@@ -353,6 +359,7 @@ class Grid:
     # ------------------------------------------------------------- derived
     @property
     def shape(self):
+        """``(rows, cols)`` of the grid."""
         return self.occupied.shape
 
     @property
@@ -407,7 +414,7 @@ class Grid:
         >>> g.occupancy_weights(alpha=2).tolist()
         [[1.0, 2.0, 3.0]]
         """
-        if isinstance(alpha, (bool, np.bool_)) or not isinstance(alpha, (int, float, np.integer, np.floating)):
+        if isinstance(alpha, (bool, np.bool_)) or not isinstance(alpha, (int, float, np.number)):
             raise TypeError(f"alpha must be a number, got {type(alpha).__name__}")
         a = float(alpha)
         if not np.isfinite(a) or a < 0:
@@ -431,7 +438,8 @@ class Grid:
         """Raise :class:`InvalidQueryError` if ``cell`` is outside or on a real obstacle."""
         cell = _as_cell(cell, self.shape, what)
         if cell is None:
-            raise InvalidQueryError(f"no {what} given and the grid has none (code {START if what == 'start' else GOAL})")
+            code = START if what == "start" else GOAL
+            raise InvalidQueryError(f"no {what} given and the grid has none (code {code})")
         if self.occupied[cell]:
             raise InvalidQueryError(f"{what} {cell} is on a real obstacle")
         return cell

@@ -30,7 +30,7 @@ from scipy import ndimage
 from .errors import InvalidOptionError
 from .grid import require_grid
 
-__all__ = ["inflate", "obstacle_distance", "check_metric", "radius_to_cells", "METRICS"]
+__all__ = ["METRICS", "check_metric", "inflate", "obstacle_distance", "radius_to_cells"]
 
 #: Metrics accepted by :func:`inflate` and :func:`obstacle_distance`.
 METRICS = ("chebyshev", "euclidean")
@@ -76,7 +76,8 @@ def _check_amount(value, name, *, integer):
     if integer and isinstance(value, numbers.Integral):
         v = int(value)
         if v < 0:
-            raise InvalidOptionError(f"{name} must be >= 0, got {v if v.bit_length() < 64 else 'a huge negative int'}")
+            shown = v if v.bit_length() < 64 else "a huge negative int"
+            raise InvalidOptionError(f"{name} must be >= 0, got {shown}")
         return v
     try:
         v = float(value)
@@ -149,8 +150,10 @@ def obstacle_distance(grid, *, metric="euclidean"):
 
 
 def _pack_rows(occ):
-    """Rows of a boolean array as little-endian bits in uint64 words: bit ``i`` of
-    word ``j`` of row ``r`` is ``occ[r, 64 * j + i]``."""
+    """Rows of a boolean array as little-endian bits in uint64 words.
+
+    Bit ``i`` of word ``j`` of row ``r`` is ``occ[r, 64 * j + i]``.
+    """
     rows, cols = occ.shape
     words = (cols + 63) // 64
     packed = np.zeros((rows, words * 8), dtype=np.uint8)

@@ -116,7 +116,8 @@ def test_import_is_light():
     import subprocess
     import sys
 
-    code = "import sys, safenav; print(sorted(m for m in ('numba', 'matplotlib', 'scipy', 'pandas') if m in sys.modules))"
+    code = ("import sys, safenav; "
+            "print(sorted(m for m in ('numba', 'matplotlib', 'scipy', 'pandas') if m in sys.modules))")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
     assert out.strip() == "[]"
 

@@ -32,12 +32,25 @@ from ..errors import MapFormatError
 from ._common import MAX_CELLS, as_path, check_grid, check_max_cells
 from .codes import read_codes, write_codes
 from .image import read_image, write_image
-from .movingai import Scenario, load_scenarios, read_movingai, save_scenarios, write_movingai
+from .movingai import (
+    Scenario,
+    load_scenarios,
+    read_movingai,
+    save_scenarios,
+    write_movingai,
+)
 from .npy import read_npy, write_npy
 from .ros import read_ros, write_ros
 
-__all__ = ["load_map", "save_map", "load_scenarios", "save_scenarios", "Scenario", "SUFFIXES",
-           "MAX_CELLS"]
+__all__ = [
+    "MAX_CELLS",
+    "SUFFIXES",
+    "Scenario",
+    "load_map",
+    "load_scenarios",
+    "save_map",
+    "save_scenarios",
+]
 
 _FORMATS = {
     ".map": (read_movingai, write_movingai),
@@ -64,7 +77,7 @@ def _format(path):
 
 
 def load_map(path, *, resolution=None, max_cells=MAX_CELLS, **opts):
-    """Load a map file into a :class:`~safenav.grid.Grid`, choosing the format by suffix.
+    r"""Load a map file into a :class:`~safenav.grid.Grid`, choosing the format by suffix.
 
     Parameters
     ----------
@@ -99,7 +112,7 @@ def load_map(path, *, resolution=None, max_cells=MAX_CELLS, **opts):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "m.csv"
-    ...     _ = p.write_text("-1,0,1\\n0,0,-2\\n")
+    ...     _ = p.write_text("-1,0,1\n0,0,-2\n")
     ...     g = load_map(p, resolution=0.1)
     >>> g
     Grid(2x3, 1 obstacle, 0 virtual, start=(0, 0), goal=(1, 2), resolution=0.1 m, name='m.csv')

@@ -13,12 +13,29 @@ import os
 import stat
 from pathlib import Path
 
-from ..errors import InvalidGridError, InvalidOptionError, MapFormatError, MapTooLargeError
+from ..errors import (
+    InvalidGridError,
+    InvalidOptionError,
+    MapFormatError,
+    MapTooLargeError,
+)
 from ..grid import Grid, check_size
 
-__all__ = ["as_path", "read_bytes", "decode_text", "sized", "from_codes", "check_grid",
-           "check_virtual", "check_max_cells", "max_bytes_for", "show", "VIRTUAL_POLICIES",
-           "MAX_CELLS", "MAX_TEXT_BYTES"]
+__all__ = [
+    "MAX_CELLS",
+    "MAX_TEXT_BYTES",
+    "VIRTUAL_POLICIES",
+    "as_path",
+    "check_grid",
+    "check_max_cells",
+    "check_virtual",
+    "decode_text",
+    "from_codes",
+    "max_bytes_for",
+    "read_bytes",
+    "show",
+    "sized",
+]
 
 #: What a writer that cannot store virtual cells may do with them.
 VIRTUAL_POLICIES = ("error", "free", "occupied")

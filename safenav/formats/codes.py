@@ -16,8 +16,18 @@ import numpy as np
 
 from ..errors import InvalidGridError, MapFormatError
 from ..grid import CODES, check_resolution
-from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, decode_text,
-                      from_codes, max_bytes_for, read_bytes, show, sized)
+from ._common import (
+    MAX_CELLS,
+    as_path,
+    check_grid,
+    check_max_cells,
+    decode_text,
+    from_codes,
+    max_bytes_for,
+    read_bytes,
+    show,
+    sized,
+)
 
 __all__ = ["read_codes", "write_codes"]
 
@@ -50,7 +60,7 @@ def _header(path, lineno, key, value, meta):
 
 
 def read_codes(path, *, max_cells=MAX_CELLS):
-    """Read a text file of paper codes.
+    r"""Read a text file of paper codes.
 
     Parameters
     ----------
@@ -78,7 +88,7 @@ def read_codes(path, *, max_cells=MAX_CELLS):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "m.txt"
-    ...     _ = p.write_text("# resolution: 0.5\\n-1 0 1\\n 0 2 -2\\n")
+    ...     _ = p.write_text("# resolution: 0.5\n-1 0 1\n 0 2 -2\n")
     ...     g = read_codes(p)
     >>> g.codes().tolist(), g.resolution, g.start, g.goal
     ([[-1, 0, 1], [0, 2, -2]], 0.5, (0, 0), (1, 2))

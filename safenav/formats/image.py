@@ -37,10 +37,19 @@ from PIL import Image
 
 from ..errors import InvalidOptionError, MapFormatError
 from ..grid import Grid
-from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, check_virtual,
-                      max_bytes_for, read_bytes, show, sized)
+from ._common import (
+    MAX_CELLS,
+    as_path,
+    check_grid,
+    check_max_cells,
+    check_virtual,
+    max_bytes_for,
+    read_bytes,
+    show,
+    sized,
+)
 
-__all__ = ["read_image", "write_image", "open_image", "image_samples", "luminance", "FORMATS"]
+__all__ = ["FORMATS", "image_samples", "luminance", "open_image", "read_image", "write_image"]
 
 #: Pillow format names accepted for each suffix.
 FORMATS = {".png": ("PNG",), ".pgm": ("PPM",)}
@@ -56,7 +65,7 @@ def _scrub(exc):
 
 
 def open_image(path, data, *, formats=None, max_cells=MAX_CELLS):
-    """Decode ``data`` (the bytes of the file ``path``) into a loaded Pillow image.
+    r"""Decode ``data`` (the bytes of the file ``path``) into a loaded Pillow image.
 
     The size in the header is checked with the cell ceiling and the
     machine's memory before any pixel is decoded.  Every decoding failure
@@ -79,12 +88,12 @@ def open_image(path, data, *, formats=None, max_cells=MAX_CELLS):
     Examples
     --------
     >>> import pathlib
-    >>> open_image(pathlib.Path("m.pgm"), b"P5 2 1 255\\n\\x00\\xff").size
+    >>> open_image(pathlib.Path("m.pgm"), b"P5 2 1 255\n\x00\xff").size
     (2, 1)
-    >>> open_image(pathlib.Path("bomb.pgm"), b"P5 10000 10000 255\\n")
+    >>> open_image(pathlib.Path("bomb.pgm"), b"P5 10000 10000 255\n")
     Traceback (most recent call last):
     ...
-    safenav.errors.MapFormatError: bomb.pgm: map of 10,000 x 10,000 = 100,000,000 cells is above the ceiling of 50,000,000 cells; pass max_cells= (e.g. load_map(path, max_cells=100_000_000)) to load it anyway
+    safenav.errors.MapFormatError: bomb.pgm: map of 10,000 x 10,000 = 100,000,000 cells is above the ...
     """
     label = "/".join(formats) if formats else "image"
     try:

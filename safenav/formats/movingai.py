@@ -27,10 +27,20 @@ import numpy as np
 
 from ..errors import MapFormatError
 from ..grid import Grid
-from ._common import (MAX_CELLS, MAX_TEXT_BYTES, as_path, check_grid, check_max_cells,
-                      check_virtual, decode_text, max_bytes_for, read_bytes, sized)
+from ._common import (
+    MAX_CELLS,
+    MAX_TEXT_BYTES,
+    as_path,
+    check_grid,
+    check_max_cells,
+    check_virtual,
+    decode_text,
+    max_bytes_for,
+    read_bytes,
+    sized,
+)
 
-__all__ = ["Scenario", "read_movingai", "write_movingai", "load_scenarios", "save_scenarios"]
+__all__ = ["Scenario", "load_scenarios", "read_movingai", "save_scenarios", "write_movingai"]
 
 PASSABLE = b".GS"
 BLOCKED = b"@OTW"
@@ -87,7 +97,7 @@ def _header(path, lines, max_cells=MAX_CELLS):
 
 
 def read_movingai(path, *, max_cells=MAX_CELLS):
-    """Read a Moving AI ``.map`` file.
+    r"""Read a Moving AI ``.map`` file.
 
     Parameters
     ----------
@@ -114,7 +124,7 @@ def read_movingai(path, *, max_cells=MAX_CELLS):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "tiny.map"
-    ...     _ = p.write_text("type octile\\nheight 2\\nwidth 3\\nmap\\n.@.\\n..T\\n")
+    ...     _ = p.write_text("type octile\nheight 2\nwidth 3\nmap\n.@.\n..T\n")
     ...     g = read_movingai(p)
     >>> g.occupied.astype(int).tolist(), g.name
     ([[0, 1, 0], [0, 0, 1]], 'tiny.map')
@@ -253,7 +263,7 @@ def _scenario(path, lineno, line):
         raise MapFormatError(path, f"expected 9 tab-separated fields ({' '.join(_SCEN_FIELDS)}), "
                              f"got {len(fields)}", line=lineno)
     values = {}
-    for name, text in zip(_SCEN_FIELDS, fields):
+    for name, text in zip(_SCEN_FIELDS, fields, strict=True):
         if name == "map":
             continue
         text = text.strip()
@@ -288,7 +298,7 @@ def _length(text):
 
 
 def load_scenarios(path):
-    """Read a Moving AI ``.scen`` scenario file.
+    r"""Read a Moving AI ``.scen`` scenario file.
 
     Parameters
     ----------
@@ -311,7 +321,7 @@ def load_scenarios(path):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "a.scen"
-    ...     _ = p.write_text("version 1\\n0\\ta.map\\t281\\t209\\t99\\t159\\t101\\t162\\t3.82842712\\n")
+    ...     _ = p.write_text("version 1\n0\ta.map\t281\t209\t99\t159\t101\t162\t3.82842712\n")
     ...     (s,) = load_scenarios(p)
     >>> s.start, s.goal, s.optimal_length
     ((159, 99), (162, 101), 3.82842712)

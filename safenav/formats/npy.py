@@ -11,8 +11,16 @@ import io
 import numpy as np
 
 from ..errors import MapFormatError
-from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, from_codes,
-                      max_bytes_for, read_bytes, sized)
+from ._common import (
+    MAX_CELLS,
+    as_path,
+    check_grid,
+    check_max_cells,
+    from_codes,
+    max_bytes_for,
+    read_bytes,
+    sized,
+)
 
 __all__ = ["read_npy", "write_npy"]
 

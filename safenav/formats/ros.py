@@ -70,11 +70,20 @@ from PIL import Image
 
 from ..errors import InvalidGridError, InvalidOptionError, MapFormatError
 from ..grid import Grid, check_resolution
-from ._common import (MAX_CELLS, as_path, check_grid, check_max_cells, check_virtual,
-                      decode_text, max_bytes_for, read_bytes, show)
+from ._common import (
+    MAX_CELLS,
+    as_path,
+    check_grid,
+    check_max_cells,
+    check_virtual,
+    decode_text,
+    max_bytes_for,
+    read_bytes,
+    show,
+)
 from .image import image_samples, open_image
 
-__all__ = ["read_ros", "write_ros", "map_server_occupancy", "RULES", "MODES", "MAX_YAML_BYTES"]
+__all__ = ["MAX_YAML_BYTES", "MODES", "RULES", "map_server_occupancy", "read_ros", "write_ros"]
 
 REQUIRED = ("image", "resolution", "origin", "negate", "occupied_thresh", "free_thresh")
 MODES = ("trinary", "scale", "raw")
@@ -254,8 +263,10 @@ def map_server_occupancy(samples, bands, *, mode="trinary", negate=False, occupi
     [[100, 0, -1, -1]]
     >>> map_server_occupancy(g, "L", mode="scale").tolist()
     [[100, 0, 1, 47]]
-    >>> map_server_occupancy(g, "L", free_thresh=0.2).tolist(), map_server_occupancy(g, "L", free_thresh=0.2, rule="nav2").tolist()
-    ([[100, 0, -1, -1]], [[100, 0, 0, -1]])
+    >>> map_server_occupancy(g, "L", free_thresh=0.2).tolist()
+    [[100, 0, -1, -1]]
+    >>> map_server_occupancy(g, "L", free_thresh=0.2, rule="nav2").tolist()
+    [[100, 0, 0, -1]]
     """
     if mode not in MODES:
         raise InvalidOptionError(f"mode must be one of {MODES}, got {show(mode)}")
@@ -296,7 +307,7 @@ def map_server_occupancy(samples, bands, *, mode="trinary", negate=False, occupi
 
 
 def read_ros(path, *, unknown="occupied", rule="ros1", max_cells=MAX_CELLS):
-    """Read a ROS map_server map (YAML plus image) as map_server reads it.
+    r"""Read a ROS map_server map (YAML plus image) as map_server reads it.
 
     Parameters
     ----------
@@ -336,12 +347,12 @@ def read_ros(path, *, unknown="occupied", rule="ros1", max_cells=MAX_CELLS):
     >>> with tempfile.TemporaryDirectory() as d:
     ...     d = pathlib.Path(d)
     ...     Image.fromarray(np.array([[0, 254, 205, 150]], np.uint8)).save(d / "m.pgm")
-    ...     text = ("image: m.pgm\\nresolution: '0.05'\\norigin: [-1.5, 2.0, 0.0]\\nnegate: 0\\n"
-    ...             "occupied_thresh: 0.65\\nfree_thresh: 0.196\\n")
+    ...     text = ("image: m.pgm\nresolution: '0.05'\norigin: [-1.5, 2.0, 0.0]\nnegate: 0\n"
+    ...             "occupied_thresh: 0.65\nfree_thresh: 0.196\n")
     ...     _ = (d / "m.yaml").write_text(text)
     ...     g = read_ros(d / "m.yaml")
     ...     h = read_ros(d / "m.yaml", unknown="free")
-    ...     _ = (d / "s.yaml").write_text(text + "mode: scale\\n")
+    ...     _ = (d / "s.yaml").write_text(text + "mode: scale\n")
     ...     s = read_ros(d / "s.yaml")
     >>> g.occupied.tolist(), h.occupied.tolist(), g.resolution, g.origin
     ([[True, False, True, True]], [[True, False, False, False]], 0.05, (-1.5, 2.0, 0.0))
