@@ -154,9 +154,8 @@ def _as_occupancy(occupancy, shape):
     if a.dtype.kind not in "iu":
         if a.dtype.kind != "f" or not np.isfinite(a).all() or (a != np.round(a)).any():
             raise InvalidGridError(f"occupancy must hold integers -1..100, got dtype {a.dtype}")
-    bad = (a < -1) | (a > 100)
-    if bad.any():
-        r, c = np.argwhere(bad)[0]
+    if a.size and (a.min() < -1 or a.max() > 100):  # two reductions, no full-size temporaries
+        r, c = np.argwhere((a < -1) | (a > 100))[0]
         raise InvalidGridError(f"occupancy must be -1 (unknown) or 0..100; cell ({r}, {c}) is "
                                f"{a[r, c].item()!r}")
     out = np.array(a, dtype=np.int8, copy=True)
