@@ -10,18 +10,25 @@ import os
 
 import numpy as np
 
-from .errors import InvalidGridError, InvalidQueryError, MapTooLargeError
+from .errors import (
+    InvalidGridError,
+    InvalidOptionError,
+    InvalidQueryError,
+    MapTooLargeError,
+)
 
 __all__ = [
-    "require_grid",
-    "FREE",
-    "OBSTACLE",
-    "VIRTUAL",
-    "START",
-    "GOAL",
     "CODES",
+    "FREE",
+    "GOAL",
+    "OBSTACLE",
+    "RESOLUTION_RANGE",
+    "START",
+    "VIRTUAL",
     "Grid",
+    "check_resolution",
     "check_size",
+    "require_grid",
 ]
 
 FREE = 0
@@ -34,6 +41,37 @@ CODES = (GOAL, START, FREE, OBSTACLE, VIRTUAL)
 
 #: Bytes per cell that loading, inflating and searching a map may need at peak.
 BYTES_PER_CELL = 64
+#: The resolutions (metres per cell) a grid accepts: a nanometre to a million kilometres.
+#: Anything outside is a typo or a hostile file, and would overflow a radius-to-cells conversion.
+RESOLUTION_RANGE = (1e-9, 1e9)
+
+
+def check_resolution(resolution, what="resolution"):
+    """``resolution`` as a float in :data:`RESOLUTION_RANGE`, else :class:`InvalidGridError`.
+
+    The loaders and the :class:`Grid` constructor apply the same rule.
+
+    Examples
+    --------
+    >>> check_resolution("0.05")
+    0.05
+    >>> check_resolution(1e-320)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidGridError: resolution must be a number of metres per cell in [...], got 1e-320
+    """
+    if isinstance(resolution, (bool, np.bool_)):
+        raise InvalidGridError(f"{what} must be a number of metres per cell, got {resolution!r}")
+    try:
+        res = float(resolution)
+    except (TypeError, ValueError, OverflowError):
+        shown = repr(resolution) if len(repr(resolution)) <= 60 else type(resolution).__name__
+        raise InvalidGridError(f"{what} must be a number of metres per cell, got {shown}") from None
+    lo, hi = RESOLUTION_RANGE
+    if not (lo <= res <= hi):  # also refuses nan and inf
+        raise InvalidGridError(f"{what} must be a number of metres per cell in [{lo!r}, {hi!r}], "
+                               f"got {res!r}")
+    return res
 
 
 def _available_memory():
@@ -106,6 +144,25 @@ def _as_cell(cell, shape, what):
     return (r, c)
 
 
+def _as_occupancy(occupancy, shape):
+    """``occupancy`` as a read-only int8 array of -1..100, or None."""
+    if occupancy is None:
+        return None
+    a = np.asarray(occupancy)
+    if a.shape != shape:
+        raise InvalidGridError(f"occupancy has shape {a.shape}, expected {shape}")
+    if a.dtype.kind not in "iu":
+        if a.dtype.kind != "f" or not np.isfinite(a).all() or (a != np.round(a)).any():
+            raise InvalidGridError(f"occupancy must hold integers -1..100, got dtype {a.dtype}")
+    if a.size and (a.min() < -1 or a.max() > 100):  # two reductions, no full-size temporaries
+        r, c = np.argwhere((a < -1) | (a > 100))[0]
+        raise InvalidGridError(f"occupancy must be -1 (unknown) or 0..100; cell ({r}, {c}) is "
+                               f"{a[r, c].item()!r}")
+    out = np.array(a, dtype=np.int8, copy=True)
+    out.setflags(write=False)
+    return out
+
+
 def _as_bool_layer(array, name, shape=None):
     a = np.asarray(array)
     if a.ndim != 2:
@@ -151,6 +208,13 @@ class Grid:
         kept so that a ROS map round-trips.  Default ``(0, 0, 0)``.
     name : str, optional
         A label (the file a map came from, say).
+    occupancy : array_like of int, optional
+        The graded occupancy a ROS map file gives each cell, as map_server
+        publishes it: ``0`` free .. ``100`` occupied, ``-1`` unknown
+        (``int8``, read-only).  Kept for information and for soft costs
+        (:meth:`occupancy_weights`); planning uses ``occupied`` and
+        ``virtual`` only.  ``None`` (the default) for maps without one.
+        :meth:`replace` keeps it; ``==`` ignores it.
 
     Attributes
     ----------
@@ -173,10 +237,10 @@ class Grid:
     [[-1, 0, 1], [0, 0, 1], [0, 0, -2]]
     """
 
-    __slots__ = ("occupied", "virtual", "start", "goal", "resolution", "origin", "name")
+    __slots__ = ("goal", "name", "occupancy", "occupied", "origin", "resolution", "start", "virtual")
 
     def __init__(self, occupied, *, virtual=None, start=None, goal=None,
-                 resolution=1.0, origin=(0.0, 0.0, 0.0), name=None):
+                 resolution=1.0, origin=(0.0, 0.0, 0.0), name=None, occupancy=None):
         occ = _as_bool_layer(occupied, "occupied")
         check_size(occ.shape, what=name or "grid", bytes_per_cell=1)
         if virtual is None:
@@ -187,12 +251,7 @@ class Grid:
             if (virt & occ).any():
                 virt = virt & ~occ
                 virt.setflags(write=False)
-        try:
-            res = float(resolution)
-        except (TypeError, ValueError):
-            raise InvalidGridError(f"resolution must be a number, got {resolution!r}") from None
-        if not np.isfinite(res) or res <= 0:
-            raise InvalidGridError(f"resolution must be a positive finite number of metres per cell, got {resolution!r}")
+        res = check_resolution(resolution)
         try:
             org = tuple(float(v) for v in origin)
         except (TypeError, ValueError):
@@ -208,9 +267,14 @@ class Grid:
         object.__setattr__(self, "resolution", res)
         object.__setattr__(self, "origin", org)
         object.__setattr__(self, "name", None if name is None else str(name))
+        object.__setattr__(self, "occupancy", _as_occupancy(occupancy, occ.shape))
 
     def __setattr__(self, key, value):
         raise AttributeError("Grid is immutable; use Grid.replace(...) for a modified copy")
+
+    def __reduce__(self):  # pickle and copy.deepcopy rebuild through the constructor
+        return (_rebuild_grid, (self.occupied, self.virtual, self.start, self.goal,
+                                self.resolution, self.origin, self.name, self.occupancy))
 
     # ------------------------------------------------------------------ codes
     @classmethod
@@ -236,7 +300,7 @@ class Grid:
         >>> Grid.from_codes([[0, 3]])
         Traceback (most recent call last):
         ...
-        safenav.errors.InvalidGridError: code 3 at cell (0, 1) is not one of -2 (goal), -1 (start), 0 (free), 1 (obstacle), 2 (virtual)
+        safenav.errors.InvalidGridError: code 3 at cell (0, 1) is not one of -2 (goal), -1 (start), ...
         """
         a = np.asarray(codes)
         if a.dtype == object:
@@ -271,7 +335,8 @@ class Grid:
             cells = np.argwhere(a == code)
             if len(cells) > 1:
                 listed = ", ".join(str(tuple(int(x) for x in rc)) for rc in cells[:4])
-                raise InvalidGridError(f"{len(cells)} {label} cells (code {code}) at {listed}; expected at most one")
+                raise InvalidGridError(f"{len(cells)} {label} cells (code {code}) at {listed}; "
+                                       "expected at most one")
             ends[label] = tuple(int(x) for x in cells[0]) if len(cells) else None
         return cls(a == OBSTACLE, virtual=a == VIRTUAL, start=ends["start"], goal=ends["goal"],
                    resolution=resolution, origin=origin, name=name)
@@ -293,6 +358,7 @@ class Grid:
     # ------------------------------------------------------------- derived
     @property
     def shape(self):
+        """``(rows, cols)`` of the grid."""
         return self.occupied.shape
 
     @property
@@ -308,13 +374,55 @@ class Grid:
     def replace(self, **changes):
         """A copy with some fields replaced (``virtual=``, ``start=``, ...)."""
         fields = {k: getattr(self, k) for k in ("occupied", "virtual", "start", "goal",
-                                               "resolution", "origin", "name")}
+                                               "resolution", "origin", "name", "occupancy")}
         unknown = set(changes) - set(fields)
         if unknown:
             raise TypeError(f"Grid.replace got unknown fields {sorted(unknown)}")
         fields.update(changes)
         occupied = fields.pop("occupied")
         return Grid(occupied, **fields)
+
+    def occupancy_weights(self, *, alpha=1.0):
+        """Per-cell weights for the soft-cost planner from :attr:`occupancy`.
+
+        ``weight = 1 + alpha * occupancy / 100`` on cells with an occupancy
+        0..100, and ``1 + alpha`` on unknown cells (-1), so that
+        ``sn.astar(grid, weights=grid.occupancy_weights(alpha=4))`` prefers
+        cells a ROS scale-mode map calls freer.
+
+        Parameters
+        ----------
+        alpha : float
+            Extra cost, in multiples of a free step, of a fully occupied cell
+            (finite, >= 0).
+
+        Returns
+        -------
+        ndarray of float64, shape ``grid.shape``
+
+        Raises
+        ------
+        InvalidGridError
+            When the grid has no occupancy layer.
+        InvalidOptionError
+            For a negative or non-finite ``alpha`` (:class:`TypeError` for a non-number).
+
+        Examples
+        --------
+        >>> g = Grid([[0, 0, 1]], occupancy=[[0, 50, 100]])
+        >>> g.occupancy_weights(alpha=2).tolist()
+        [[1.0, 2.0, 3.0]]
+        """
+        if isinstance(alpha, (bool, np.bool_)) or not isinstance(alpha, (int, float, np.number)):
+            raise TypeError(f"alpha must be a number, got {type(alpha).__name__}")
+        a = float(alpha)
+        if not np.isfinite(a) or a < 0:
+            raise InvalidOptionError(f"alpha must be a finite number >= 0, got {alpha!r}")
+        if self.occupancy is None:
+            raise InvalidGridError("this grid has no occupancy layer (only ROS map files give one)")
+        occ = self.occupancy.astype(np.float64)
+        occ[self.occupancy < 0] = 100.0
+        return 1.0 + a * occ / 100.0
 
     def with_endpoints(self, start=None, goal=None):
         """A copy with a new start and/or goal (``None`` keeps the current one)."""
@@ -329,7 +437,8 @@ class Grid:
         """Raise :class:`InvalidQueryError` if ``cell`` is outside or on a real obstacle."""
         cell = _as_cell(cell, self.shape, what)
         if cell is None:
-            raise InvalidQueryError(f"no {what} given and the grid has none (code {START if what == 'start' else GOAL})")
+            code = START if what == "start" else GOAL
+            raise InvalidQueryError(f"no {what} given and the grid has none (code {code})")
         if self.occupied[cell]:
             raise InvalidQueryError(f"{what} {cell} is on a real obstacle")
         return cell
@@ -357,6 +466,11 @@ class Grid:
         if self.name:
             parts.append(f"name={self.name!r}")
         return f"Grid({', '.join(parts)})"
+
+
+def _rebuild_grid(occupied, virtual, start, goal, resolution, origin, name, occupancy):
+    return Grid(occupied, virtual=virtual, start=start, goal=goal, resolution=resolution,
+                origin=origin, name=name, occupancy=occupancy)
 
 
 def require_grid(grid, what="grid"):

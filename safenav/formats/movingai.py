@@ -27,9 +27,20 @@ import numpy as np
 
 from ..errors import MapFormatError
 from ..grid import Grid
-from ._common import as_path, check_grid, check_virtual, decode_text, read_bytes, sized
+from ._common import (
+    MAX_CELLS,
+    MAX_TEXT_BYTES,
+    as_path,
+    check_grid,
+    check_max_cells,
+    check_virtual,
+    decode_text,
+    max_bytes_for,
+    read_bytes,
+    sized,
+)
 
-__all__ = ["Scenario", "read_movingai", "write_movingai", "load_scenarios", "save_scenarios"]
+__all__ = ["Scenario", "load_scenarios", "read_movingai", "save_scenarios", "write_movingai"]
 
 PASSABLE = b".GS"
 BLOCKED = b"@OTW"
@@ -55,7 +66,7 @@ def _show(raw, limit=40):
     return repr(text if len(text) <= limit else text[:limit] + "...")
 
 
-def _header(path, lines):
+def _header(path, lines, max_cells=MAX_CELLS):
     """Parse the header; return ``(height, width, index of the first row)``."""
     def line_at(i, expected):
         if i >= len(lines):
@@ -81,17 +92,19 @@ def _header(path, lines):
     words = line_at(3, "'map'")
     if [w.lower() for w in words] != [b"map"]:
         raise MapFormatError(path, f"expected 'map', got {_show(lines[3])}", line=4)
-    sized(path, (dims["height"], dims["width"]), line=3)
+    sized(path, (dims["height"], dims["width"]), line=3, max_cells=max_cells)
     return dims["height"], dims["width"], 4
 
 
-def read_movingai(path):
-    """Read a Moving AI ``.map`` file.
+def read_movingai(path, *, max_cells=MAX_CELLS):
+    r"""Read a Moving AI ``.map`` file.
 
     Parameters
     ----------
     path : str or os.PathLike
         The ``.map`` file.
+    max_cells : int
+        Ceiling on height x width (default :data:`~safenav.formats.MAX_CELLS`).
 
     Returns
     -------
@@ -111,17 +124,28 @@ def read_movingai(path):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "tiny.map"
-    ...     _ = p.write_text("type octile\\nheight 2\\nwidth 3\\nmap\\n.@.\\n..T\\n")
+    ...     _ = p.write_text("type octile\nheight 2\nwidth 3\nmap\n.@.\n..T\n")
     ...     g = read_movingai(p)
     >>> g.occupied.astype(int).tolist(), g.name
     ([[0, 1, 0], [0, 0, 1]], 'tiny.map')
     """
     path = as_path(path)
-    lines = read_bytes(path).split(b"\n")
+    max_cells = check_max_cells(max_cells)
+    data = read_bytes(path, max_bytes=max_bytes_for(max_cells))
+    head = data[:1 << 16].split(b"\n", 4)  # the header, before the body is split into rows
+    if len(head) <= 4 and head[-1] == b"":
+        head.pop()  # the final newline
+    head = [ln[:-1] if ln.endswith(b"\r") else ln for ln in head[:4]]
+    height, width, _ = _header(path, head, max_cells)
+    if len(data) > height * (width + 2) + (1 << 16):
+        raise MapFormatError(path, f"file of {len(data):,} bytes is far longer than the {height} "
+                             f"rows of {width} cells its header declares")
+    lines = data.split(b"\n")
+    del data
     if lines[-1] == b"":
         lines.pop()  # the final newline
     lines = [ln[:-1] if ln.endswith(b"\r") else ln for ln in lines]
-    height, width, first = _header(path, lines)
+    height, width, first = _header(path, lines, max_cells)
     body = lines[first:]
     while body and not body[-1].strip():
         body.pop()
@@ -239,7 +263,7 @@ def _scenario(path, lineno, line):
         raise MapFormatError(path, f"expected 9 tab-separated fields ({' '.join(_SCEN_FIELDS)}), "
                              f"got {len(fields)}", line=lineno)
     values = {}
-    for name, text in zip(_SCEN_FIELDS, fields):
+    for name, text in zip(_SCEN_FIELDS, fields, strict=True):
         if name == "map":
             continue
         text = text.strip()
@@ -274,7 +298,7 @@ def _length(text):
 
 
 def load_scenarios(path):
-    """Read a Moving AI ``.scen`` scenario file.
+    r"""Read a Moving AI ``.scen`` scenario file.
 
     Parameters
     ----------
@@ -297,13 +321,13 @@ def load_scenarios(path):
     >>> import pathlib, tempfile
     >>> with tempfile.TemporaryDirectory() as d:
     ...     p = pathlib.Path(d) / "a.scen"
-    ...     _ = p.write_text("version 1\\n0\\ta.map\\t281\\t209\\t99\\t159\\t101\\t162\\t3.82842712\\n")
+    ...     _ = p.write_text("version 1\n0\ta.map\t281\t209\t99\t159\t101\t162\t3.82842712\n")
     ...     (s,) = load_scenarios(p)
     >>> s.start, s.goal, s.optimal_length
     ((159, 99), (162, 101), 3.82842712)
     """
     path = as_path(path)
-    lines = decode_text(path, read_bytes(path)).splitlines()
+    lines = decode_text(path, read_bytes(path, max_bytes=MAX_TEXT_BYTES)).splitlines()
     if not lines or lines[0].split() not in (["version", "1"], ["version", "1.0"]):
         got = repr(lines[0][:40]) if lines else "an empty file"
         raise MapFormatError(path, f"expected 'version 1' on the first line, got {got}", line=1)
