@@ -19,7 +19,39 @@ __all__ = ["Clearance", "clearance", "path_length", "as_path"]
 
 
 def as_path(path, shape=None):
-    """Validate ``path`` as an ``(n, 2)`` int array of in-bounds cells."""
+    """``path`` as an ``(n, 2)`` int64 array of in-bounds ``(row, col)`` cells.
+
+    Accepts what the library returns where a path is meant: a
+    :class:`~safenav.search.Plan` (or any result with a ``.path``, such as a
+    paper result), an ``(n, 2)`` array, or a sequence of ``(row, col)``
+    pairs.  A plan that found no path gives an empty ``(0, 2)`` array.
+
+    Parameters
+    ----------
+    path : Plan, array_like of shape (n, 2), or sequence of (int, int)
+    shape : (int, int), optional
+        The grid's shape; every cell must lie inside it.
+
+    Returns
+    -------
+    ndarray of int64, shape (n, 2)
+
+    Raises
+    ------
+    InvalidQueryError
+        For a wrong shape, non-integer cells, or a cell outside ``shape``.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> as_path([(0, 0), (1, 1)]).tolist()
+    [[0, 0], [1, 1]]
+    >>> plan = sn.astar(sn.Grid.from_codes([[-1, 0, -2]]))
+    >>> as_path(plan).tolist()
+    [[0, 0], [0, 1], [0, 2]]
+    """
+    if not isinstance(path, np.ndarray) and hasattr(path, "path"):
+        path = path.path
     p = np.asarray(path)
     if p.size == 0:
         return np.zeros((0, 2), dtype=np.int64)
@@ -33,17 +65,29 @@ def as_path(path, shape=None):
         bad = (p[:, 0] < 0) | (p[:, 0] >= shape[0]) | (p[:, 1] < 0) | (p[:, 1] >= shape[1])
         if bad.any():
             i = int(np.argmax(bad))
-            raise InvalidQueryError(f"path cell {i} {tuple(p[i])} is outside the grid of shape {shape}")
+            raise InvalidQueryError(f"path cell {i} {tuple(int(v) for v in p[i])} is outside the grid of shape {shape}")
     return p
 
 
 def path_length(path):
     """Euclidean length of a cell path, in cells (straight 1, diagonal sqrt 2).
 
+    Parameters
+    ----------
+    path : Plan, array_like of shape (n, 2), or sequence of (int, int)
+
+    Returns
+    -------
+    float
+        ``0.0`` for a path of fewer than two cells (or a plan without one).
+
     Examples
     --------
     >>> path_length([(0, 0), (1, 1), (1, 2)])
     2.414213562373095
+    >>> import safenav as sn
+    >>> path_length(sn.astar(sn.Grid.from_codes([[-1, 0], [0, -2]])))
+    1.4142135623730951
     """
     p = as_path(path)
     if len(p) < 2:
@@ -99,8 +143,10 @@ def clearance(grid, path, *, distance=None):
     Parameters
     ----------
     grid : Grid
-    path : array_like, shape (n, 2)
-        ``(row, col)`` cells, e.g. ``plan.path``.
+    path : Plan, array_like of shape (n, 2), or sequence of (int, int)
+        ``(row, col)`` cells: a :class:`~safenav.search.Plan`, its ``.path``,
+        or a list of pairs.  A plan that found no path gives an empty
+        :class:`Clearance` (its ``min`` is NaN).
     distance : ndarray, optional
         A precomputed :func:`safenav.obstacle_distance` field of ``grid``
         (Euclidean), to avoid recomputing it for many paths on one map.
@@ -118,6 +164,11 @@ def clearance(grid, path, *, distance=None):
     >>> c = sn.clearance(g, [(0, 0), (0, 1), (0, 2)])
     >>> c.min, round(c.mean, 3)
     (2.0, 2.355)
+
+    A plan is a path too:
+
+    >>> sn.clearance(g, sn.astar(g, (0, 0), (0, 2))).min
+    2.0
     """
     require_grid(grid)
     p = as_path(path, grid.shape)

@@ -43,11 +43,26 @@ def notebooks_dir():
     return project_dir() / "notebooks"
 
 
-def shared_dir():
-    """``../shared`` beside the checkout (the paper and benchmark maps), or None if absent.
+def shared_dir(*, existing=True):
+    """``$SAFENAV_SHARED_DIR``, else ``../shared`` beside the checkout (the paper and benchmark maps).
 
     Only tests and benchmarks use it; nothing in the library depends on it.
+
+    Parameters
+    ----------
+    existing : bool
+        Return None when the folder does not exist (default); with
+        ``existing=False``, the place it is looked for in any case (for
+        messages that say where to put it).
+
+    Examples
+    --------
+    >>> import os
+    >>> os.environ["SAFENAV_SHARED_DIR"] = "/no/such/folder"
+    >>> shared_dir() is None, str(shared_dir(existing=False))
+    (True, '/no/such/folder')
+    >>> del os.environ["SAFENAV_SHARED_DIR"]
     """
     env = os.environ.get("SAFENAV_SHARED_DIR")
-    path = Path(env) if env else project_dir().parent / "shared"
-    return path.resolve() if path.is_dir() else None
+    path = (Path(env) if env else project_dir().parent / "shared").resolve()
+    return path if path.is_dir() or not existing else None

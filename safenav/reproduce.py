@@ -1,11 +1,17 @@
-"""Re-run everything: the numbered notebooks, every figure and every table.
+"""Re-run everything: the study, the numbered notebooks, every figure and every table.
 
-:func:`reproduce` executes each numbered notebook of ``notebooks/``
-(``00_*.ipynb``, ``01_*.ipynb``, ...; any number of them) in place with
-nbclient and the ``python3`` kernel, in the notebooks' folder, then writes
-every figure and table with :func:`safenav.figures.write_all`.  Figures are
-byte-reproducible; notebooks are re-executed so that their outputs match the
-committed ones under ``pytest --nbval``.
+:func:`reproduce` first recomputes the study's tables (with
+``safenav.study.reproduce_tables`` where the installed safenav has it), then
+executes each numbered notebook of ``notebooks/`` (``00_*.ipynb``,
+``01_*.ipynb``, ...; any number of them; not the labs in sub-folders) in
+place with nbclient and the ``python3`` kernel, in the notebooks' folder,
+then writes every figure and table with :func:`safenav.figures.write_all`.
+Figures are byte-reproducible; notebooks are re-executed so that their
+outputs match the committed ones under ``pytest --nbval``.
+
+Kernels are started over IPC (Unix domain sockets in Jupyter's runtime
+folder), not TCP, so no other user of the machine can connect to them and
+ipykernel does not warn about unencrypted TCP.
 
 To keep re-executed notebooks free of run-specific noise, no timing metadata
 is recorded, widget state is not stored, and the ``widget-view`` part of a
@@ -16,12 +22,13 @@ Library code reports progress through an optional callback, never by
 printing; ``python -m safenav reproduce`` prints it.
 """
 
+import os
 import re
 from dataclasses import dataclass
 from pathlib import Path
 
 __all__ = ["NOTEBOOK_PATTERN", "numbered_notebooks", "execute_notebook", "reproduce",
-           "NotebookRun", "NotebookFailed"]
+           "NotebookRun", "NotebookFailed", "study_tables", "code_cells"]
 
 #: File names of the notebooks that are executed: two digits, underscore, name.
 NOTEBOOK_PATTERN = re.compile(r"^\d{2}_.+\.ipynb$")
@@ -82,7 +89,21 @@ def _drop_widget_views(nb):
     nb.metadata.pop("widgets", None)
 
 
-def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True):
+def _kernel_config(folder):
+    """Kernel-manager settings: IPC sockets under ``folder`` (an absolute path).
+
+    The socket path must be absolute: the kernel runs in the notebook's
+    folder, the client in the caller's.  Windows has no IPC transport and
+    keeps TCP.
+    """
+    from traitlets.config import Config
+
+    if os.name != "posix":
+        return Config()
+    return Config({"KernelManager": {"transport": "ipc", "ip": str(Path(folder).resolve() / "kernel")}})
+
+
+def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True, on_cell=None):
     """Execute one notebook in its own folder and (by default) save it in place.
 
     Parameters
@@ -94,6 +115,10 @@ def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True):
     write : bool
         Save the executed notebook over ``path``.  A notebook whose
         execution fails is never written.
+    on_cell : callable, optional
+        Called as ``on_cell(0, count)`` before the first cell and
+        ``on_cell(index, count)`` after each code cell has run (``index`` from
+        1 to ``count``, the notebook's number of code cells).
 
     Returns
     -------
@@ -108,15 +133,29 @@ def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True):
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
 
+    import tempfile
+
     path = Path(path)
     nb = nbformat.read(path, as_version=4)
-    client = NotebookClient(nb, timeout=timeout, kernel_name=kernel_name, record_timing=False,
-                            store_widget_state=False,
-                            resources={"metadata": {"path": str(path.parent)}})
-    try:
-        client.execute()
-    except CellExecutionError as exc:
-        raise NotebookFailed(path, exc.ename, exc.evalue) from exc
+    count = sum(c.cell_type == "code" for c in nb.cells)
+    done = [0]
+
+    def executed(**_):
+        done[0] += 1
+        if on_cell is not None:
+            on_cell(done[0], count)
+
+    if on_cell is not None:
+        on_cell(0, count)
+    with tempfile.TemporaryDirectory(prefix="safenav-kernel-") as sockets:
+        client = NotebookClient(nb, timeout=timeout, kernel_name=kernel_name, record_timing=False,
+                                store_widget_state=False, config=_kernel_config(sockets),
+                                on_cell_executed=executed,
+                                resources={"metadata": {"path": str(path.parent)}})
+        try:
+            client.execute()
+        except CellExecutionError as exc:
+            raise NotebookFailed(path, exc.ename, exc.evalue) from exc
     _drop_widget_views(nb)
     if write:
         nbformat.write(nb, path)
@@ -124,31 +163,77 @@ def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True):
     return NotebookRun(path, len(code), sum(len(c.outputs) for c in code))
 
 
-def reproduce(*, notebooks=True, figures=True, timeout=600, directory=None, progress=None):
-    """Execute every numbered notebook, then write every figure and table.
+def code_cells(path):
+    """The number of code cells of the notebook at ``path``."""
+    import nbformat
+
+    return sum(c.cell_type == "code" for c in nbformat.read(path, as_version=4).cells)
+
+
+def _ignore(message):
+    """The default ``progress``: report nothing."""
+
+
+def study_tables(progress=None):
+    """Recompute the study's tables with ``safenav.study.reproduce_tables``, if it exists.
+
+    Returns what that function returns (the files written), or ``None`` when
+    the installed :mod:`safenav.study` has no ``reproduce_tables``.
+    """
+    from . import study
+
+    recompute = getattr(study, "reproduce_tables", None)
+    if recompute is None:
+        return None
+    return recompute(progress=progress)
+
+
+def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, directory=None,
+              progress=None, bars=False):
+    """Recompute the study, execute every numbered notebook, then write every figure and table.
 
     Parameters
     ----------
-    notebooks, figures : bool
-        Which parts to run.
+    notebooks, figures, study : bool
+        Which parts to run (``study``: the study's tables, before the
+        notebooks that read them).
     timeout : float
         Seconds allowed per notebook cell.
     directory : path, optional
         Folder of the notebooks (default ``notebooks/``).
     progress : callable, optional
         Called as ``progress(message)`` before and after each part.
+    bars : bool
+        Show a progress bar per notebook (tqdm, on stderr), advancing by
+        code cell.
 
     Returns
     -------
     dict
-        ``{"notebooks": [NotebookRun, ...], "files": [Path, ...]}``.
+        ``{"study": files or None, "notebooks": [NotebookRun, ...],
+        "files": [Path, ...]}``.
     """
-    say = progress or (lambda message: None)
-    result = {"notebooks": [], "files": []}
+    say = progress or _ignore
+    result = {"study": None, "notebooks": [], "files": []}
+    if study:
+        say("recomputing the study's tables")
+        result["study"] = study_tables(progress=progress)
+        if result["study"] is None:
+            say("  (this safenav.study has no reproduce_tables: the notebooks compute the study)")
     if notebooks:
+        from tqdm import tqdm
+
         for nb in numbered_notebooks(directory):
-            say(f"executing {nb.name}")
-            run = execute_notebook(nb, timeout=timeout)
+            if bars:
+                with tqdm(desc=nb.name, unit="cell", total=code_cells(nb), dynamic_ncols=True) as bar:
+                    def advance(index, count, bar=bar):
+                        bar.total = count
+                        bar.update(index - bar.n)
+
+                    run = execute_notebook(nb, timeout=timeout, on_cell=advance)
+            else:
+                say(f"executing {nb.name}")
+                run = execute_notebook(nb, timeout=timeout)
             result["notebooks"].append(run)
             say(f"  {nb.name}: {run.cells} code cells, {run.outputs} outputs")
     if figures:

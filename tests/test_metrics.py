@@ -38,3 +38,35 @@ def test_bad_paths():
 def test_path_length():
     assert sn.path_length([(0, 0), (1, 1), (1, 2)]) == pytest.approx(1 + np.sqrt(2))
     assert sn.path_length(np.zeros((0, 2))) == 0.0
+
+
+def test_every_metric_accepts_what_the_library_returns():
+    g = sn.Grid.from_codes([[-1, 0, 0, 0],
+                            [0, 1, 1, 0],
+                            [0, 0, 0, -2]], resolution=0.5)
+    plan = sn.astar(g)
+    as_list = [tuple(int(v) for v in cell) for cell in plan.path]
+    forms = [plan, plan.path, as_list, np.array(as_list, dtype=float)]
+    values = [sn.clearance(g, f).values.tolist() for f in forms]
+    assert all(v == values[0] for v in values) and len(values[0]) == len(plan.path)
+    assert [sn.path_length(f) for f in forms] == pytest.approx([plan.length] * len(forms))
+    assert sn.metrics.as_path(plan).dtype == np.int64
+    # and through metrics.as_path, the robot functions too
+    assert sn.body_clearance(g, plan) == sn.body_clearance(g, plan.path)
+
+
+def test_a_plan_without_path_is_an_empty_path_not_an_error():
+    g = sn.Grid.from_codes([[-1, 1, -2]])
+    plan = sn.astar(g)
+    assert not plan.found
+    assert np.isnan(sn.clearance(g, plan).min)
+    assert sn.path_length(plan) == 0.0
+    with pytest.raises(sn.InvalidQueryError, match="empty"):
+        sn.body_clearance(g, plan)
+
+
+def test_a_path_outside_the_grid_is_named_even_inside_a_plan():
+    big = sn.Grid.from_codes([[-1, 0, 0, 0, -2]])
+    small = sn.Grid.from_codes([[0, 0]])
+    with pytest.raises(sn.InvalidQueryError, match=r"path cell 2 \(0, 2\) is outside"):
+        sn.clearance(small, sn.astar(big))

@@ -1,0 +1,507 @@
+"""The command line: ``safenav {plan,figures,reproduce}`` (also ``python -m safenav``).
+
+Every user error (a bad argument, a missing or malformed file, a query on an
+obstacle) is reported as ONE line on stderr, ``safenav <command>: error:
+...``, with exit status 2; arguments are checked before any work is done.
+Exit status 1 means the command ran but failed its purpose (no path, a
+robot that collides, a notebook that raised).
+
+Examples
+--------
+::
+
+    safenav plan data/paper_env.txt --layers 2 --out k2.png
+    safenav plan 8room_000.map --scenario 8room_000.map.scen --row 100 --layers 0
+    safenav plan office.yaml --radius-m 0.3 --start 12,40 --goal 80,7 --path-out path.csv
+    safenav figures --format pdf,svg --dpi 600 --out my_figures
+    safenav reproduce
+"""
+
+import argparse
+import csv
+import inspect
+import json
+import math
+import re
+import sys
+from pathlib import Path
+
+__all__ = ["main", "build_parser", "CommandLineError", "FIGURE_SUFFIXES", "PATH_SUFFIXES",
+           "inflate_radius_m", "safe_layers", "write_figures", "cli_words"]
+
+#: Suffixes ``plan --out`` writes (no suffix: both ``.pdf`` and ``.png``).
+FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
+#: Suffixes ``plan --path-out`` writes.
+PATH_SUFFIXES = (".csv", ".json")
+_FIGURE_FORMATS = ("pdf", "png", "svg")
+_WIDTHS = ("single", "double")
+
+
+class CommandLineError(Exception):
+    """A user error on the command line: shown as one line, exit status 2.
+
+    ``prog`` is the command it belongs to (``"safenav plan"``), if known.
+    """
+
+    def __init__(self, message, *, prog=None):
+        super().__init__(message)
+        self.prog = prog
+
+
+class _Parser(argparse.ArgumentParser):
+    """An argument parser whose errors are one line (no usage block) and exit 2."""
+
+    def error(self, message):
+        raise CommandLineError(f"{message} (see '{self.prog} --help')", prog=self.prog)
+
+
+# --------------------------------------------------------------- argument types
+def _cell(text):
+    try:
+        r, c = (int(v) for v in text.replace(" ", "").split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected ROW,COL (two integers), got {text!r}") from None
+    return (r, c)
+
+
+def _number(kind, *, low=0.0, inclusive=False, what="a number"):
+    def parse(text):
+        try:
+            value = kind(text)
+        except ValueError:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}") from None
+        ok = math.isfinite(value) and (value >= low if inclusive else value > low)
+        if not ok:
+            raise argparse.ArgumentTypeError(f"expected {what}, got {text!r}")
+        return value
+
+    parse.__name__ = kind.__name__
+    return parse
+
+
+_count = _number(int, inclusive=True, what="a whole number >= 0")
+_positive_int = _number(int, what="a whole number > 0")
+_positive = _number(float, what="a finite number > 0")
+_non_negative = _number(float, inclusive=True, what="a finite number >= 0")
+
+
+def _width(text):
+    if text in _WIDTHS:
+        return text
+    try:
+        value = float(text)
+    except ValueError:
+        value = float("nan")
+    if not (math.isfinite(value) and value > 0):
+        raise argparse.ArgumentTypeError(f"expected single, double or a width in inches > 0, got {text!r}")
+    return value
+
+
+def _formats(text):
+    names = tuple(t.strip().lower() for t in text.split(",") if t.strip())
+    bad = [n for n in names if n not in _FIGURE_FORMATS]
+    if not names or bad:
+        raise argparse.ArgumentTypeError(
+            f"expected a comma-separated list of {', '.join(_FIGURE_FORMATS)}, got {text!r}")
+    return tuple(dict.fromkeys(names))
+
+
+def _map_suffixes():
+    from safenav.formats import SUFFIXES
+
+    return SUFFIXES
+
+
+# --------------------------------------------------------------------- parser
+_FIGURES_HELP = ("write the figures of safenav.figures.FIGURES (the paper's Figs. 1-9 and any "
+                 "others registered there) to DIR (default figures/ of the checkout) and the "
+                 "tables behind them (CSV) to data/ (or DIR when --out is given)")
+
+
+def build_parser():
+    """The argument parser of ``safenav`` (errors raise :class:`CommandLineError`)."""
+    p = _Parser(prog="safenav", description="Safe navigation with A* and virtual obstacles: "
+                "plan on a map, write the paper's figures, or reproduce everything.")
+    sub = p.add_subparsers(dest="command", required=True, metavar="{plan,figures,reproduce}")
+
+    suffixes = ", ".join(_map_suffixes())
+    q = sub.add_parser(
+        "plan", help="plan a path on a map file; print it, draw it, save it",
+        description="Plan a path on a map file with virtual obstacles (rings) around its "
+        "real obstacles, print what was found, and write a figure (and the path).",
+        epilog="Exit status: 0 a path was found, 1 no path (or the robot collides), 2 a "
+        "user error (one line on stderr).  A negative-looking cell is fine: --start -3,5 "
+        "(the grid then says it is outside).")
+    q.add_argument("map", type=Path, help=f"the map file; suffixes: {suffixes}")
+    where = q.add_argument_group("query (default: the map's -1 start and -2 goal cells)")
+    where.add_argument("--start", type=_cell, metavar="ROW,COL", help="start cell")
+    where.add_argument("--goal", type=_cell, metavar="ROW,COL", help="goal cell")
+    where.add_argument("--scenario", type=Path, metavar="FILE",
+                       help="a Moving AI .scen file; with --row, plan that row (its x,y are "
+                       "converted to row,col; its optimal length is shown beside the result)")
+    where.add_argument("--row", type=_count, metavar="N",
+                       help="the scenario row, counted from 0 (line N+2 of the file)")
+    rings = q.add_argument_group("virtual obstacles (give at most one; default --layers 1)")
+    rings.add_argument("--layers", type=_count, metavar="K",
+                       help="K square rings around every real obstacle (the paper's; 0 = classical A*)")
+    rings.add_argument("--radius-m", type=_positive, metavar="R",
+                       help="Euclidean inflation: every free cell whose centre is within R metres "
+                       "of an obstacle centre")
+    how = q.add_argument_group("planner and robot")
+    how.add_argument("--method", choices=("auto", "astar", "jps"), default="auto",
+                     help="auto (default: jump point search where it is valid; the same optimal "
+                     "length), astar (the paper's planner) or jps")
+    how.add_argument("--on-virtual", choices=("raise", "escape"), default="raise",
+                     help="a start or goal inside the rings: refuse (default) or let the path "
+                     "leave/enter through them")
+    how.add_argument("--resolution", type=_positive, metavar="M",
+                     help="metres per cell (overrides the map's own)")
+    how.add_argument("--robot-radius-m", type=_non_negative, metavar="R",
+                     help="check the path for a round robot of radius R metres (body clearance, "
+                     "collision; exit status 1 if it collides)")
+    out = q.add_argument_group("output")
+    out.add_argument("--out", type=Path, metavar="FILE",
+                     help="figure file: " + ", ".join(FIGURE_SUFFIXES) + " (no suffix: both .pdf "
+                     "and .png); default <map>_k<K>.png in the current folder")
+    out.add_argument("--no-figure", action="store_true", help="do not draw a figure")
+    out.add_argument("--path-out", type=Path, metavar="FILE",
+                     help="write the path: .csv (row, col, s_m: metres along the path) or .json "
+                     "(the same and the result's numbers)")
+
+    f = sub.add_parser("figures", help="write the paper's figures and their tables",
+                       description=_FIGURES_HELP[0].upper() + _FIGURES_HELP[1:] + ".")
+    f.add_argument("--width", type=_width, metavar="single|double|INCHES",
+                   help="figure width: a single or double journal column, or inches")
+    f.add_argument("--format", dest="formats", type=_formats, metavar="pdf,svg,png",
+                   help="file formats (default pdf,png)")
+    f.add_argument("--dpi", type=_positive_int, metavar="N", help="raster resolution (default 300)")
+    f.add_argument("--out", type=Path, metavar="DIR", help="folder (default figures/)")
+
+    r = sub.add_parser("reproduce", help="recompute the study, execute the notebooks, write the figures",
+                       description="Recompute the study's tables (where safenav.study provides "
+                       "reproduce_tables), execute notebooks/NN_*.ipynb in order in place, then "
+                       "write every figure and table (as 'safenav figures').")
+    r.add_argument("--timeout", type=_positive, default=600, metavar="S",
+                   help="seconds allowed per notebook cell (default 600)")
+    r.add_argument("--no-figures", action="store_true", help="only the study and the notebooks")
+    r.add_argument("--no-progress", action="store_true", help="no progress bars")
+    return p
+
+
+def _join_negative_cells(argv):
+    """``--start -3,5`` -> ``--start=-3,5`` (argparse takes ``-3,5`` for an option)."""
+    out = list(argv)
+    i = 0
+    while i < len(out) - 1:
+        if out[i] in ("--start", "--goal") and re.match(r"^-\d", out[i + 1]):
+            out[i:i + 2] = [f"{out[i]}={out[i + 1]}"]
+        i += 1
+    return out
+
+
+# ---------------------------------------------------------------- vocabulary
+_KEYWORDS = (
+    (re.compile(r"fewer layers, a smaller radius"), "fewer --layers, a smaller --radius-m"),
+    (re.compile(r"on_virtual\s*=\s*['\"]escape['\"]"), "--on-virtual escape"),
+    (re.compile(r"on_virtual\s*=\s*['\"]raise['\"]"), "--on-virtual raise"),
+    (re.compile(r"\bradius_m\s*="), "--radius-m "),
+    (re.compile(r"\blayers\s*=\s*"), "--layers "),
+    (re.compile(r"\bresolution\s*=\s*"), "--resolution "),
+    (re.compile(r"\bmethod\s*=\s*"), "--method "),
+)
+
+
+def cli_words(message):
+    """A library message in command-line words: ``on_virtual='escape'`` -> ``--on-virtual escape``.
+
+    Examples
+    --------
+    >>> cli_words("Use fewer layers, or on_virtual='escape'.")
+    'Use fewer layers, or --on-virtual escape.'
+    """
+    for pattern, words in _KEYWORDS:
+        message = pattern.sub(words, message)
+    return message
+
+
+# ------------------------------------------------ calls that change at merge
+def inflate_radius_m(grid, radius_m):
+    """Euclidean inflation by ``radius_m`` metres (``sn.inflate(grid, radius_m=...)``).
+
+    The keyword was ``radius=`` before the units rename; both are handled
+    here so the command line needs no other change.
+    """
+    import safenav as sn
+
+    key = "radius_m" if "radius_m" in inspect.signature(sn.inflate).parameters else "radius"
+    return sn.inflate(grid, **{key: radius_m}, metric="euclidean")
+
+
+def safe_layers(grid, start, goal):
+    """The largest ring count ``k`` that still leaves a path (``sn.max_safe_inflation``).
+
+    Returns an int, ``None`` when even ``k = 0`` leaves no path, or
+    ``math.inf`` on a map without obstacles.  Accepts both forms of
+    ``max_safe_inflation``: an int (``-1`` for none) or an ``InflationLimit``
+    whose ``.layers`` is the int or ``None``.
+    """
+    import safenav as sn
+
+    limit = sn.max_safe_inflation(grid, start, goal)
+    layers = getattr(limit, "layers", limit)
+    if layers is None or (layers != math.inf and layers < 0):
+        return None
+    return layers
+
+
+def write_figures(directory=None, **options):
+    """Call ``safenav.figures.write_all(directory, **options)`` with the options it accepts.
+
+    Options left at ``None`` are not passed (``write_all`` keeps its
+    defaults); an option the installed ``write_all`` does not take is a
+    :class:`CommandLineError`.
+    """
+    from safenav.figures import write_all
+
+    params = inspect.signature(write_all).parameters
+    kwargs = {}
+    for name, value in options.items():
+        if value is None:
+            continue
+        if name not in params:
+            raise CommandLineError(f"--{name.rstrip('s') if name == 'formats' else name} is not "
+                                   "supported by this version of safenav.figures.write_all")
+        kwargs[name] = value
+    return write_all(directory, **kwargs)
+
+
+# ------------------------------------------------------------------ checking
+def _check_plan_args(a):
+    """Every check that needs no file contents, before any work."""
+    if a.layers is not None and a.radius_m is not None:
+        raise CommandLineError("give --layers or --radius-m, not both")
+    if a.row is not None and a.scenario is None:
+        raise CommandLineError("--row needs --scenario FILE")
+    if a.scenario is not None:
+        if a.row is None:
+            raise CommandLineError("--scenario needs --row N (the scenario row, from 0)")
+        if a.start is not None or a.goal is not None:
+            raise CommandLineError("give --scenario/--row or --start/--goal, not both")
+        if not a.scenario.is_file():
+            raise CommandLineError(f"--scenario {a.scenario}: file not found")
+    suffixes = _map_suffixes()
+    if a.map.suffix.lower() not in suffixes:
+        got = f"suffix {a.map.suffix!r}" if a.map.suffix else "no suffix"
+        raise CommandLineError(f"map {a.map}: unknown format ({got}); expected one of {', '.join(suffixes)}")
+    if not a.map.is_file():
+        raise CommandLineError(f"map {a.map}: file not found")
+    if a.no_figure and a.out is not None:
+        raise CommandLineError("give --out or --no-figure, not both")
+    if a.out is not None and a.out.suffix and a.out.suffix.lower() not in FIGURE_SUFFIXES:
+        raise CommandLineError(f"--out {a.out}: unknown figure format {a.out.suffix!r}; expected "
+                               f"{', '.join(FIGURE_SUFFIXES)} or no suffix (both .pdf and .png)")
+    if a.path_out is not None and a.path_out.suffix.lower() not in PATH_SUFFIXES:
+        raise CommandLineError(f"--path-out {a.path_out}: expected a {' or '.join(PATH_SUFFIXES)} file")
+    for flag, target in (("--out", a.out), ("--path-out", a.path_out)):
+        if target is not None and not target.parent.is_dir():
+            raise CommandLineError(f"{flag} {target}: folder {target.parent} does not exist")
+
+
+def _scenario_query(a, grid):
+    import safenav as sn
+
+    rows = sn.load_scenarios(a.scenario)
+    if a.row >= len(rows):
+        raise CommandLineError(f"--row {a.row}: {a.scenario.name} has {len(rows)} rows (0..{len(rows) - 1})")
+    s = rows[a.row]
+    if Path(s.map).name != a.map.name:
+        raise CommandLineError(f"{a.scenario.name} row {a.row} is for map {Path(s.map).name}, not {a.map.name}")
+    if (s.height, s.width) != grid.shape:
+        raise CommandLineError(f"{a.scenario.name} row {a.row} is for a {s.width} x {s.height} (width x "
+                               f"height) map; {a.map.name} is {grid.shape[1]} x {grid.shape[0]}")
+    return s
+
+
+# ------------------------------------------------------------------- plan
+def _rings_text(a):
+    if a.radius_m is not None:
+        return f"Euclidean inflation {a.radius_m:g} m"
+    return f"{a.layers} ring{'' if a.layers == 1 else 's'}"
+
+
+def _cells(value):
+    return f"{value:.4g} cell{'' if value == 1 else 's'}"
+
+
+def _no_path_text(a, grid, start, goal, inflated):
+    """Why there is no path, and what would open one."""
+    import safenav as sn
+
+    if not inflated.virtual.any():
+        return "no path: the real obstacles separate start and goal (no virtual obstacles were added)"
+    if a.radius_m is not None:
+        crit = sn.max_safe_radius(grid, start, goal)
+        if crit <= 0:
+            return "no path, even without virtual obstacles: the real obstacles separate start and goal"
+        return (f"no path: the Euclidean inflation of {a.radius_m:g} m closes every way from start to "
+                f"goal; any --radius-m below {crit:.4g} leaves one (--layers 0: none)")
+    k = safe_layers(grid, start, goal)
+    if k is None:
+        return "no path, even without virtual obstacles: the real obstacles separate start and goal"
+    verb = "closes" if a.layers == 1 else "close"
+    return (f"no path: the {_rings_text(a)} of virtual obstacles {verb} every way from start to goal "
+            f"(a door or corridor narrower than the rings); --layers {k} is the most that leaves one")
+
+
+def _write_path(path_out, grid, plan, a, scenario):
+    cells = plan.path.astype(int)
+    steps = [0.0]
+    for (r0, c0), (r1, c1) in zip(cells[:-1], cells[1:]):
+        steps.append(steps[-1] + math.hypot(r1 - r0, c1 - c0) * grid.resolution)
+    if path_out.suffix.lower() == ".csv":
+        with path_out.open("w", newline="", encoding="utf-8") as fh:
+            w = csv.writer(fh, lineterminator="\n")
+            w.writerow(["row", "col", "s_m"])
+            for (r, c), s in zip(cells.tolist(), steps):
+                w.writerow([r, c, f"{s:.6f}"])
+        return path_out
+    doc = {"map": a.map.name, "resolution_m": grid.resolution, "start": list(plan.start),
+           "goal": list(plan.goal), "found": plan.found, "method": plan.method,
+           "layers": a.layers, "radius_m": a.radius_m,
+           "length_cells": plan.length if plan.found else None,
+           "length_m": plan.length_m if plan.found else None,
+           "optimal_length_cells": scenario.optimal_length if scenario else None,
+           "cells": cells.tolist(), "s_m": [round(s, 6) for s in steps]}
+    path_out.write_text(json.dumps(doc) + "\n", encoding="utf-8")
+    return path_out
+
+
+def _plan(a, say):
+    import safenav as sn
+
+    _check_plan_args(a)
+    if a.layers is None and a.radius_m is None:
+        a.layers = 1
+    grid = sn.load_map(a.map, resolution=a.resolution)
+    scenario = None
+    if a.scenario is not None:
+        scenario = _scenario_query(a, grid)
+        a.start, a.goal = scenario.start, scenario.goal
+    for what, flag, cell, code in (("start", "--start", a.start, -1), ("goal", "--goal", a.goal, -2)):
+        if cell is None and getattr(grid, what) is None:
+            raise CommandLineError(f"{a.map.name} has no {what} cell (code {code}): pass {flag} ROW,COL"
+                                   + (" or --scenario FILE --row N" if a.map.suffix.lower() == ".map" else ""))
+    start = grid.check_endpoint(a.start if a.start is not None else grid.start, "start")
+    goal = grid.check_endpoint(a.goal if a.goal is not None else grid.goal, "goal")
+    grid = grid.with_endpoints(start, goal)
+    inflated = inflate_radius_m(grid, a.radius_m) if a.radius_m is not None else sn.inflate(grid, layers=a.layers)
+    plan = sn.shortest_path(inflated, start, goal, method=a.method, on_virtual=a.on_virtual)
+    say(f"{a.map.name}: {grid.shape[0]} x {grid.shape[1]} cells of {grid.resolution:g} m, "
+        f"{_rings_text(a)}, {int(inflated.virtual.sum())} virtual cells")
+    if scenario is not None:
+        say(f"{a.scenario.name} row {a.row}: start {start}, goal {goal} (row, col; the file's "
+            f"x,y = {start[1]},{start[0]} and {goal[1]},{goal[0]})")
+    status = 0
+    if plan.found:
+        say(cli_words(plan.message) + f" [{plan.method}]")
+        if scenario is not None:
+            opt = scenario.optimal_length
+            diff = plan.length - opt
+            verdict = ("equal to it" if abs(diff) <= 1e-4 else
+                       f"{diff:+.4g} cells, {100 * diff / opt:+.2f} % for the rings" if opt > 0 else f"{diff:+.4g}")
+            say(f"Moving AI optimum (no rings): {opt:.8g} cells; this path: {plan.length:.8g} ({verdict})")
+        c = sn.clearance(grid, plan)
+        say(f"clearance from real obstacles: min {_cells(c.min)} ({c.min_m:.4g} m), "
+            f"mean {_cells(c.mean)} ({c.mean_m:.4g} m)")
+        if a.robot_radius_m is not None:
+            r_cells = a.robot_radius_m / grid.resolution
+            body = sn.body_clearance(grid, plan) * grid.resolution
+            if sn.collides(grid, plan, r_cells):
+                say(f"robot of radius {a.robot_radius_m:g} m: COLLIDES (its centre line passes "
+                    f"{body:.4g} m from an obstacle); inflate more (--layers or --radius-m)")
+                status = 1
+            else:
+                say(f"robot of radius {a.robot_radius_m:g} m: no collision (body clearance {body:.4g} m)")
+    else:
+        say(_no_path_text(a, grid, start, goal, inflated))
+        status = 1
+    if a.path_out is not None:
+        say(f"wrote {_write_path(a.path_out, grid, plan, a, scenario)}")
+    if not a.no_figure:
+        for path in _draw(a, inflated, plan):
+            say(f"wrote {path}")
+    return status
+
+
+def _draw(a, inflated, plan):
+    from safenav import plotting
+
+    tag = f"k{a.layers}" if a.radius_m is None else f"r{a.radius_m:g}m"
+    out = a.out or Path(f"{a.map.stem}_{tag}.png")
+    if a.radius_m is not None:
+        label = f"safe A*, r = {a.radius_m:g} m"
+    else:
+        label = "classical A*" if a.layers == 0 else f"safe A*, k = {a.layers}"
+    with plotting.style():
+        fig = plotting.plot_grid(inflated, [plan] if plan.found else [], labels=[label] if plan.found else None,
+                                 mark_min=plan.found, title=f"{a.map.name}, {_rings_text(a)}")
+    formats = (out.suffix[1:].lower(),) if out.suffix else ("pdf", "png")
+    return plotting.save_figure(fig, out.stem, directory=out.parent, formats=formats)
+
+
+# ------------------------------------------------------ figures, reproduce
+def _figures(a, say):
+    if a.out is not None and a.out.exists() and not a.out.is_dir():
+        raise CommandLineError(f"--out {a.out}: not a folder")
+    files = write_figures(a.out, width=a.width, formats=a.formats, dpi=a.dpi)
+    for path in files:
+        say(f"wrote {path}")
+    return 0
+
+
+def _reproduce(a, say):
+    from safenav.reproduce import reproduce
+
+    result = reproduce(figures=not a.no_figures, timeout=a.timeout, progress=say,
+                       bars=not a.no_progress)
+    for path in result["files"]:
+        say(f"wrote {path}")
+    return 0
+
+
+def main(argv=None):
+    """Entry point of ``safenav``; returns the exit status.
+
+    0 on success; 1 when ``plan`` finds no path (or the robot collides) or a
+    notebook fails; 2 for a user error, reported as one line on stderr.
+    """
+    from safenav.errors import SafenavError
+    from safenav.reproduce import NotebookFailed
+
+    argv = sys.argv[1:] if argv is None else list(argv)
+    command = "safenav"
+
+    def say(message):
+        print(message, flush=True)
+
+    try:
+        parser = build_parser()
+        try:
+            args = parser.parse_args(_join_negative_cells(argv))
+        except SystemExit as exc:          # --help, --version
+            return exc.code or 0
+        command = f"safenav {args.command}"
+        run = {"plan": _plan, "figures": _figures, "reproduce": _reproduce}[args.command]
+        return run(args, say)
+    except (CommandLineError, SafenavError, OSError) as exc:
+        command = getattr(exc, "prog", None) or command
+        text = str(exc) if not isinstance(exc, OSError) or not exc.filename else \
+            f"{exc.filename}: {exc.strerror}"
+        print(f"{command}: error: {' '.join(cli_words(text).split())}", file=sys.stderr)
+        return 2
+    except NotebookFailed as exc:
+        print(f"{command}: error: {' '.join(str(exc).split())}", file=sys.stderr)
+        return 1
+    except KeyboardInterrupt:
+        print(f"{command}: interrupted", file=sys.stderr)
+        return 130
