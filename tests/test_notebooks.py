@@ -3,8 +3,13 @@
 Their outputs are checked against a fresh run by nbval::
 
     pytest --nbval notebooks/ --nbval-sanitize-with notebooks/nbval_sanitize.cfg
+
+The source rules (no ``def``/``lambda`` outside nbgrader solution cells, no
+global style change in a setup cell) hold for every notebook under
+``notebooks/``, the labs included.
 """
 
+import ast
 import configparser
 import json
 import re
@@ -17,6 +22,9 @@ from safenav.reproduce import numbered_notebooks
 NOTEBOOKS = numbered_notebooks()
 IDS = [p.name for p in NOTEBOOKS]
 MINE = [p for p in NOTEBOOKS if p.name[:2] in {"00", "01", "02", "03", "04", "05"}]
+#: Every notebook under notebooks/, the labs in sub-folders included (not checkpoints).
+ALL = sorted(p for p in notebooks_dir().rglob("*.ipynb") if ".ipynb_checkpoints" not in p.parts)
+ALL_IDS = [p.relative_to(notebooks_dir()).as_posix() for p in ALL]
 
 
 def _load(path):
@@ -59,7 +67,6 @@ def test_paper_notebook_conventions(path):
     cells = _code(nb)
     setup = "".join(cells[0]["source"])
     assert "import safenav" in setup and "SEED" in setup and "rng" in setup
-    assert "STYLE" in setup
     later = ["".join(c["source"]) for c in cells[1:]]
     assert not any(re.search(r"^\s*(import|from \S+ import)\s", s, re.M) for s in later), \
         "imports belong in the setup cell"
@@ -75,15 +82,163 @@ def test_paper_notebook_conventions(path):
         assert re.fullmatch(r"<Figure size \d+x\d+ with \d Axes>", plain)
 
 
-def test_sanitize_file_documents_every_regex():
-    path = notebooks_dir() / "nbval_sanitize.cfg"
-    text = path.read_text()
-    parser = configparser.ConfigParser()
-    parser.read_string(text)
-    names = [n.name for n in NOTEBOOKS]
+def sanitize_problems(text, notebook_stems):
+    """What is wrong with an nbval sanitize file (an empty list when nothing is).
+
+    Every section must hold ``regex`` and ``replace`` (and nothing else), its
+    regex must compile, and the comment line just above it must name a
+    notebook that exists (one of ``notebook_stems``).
+    """
+    parser = configparser.ConfigParser(interpolation=None)
+    try:
+        parser.read_string(text)
+    except configparser.Error as exc:
+        return [f"not a valid config file: {exc}"]
+    problems = []
+    lines = text.splitlines()
     for section in parser.sections():
-        assert parser.has_option(section, "regex") and parser.has_option(section, "replace")
-        block = text.split(f"[{section}]")[0].rstrip().splitlines()
-        comment = block[-1] if block else ""
-        assert comment.startswith("#") and any(n.split(".")[0] in comment for n in names), \
-            f"[{section}] needs a comment naming the notebook that needs it"
+        options = set(parser.options(section))
+        if options != {"regex", "replace"}:
+            problems.append(f"[{section}] has options {sorted(options)}, needs exactly regex and replace")
+            continue
+        try:
+            re.compile(parser.get(section, "regex"))
+        except re.error as exc:
+            problems.append(f"[{section}] regex does not compile: {exc}")
+        at = next(i for i, line in enumerate(lines) if line.strip() == f"[{section}]")
+        comment = lines[at - 1].strip() if at else ""
+        if not comment.startswith("#"):
+            problems.append(f"[{section}] needs a comment line just above it naming the notebook")
+        elif not any(re.search(rf"\b{re.escape(stem)}\b", comment) for stem in notebook_stems):
+            problems.append(f"[{section}]: its comment {comment!r} names no existing notebook")
+    return problems
+
+
+STEMS = [p.stem for p in ALL]
+
+
+def test_sanitize_file_documents_every_regex():
+    text = (notebooks_dir() / "nbval_sanitize.cfg").read_text(encoding="utf-8")
+    assert sanitize_problems(text, STEMS) == []
+
+
+GOOD_CFG = """
+# 06_random_map_study: the dask dashboard port varies
+[regex1]
+regex: :\\d{4,5}/status
+replace: :PORT/status
+"""
+
+BAD_CFGS = {
+    "no comment": "[regex1]\nregex: a\nreplace: b\n",
+    "comment names no notebook": "# some notebook needs it\n[regex1]\nregex: a\nreplace: b\n",
+    "names a missing notebook": "# 99_nowhere: why\n[regex1]\nregex: a\nreplace: b\n",
+    "comment not just above": "# 00_overview: why\n\n[regex1]\nregex: a\nreplace: b\n",
+    "no replace": "# 00_overview: why\n[regex1]\nregex: a\n",
+    "bad regex": "# 00_overview: why\n[regex1]\nregex: (unclosed\nreplace: b\n",
+    "second section undocumented": GOOD_CFG + "[regex2]\nregex: a\nreplace: b\n",
+    "not a config file": "regex: a\n",
+}
+
+
+def test_the_sanitize_checker_accepts_a_documented_section():
+    assert sanitize_problems(GOOD_CFG, ["06_random_map_study", "00_overview"]) == []
+
+
+@pytest.mark.parametrize("name", sorted(BAD_CFGS))
+def test_the_sanitize_checker_rejects_bad_files(name):
+    assert sanitize_problems(BAD_CFGS[name], ["06_random_map_study", "00_overview"]), name
+
+
+# ------------------------------------------------------------ source rules
+def python_source(cell):
+    """A code cell's source as Python: IPython magics and shell lines blanked out."""
+    lines = "".join(cell["source"]).splitlines()
+    return "\n".join("" if line.lstrip().startswith(("%", "!")) else line for line in lines)
+
+
+def is_solution(cell):
+    """An nbgrader solution cell (where a lab asks the student to write code)."""
+    return bool(cell.get("metadata", {}).get("nbgrader", {}).get("solution", False))
+
+
+def helper_code(nb):
+    """``(cell index, line, what)`` for every def, class or lambda outside nbgrader solution cells."""
+    found = []
+    for i, cell in enumerate(nb["cells"]):
+        if cell["cell_type"] != "code" or is_solution(cell):
+            continue
+        for node in ast.walk(ast.parse(python_source(cell))):
+            if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                found.append((i, node.lineno, f"def {node.name}"))
+            elif isinstance(node, ast.ClassDef):
+                found.append((i, node.lineno, f"class {node.name}"))
+            elif isinstance(node, ast.Lambda):
+                found.append((i, node.lineno, "lambda"))
+    return found
+
+
+def global_style_changes(source):
+    """Calls in ``source`` that change matplotlib's style for the whole session."""
+    found = []
+    for node in ast.walk(ast.parse(source)):
+        if isinstance(node, ast.Call) and isinstance(node.func, ast.Attribute):
+            f = node.func
+            owner = f.value
+            name = owner.attr if isinstance(owner, ast.Attribute) else getattr(owner, "id", "")
+            if name == "rcParams" and f.attr == "update":
+                found.append("rcParams.update(...)")
+            elif name == "style" and f.attr == "use":
+                found.append("style.use(...)")
+            elif name in ("matplotlib", "mpl", "plt", "pyplot") and f.attr in ("rc", "rcdefaults"):
+                found.append(f"{name}.{f.attr}(...)")
+        elif isinstance(node, (ast.Assign, ast.AugAssign)):
+            targets = node.targets if isinstance(node, ast.Assign) else [node.target]
+            for t in targets:
+                if isinstance(t, ast.Subscript) and getattr(t.value, "attr", getattr(t.value, "id", "")) == "rcParams":
+                    found.append("rcParams[...] = ...")
+    return found
+
+
+def test_the_source_checkers_catch_what_they_should():
+    nb = {"cells": [
+        {"cell_type": "code", "metadata": {}, "source": ["%matplotlib inline\n", "f = lambda x: x\n"]},
+        {"cell_type": "code", "metadata": {}, "source": "def helper():\n    pass\n"},
+        {"cell_type": "code", "metadata": {"nbgrader": {"solution": True, "grade_id": "a"}},
+         "source": "def answer():\n    return 42\n"},
+        {"cell_type": "markdown", "metadata": {}, "source": "def in prose is fine"},
+        {"cell_type": "code", "metadata": {}, "source": "sn.plot_grid(g, style='paper')"},
+    ]}
+    assert helper_code(nb) == [(0, 2, "lambda"), (1, 1, "def helper")]
+    assert global_style_changes("import matplotlib\nmatplotlib.rcParams.update(plotting.STYLE)") == \
+        ["rcParams.update(...)"]
+    assert sorted(global_style_changes("plt.rcParams['font.size'] = 7\nplt.style.use('ggplot')")) == \
+        ["rcParams[...] = ...", "style.use(...)"]
+    assert global_style_changes("import matplotlib as mpl\nmpl.rc('font', size=7)") == ["mpl.rc(...)"]
+    assert global_style_changes("with sn.style():\n    fig = sn.plot_grid(g)") == []
+
+
+def test_there_are_notebooks_to_check():
+    assert len(ALL) >= len(NOTEBOOKS) >= 7
+
+
+@pytest.mark.parametrize("path", ALL, ids=ALL_IDS)
+def test_no_helper_code_outside_solution_cells(path):
+    """Notebooks hold narrative and calls; helpers live in the package (labs: in solution cells)."""
+    assert helper_code(_load(path)) == []
+
+
+@pytest.mark.parametrize("path", ALL, ids=ALL_IDS)
+def test_setup_cell_changes_no_global_style(path):
+    """Style is explicit: ``with sn.style():`` or a plot function's ``style=``, never rcParams."""
+    setup = _code(_load(path))[0]
+    assert global_style_changes(python_source(setup)) == []
+
+
+@pytest.mark.parametrize("path", ALL, ids=ALL_IDS)
+def test_a_version_print_is_ignored_by_nbval(path):
+    """The setup cell's version print changes with every upgrade: nbval must not compare it."""
+    for cell in _code(_load(path)):
+        source = "".join(cell["source"])
+        if "__version__" in source and "print" in source:
+            assert source.startswith("# NBVAL_IGNORE_OUTPUT"), "first line must be # NBVAL_IGNORE_OUTPUT"
