@@ -102,7 +102,7 @@ _EXPORTS = {
 #: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
-               "plotting", "figures", "widgets", "paths", "reproduce")
+               "plotting", "figures", "widgets", "paths", "reproduce", "cli")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
