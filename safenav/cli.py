@@ -26,8 +26,17 @@ import re
 import sys
 from pathlib import Path
 
-__all__ = ["main", "build_parser", "CommandLineError", "FIGURE_SUFFIXES", "PATH_SUFFIXES",
-           "inflate_radius_m", "safe_layers", "write_figures", "cli_words"]
+__all__ = [
+    "FIGURE_SUFFIXES",
+    "PATH_SUFFIXES",
+    "CommandLineError",
+    "build_parser",
+    "cli_words",
+    "inflate_radius_m",
+    "main",
+    "safe_layers",
+    "write_figures",
+]
 
 #: Suffixes ``plan --out`` writes (no suffix: both ``.pdf`` and ``.png``).
 FIGURE_SUFFIXES = (".png", ".pdf", ".svg")
@@ -354,10 +363,12 @@ def _no_path_text(a, grid, start, goal, inflated):
 
 
 def _write_path(path_out, grid, plan, a, scenario):
+    import numpy as np
+
     cells = plan.path.astype(int)
-    steps = [0.0]
-    for (r0, c0), (r1, c1) in zip(cells[:-1], cells[1:]):
-        steps.append(steps[-1] + math.hypot(r1 - r0, c1 - c0) * grid.resolution)
+    d = np.diff(cells, axis=0)
+    steps = np.concatenate([[0.0], np.cumsum(np.hypot(d[:, 0], d[:, 1]))]) * grid.resolution
+    steps = steps[:len(cells)].tolist()
     if path_out.suffix.lower() == ".csv":
         with path_out.open("w", newline="", encoding="utf-8") as fh:
             w = csv.writer(fh, lineterminator="\n")

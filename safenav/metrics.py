@@ -15,7 +15,7 @@ from .errors import InvalidGridError, InvalidQueryError
 from .grid import require_grid
 from .inflation import obstacle_distance
 
-__all__ = ["Clearance", "clearance", "path_length", "as_path"]
+__all__ = ["Clearance", "as_path", "clearance", "path_length"]
 
 
 def as_path(path, shape=None):
@@ -57,9 +57,9 @@ def as_path(path, shape=None):
         return np.zeros((0, 2), dtype=np.int64)
     if p.ndim != 2 or p.shape[1] != 2:
         raise InvalidQueryError(f"a path must be an (n, 2) array of (row, col) cells, got shape {p.shape}")
-    if p.dtype.kind not in "iu":
-        if p.dtype.kind != "f" or not np.all(np.isfinite(p)) or not np.all(p == np.round(p)):
-            raise InvalidQueryError("a path must hold integer (row, col) cells")
+    if p.dtype.kind not in "iu" and (
+            p.dtype.kind != "f" or not np.all(np.isfinite(p)) or not np.all(p == np.round(p))):
+        raise InvalidQueryError("a path must hold integer (row, col) cells")
     p = p.astype(np.int64)
     if shape is not None:
         bad = (p[:, 0] < 0) | (p[:, 0] >= shape[0]) | (p[:, 1] < 0) | (p[:, 1] >= shape[1])

@@ -11,7 +11,7 @@ from pathlib import Path
 
 from .errors import SafenavError
 
-__all__ = ["project_dir", "figures_dir", "data_dir", "notebooks_dir", "shared_dir"]
+__all__ = ["data_dir", "figures_dir", "notebooks_dir", "project_dir", "shared_dir"]
 
 
 def project_dir():
@@ -57,11 +57,10 @@ def shared_dir(*, existing=True):
 
     Examples
     --------
-    >>> import os
-    >>> os.environ["SAFENAV_SHARED_DIR"] = "/no/such/folder"
-    >>> shared_dir() is None, str(shared_dir(existing=False))
+    >>> from unittest import mock
+    >>> with mock.patch.dict("os.environ", {"SAFENAV_SHARED_DIR": "/no/such/folder"}):
+    ...     shared_dir() is None, str(shared_dir(existing=False))
     (True, '/no/such/folder')
-    >>> del os.environ["SAFENAV_SHARED_DIR"]
     """
     env = os.environ.get("SAFENAV_SHARED_DIR")
     path = (Path(env) if env else project_dir().parent / "shared").resolve()

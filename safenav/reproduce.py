@@ -27,8 +27,16 @@ import re
 from dataclasses import dataclass
 from pathlib import Path
 
-__all__ = ["NOTEBOOK_PATTERN", "numbered_notebooks", "execute_notebook", "reproduce",
-           "NotebookRun", "NotebookFailed", "study_tables", "code_cells"]
+__all__ = [
+    "NOTEBOOK_PATTERN",
+    "NotebookFailed",
+    "NotebookRun",
+    "code_cells",
+    "execute_notebook",
+    "numbered_notebooks",
+    "reproduce",
+    "study_tables",
+]
 
 #: File names of the notebooks that are executed: two digits, underscore, name.
 NOTEBOOK_PATTERN = re.compile(r"^\d{2}_.+\.ipynb$")
@@ -129,11 +137,11 @@ def execute_notebook(path, *, timeout=600, kernel_name="python3", write=True, on
     NotebookFailed
         When a cell raises (the notebook is not written).
     """
+    import tempfile
+
     import nbformat
     from nbclient import NotebookClient
     from nbclient.exceptions import CellExecutionError
-
-    import tempfile
 
     path = Path(path)
     nb = nbformat.read(path, as_version=4)

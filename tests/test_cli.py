@@ -9,12 +9,11 @@ import sys
 
 import nbformat
 import pytest
+from conftest import MOVINGAI_MAPS, REPO
 
 import safenav as sn
 from safenav import cli
 from safenav.cli import main
-
-from conftest import MOVINGAI_MAPS, REPO
 
 PAPER = REPO / "data" / "paper_env.txt"
 
@@ -73,7 +72,7 @@ def test_console_script_and_module_both_run():
     if exe is None:
         pytest.skip("the safenav console script is not on PATH (safenav not installed with pip)")
     for cmd in ([exe, "--help"], [sys.executable, "-m", "safenav", "--help"]):
-        done = subprocess.run(cmd, capture_output=True, text=True, timeout=120)
+        done = subprocess.run(cmd, check=False, capture_output=True, text=True, timeout=120)
         assert done.returncode == 0 and "plan" in done.stdout and not done.stderr
 
 
@@ -121,7 +120,7 @@ def test_every_user_error_is_one_line_with_status_2(capsys, argv, words):
 
 
 def test_a_bad_output_suffix_fails_before_planning(capsys, tmp_path):
-    code, out, err = run(capsys, "plan", PAPER, "--out", "x.jpg", "--path-out", "p.csv")
+    code, out, _ = run(capsys, "plan", PAPER, "--out", "x.jpg", "--path-out", "p.csv")
     assert code == 2 and out == "" and not list(tmp_path.iterdir())
 
 
@@ -225,7 +224,7 @@ def test_plan_prints_writes_the_figure_and_the_path(capsys, tmp_path):
     assert lines[2].startswith(f"clearance from real obstacles: min {c.min:.4g} cells ({c.min_m:.4g} m)")
     assert lines[-2:] == ["wrote path.csv", "wrote k2.png"]
     assert (tmp_path / "k2.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
-    rows = list(csv.DictReader((tmp_path / "path.csv").open()))
+    rows = list(csv.DictReader((tmp_path / "path.csv").read_text().splitlines()))
     assert [(int(r["row"]), int(r["col"])) for r in rows] == [tuple(p) for p in plan.path.tolist()]
     assert float(rows[-1]["s_m"]) == pytest.approx(plan.length_m, abs=1e-6)
 
@@ -354,7 +353,7 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
                         raising=False)
     result = reproduce.reproduce(directory=folder, figures=False, bars=True,
                                  progress=lambda m: events.append(m))
-    out, err = capfd.readouterr()
+    _, err = capfd.readouterr()
     assert events[0] == "recomputing the study's tables" and events[1] == "study"
     assert [r.path.name for r in result["notebooks"]] == ["00_a.ipynb", "01_b.ipynb"]   # no labs
     assert "without encryption" not in err and "Kernel is running over TCP" not in err

@@ -68,7 +68,7 @@ def test_paper_notebook_conventions(path):
     setup = "".join(cells[0]["source"])
     assert "import safenav" in setup and "SEED" in setup and "rng" in setup
     later = ["".join(c["source"]) for c in cells[1:]]
-    assert not any(re.search(r"^\s*(import|from \S+ import)\s", s, re.M) for s in later), \
+    assert not any(re.search(r"^\s*(import|from \S+ import)\s", s, re.MULTILINE) for s in later), \
         "imports belong in the setup cell"
     text = json.dumps(nb)
     assert not re.search(r"\b\d+(\.\d+)?\s*(ms|seconds)\b|Wall time|CPU times", text), "timings"

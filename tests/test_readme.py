@@ -7,11 +7,10 @@ import subprocess
 import sys
 
 import pytest
+from conftest import MOVINGAI_MAPS, REPO, movingai_or_skip
 
 import safenav as sn
 from safenav.cli import main
-
-from conftest import MOVINGAI_MAPS, REPO, movingai_or_skip
 
 README = (REPO / "README.md").read_text(encoding="utf-8")
 ENVIRONMENT = (REPO / "environment.md").read_text(encoding="utf-8")
@@ -19,14 +18,14 @@ ENVIRONMENT = (REPO / "environment.md").read_text(encoding="utf-8")
 
 def section(text, title):
     """The body of the ``## title`` section of a Markdown text."""
-    m = re.search(rf"^## {re.escape(title)}\n(.*?)(?=^## |\Z)", text, re.M | re.S)
+    m = re.search(rf"^## {re.escape(title)}\n(.*?)(?=^## |\Z)", text, re.MULTILINE | re.DOTALL)
     assert m, f"no section '## {title}'"
     return m.group(1)
 
 
 def blocks(text, language):
     """The fenced code blocks of ``language`` in ``text``, in order."""
-    return re.findall(rf"^```{language}\n(.*?)^```$", text, re.M | re.S)
+    return re.findall(rf"^```{language}\n(.*?)^```$", text, re.MULTILINE | re.DOTALL)
 
 
 @pytest.fixture
@@ -46,7 +45,7 @@ def test_the_quick_start_prints_what_the_readme_shows(checkout_copy):
     (code,) = blocks(body, "python")
     (expected,) = blocks(body, "text")
     env = dict(os.environ, MPLBACKEND="Agg")
-    done = subprocess.run([sys.executable, "-c", code], cwd=checkout_copy, capture_output=True,
+    done = subprocess.run([sys.executable, "-c", code], check=False, cwd=checkout_copy, capture_output=True,
                           text=True, timeout=300, env=env)
     assert done.returncode == 0, done.stderr
     assert done.stdout == expected
@@ -58,7 +57,7 @@ def console_examples():
     """``(command, expected output)`` for every ``$ safenav ...`` line of the README."""
     out = []
     for block in blocks(README, "console"):
-        for chunk in re.split(r"^(?=\$ )", block, flags=re.M):
+        for chunk in re.split(r"^(?=\$ )", block, flags=re.MULTILINE):
             if chunk.strip():
                 command, _, expected = chunk.partition("\n")
                 out.append((command[2:], expected))
@@ -94,7 +93,7 @@ def test_the_readme_says_where_the_movingai_maps_come_from():
 
 def test_python_versions_are_stated_alike_in_readme_and_environment():
     readme = re.search(r"Tested on CPython (\d+\.\d+) \((\d+\.\d+\.\d+)", section(README, "Python versions"))
-    env = re.search(r"^\| Python \(tested\) \| (\d+\.\d+\.\d+) \|", ENVIRONMENT, re.M)
+    env = re.search(r"^\| Python \(tested\) \| (\d+\.\d+\.\d+) \|", ENVIRONMENT, re.MULTILINE)
     assert readme and env
     assert readme.group(2) == env.group(1) and env.group(1).startswith(readme.group(1) + ".")
     pyproject = (REPO / "pyproject.toml").read_text()
@@ -130,6 +129,6 @@ def test_submodules_are_attributes_in_a_fresh_interpreter():
     """Nothing imported them first: ``sn.paths`` works from ``import safenav`` alone."""
     code = ("import safenav as sn\n"
             "print(sn.paths.__name__, sn.paper.__name__, sn.cli.__name__, 'import_module' in dir(sn))\n")
-    done = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True, timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == ["safenav.paths", "safenav.paper", "safenav.cli", "False"]
