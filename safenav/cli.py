@@ -122,9 +122,16 @@ def _map_suffixes():
 
 
 # --------------------------------------------------------------------- parser
-_FIGURES_HELP = ("write the figures of safenav.figures.FIGURES (the paper's Figs. 1-9 and any "
-                 "others registered there) to DIR (default figures/ of the checkout) and the "
-                 "tables behind them (CSV) to data/ (or DIR when --out is given)")
+def _figures_description():
+    """What ``safenav figures`` writes, read from :mod:`safenav.figures` itself."""
+    from safenav import figures
+
+    names = list(figures.FIGURES)
+    paper = f"the paper's figures ({names[0]} ... {names[-1]}, safenav.figures.FIGURES)" if names else ""
+    study = ", the study's figures (safenav.figures.study_figures)" if hasattr(figures, "study_figures") else ""
+    return (f"Write what safenav.figures.write_all makes: {paper}{study}; by default as PDF "
+            "and PNG in figures/ of the checkout, with the tables behind them (CSV) in data/ (both "
+            "in DIR when --out is given).")
 
 
 def build_parser():
@@ -171,14 +178,20 @@ def build_parser():
     out = q.add_argument_group("output")
     out.add_argument("--out", type=Path, metavar="FILE",
                      help="figure file: " + ", ".join(FIGURE_SUFFIXES) + " (no suffix: both .pdf "
-                     "and .png); default <map>_k<K>.png in the current folder")
+                     "and .png); default <map>_k<K>.png (<map>_r<R>m.png with --radius-m) in the current folder")
     out.add_argument("--no-figure", action="store_true", help="do not draw a figure")
     out.add_argument("--path-out", type=Path, metavar="FILE",
                      help="write the path: .csv (row, col, s_m: metres along the path) or .json "
                      "(the same and the result's numbers)")
 
-    f = sub.add_parser("figures", help="write the paper's figures and their tables",
-                       description=_FIGURES_HELP[0].upper() + _FIGURES_HELP[1:] + ".")
+    f = sub.add_parser("figures", help="write the paper's figures and their tables")
+    plain_help = f.format_help
+
+    def figures_help():        # imports matplotlib: only when the help is asked for
+        f.description = _figures_description()
+        return plain_help()
+
+    f.format_help = figures_help
     f.add_argument("--width", type=_width, metavar="single|double|INCHES",
                    help="figure width: a single or double journal column, or inches")
     f.add_argument("--format", dest="formats", type=_formats, metavar="pdf,svg,png",

@@ -62,7 +62,10 @@ def test_figures_help_says_what_it_writes(capsys):
     code, out, _ = run(capsys, "figures", "--help")
     text = " ".join(out.split())
     assert code == 0 and "every figure" not in text
-    assert "safenav.figures.FIGURES" in text and "Figs. 1-9" in text
+    import safenav.figures
+
+    assert "safenav.figures.FIGURES" in text and "(fig1 ... fig9," in text
+    assert ("study_figures" in text) == hasattr(safenav.figures, "study_figures")
     for flag in ("--width single|double|INCHES", "--format pdf,svg,png", "--dpi N", "--out DIR"):
         assert flag in text
 
