@@ -22,6 +22,7 @@ import csv
 import inspect
 import json
 import math
+import os
 import re
 import sys
 from pathlib import Path
@@ -315,6 +316,8 @@ def _check_plan_args(a):
     if a.map.suffix.lower() not in suffixes:
         got = f"suffix {a.map.suffix!r}" if a.map.suffix else "no suffix"
         raise CommandLineError(f"map {a.map}: unknown format ({got}); expected one of {', '.join(suffixes)}")
+    if a.map.is_dir():
+        raise CommandLineError(f"map {a.map}: is a folder, not a map file")
     if not a.map.is_file():
         raise CommandLineError(f"map {a.map}: file not found")
     if a.no_figure and a.out is not None:
@@ -327,6 +330,8 @@ def _check_plan_args(a):
     for flag, target in (("--out", a.out), ("--path-out", a.path_out)):
         if target is not None and not target.parent.is_dir():
             raise CommandLineError(f"{flag} {target}: folder {target.parent} does not exist")
+        if target is not None and not os.access(target.parent, os.W_OK):
+            raise CommandLineError(f"{flag} {target}: folder {target.parent} is not writable")
 
 
 def _scenario_query(a, grid):

@@ -122,6 +122,23 @@ def test_every_user_error_is_one_line_with_status_2(capsys, argv, words):
     assert out == "", "a user error must be found before any work is done"
 
 
+@pytest.mark.parametrize("name, text, words", [
+    ("bad.yaml", "image: nothere.pgm\nresolution: 0.05\n", "bad.yaml: key 'origin' is missing"),
+    ("bad.csv", "1,2,x\n", "bad.csv, line 1: non-integer token 'x'"),
+    ("empty.map", "", "empty.map"),
+])
+def test_malformed_map_files_are_one_line_errors(capsys, tmp_path, name, text, words):
+    (tmp_path / name).write_text(text)
+    code, out, err = run(capsys, "plan", name)
+    assert code == 2 and out == "" and err.count("\n") == 1 and words in err
+
+
+def test_a_folder_is_not_a_map(capsys, tmp_path):
+    (tmp_path / "rooms.map").mkdir()
+    code, _, err = run(capsys, "plan", "rooms.map")
+    assert code == 2 and "map rooms.map: is a folder, not a map file" in err
+
+
 def test_a_bad_output_suffix_fails_before_planning(capsys, tmp_path):
     code, out, _ = run(capsys, "plan", PAPER, "--out", "x.jpg", "--path-out", "p.csv")
     assert code == 2 and out == "" and not list(tmp_path.iterdir())
