@@ -206,7 +206,9 @@ def build_parser():
                        "write every figure and table (as 'safenav figures').")
     r.add_argument("--timeout", type=_positive, default=600, metavar="S",
                    help="seconds allowed per notebook cell (default 600)")
-    r.add_argument("--no-figures", action="store_true", help="only the study and the notebooks")
+    r.add_argument("--no-study", action="store_true",
+                   help="keep the committed study tables (do not recompute them)")
+    r.add_argument("--no-figures", action="store_true", help="do not write the figures at the end")
     r.add_argument("--no-progress", action="store_true", help="no progress bars")
     return p
 
@@ -491,7 +493,7 @@ def _figures(a, say):
 def _reproduce(a, say):
     from safenav.reproduce import reproduce
 
-    result = reproduce(figures=not a.no_figures, timeout=a.timeout, progress=say,
+    result = reproduce(study=not a.no_study, figures=not a.no_figures, timeout=a.timeout, progress=say,
                        bars=not a.no_progress)
     for path in result["files"]:
         say(f"wrote {path}")

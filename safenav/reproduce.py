@@ -182,18 +182,19 @@ def _ignore(message):
     """The default ``progress``: report nothing."""
 
 
-def study_tables(progress=None):
+def study_tables(*, bars=False):
     """Recompute the study's tables with ``safenav.study.reproduce_tables``, if it exists.
 
-    Returns what that function returns (the files written), or ``None`` when
-    the installed :mod:`safenav.study` has no ``reproduce_tables``.
+    ``bars`` is passed on as its ``progress`` (show progress bars).  Returns
+    what that function returns (the files written), or ``None`` when the
+    installed :mod:`safenav.study` has no ``reproduce_tables``.
     """
     from . import study
 
     recompute = getattr(study, "reproduce_tables", None)
     if recompute is None:
         return None
-    return recompute(progress=progress)
+    return recompute(progress=bool(bars))
 
 
 def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, directory=None,
@@ -225,7 +226,7 @@ def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, director
     result = {"study": None, "notebooks": [], "files": []}
     if study:
         say("recomputing the study's tables")
-        result["study"] = study_tables(progress=progress)
+        result["study"] = study_tables(bars=bars)
         if result["study"] is None:
             say("  (this safenav.study has no reproduce_tables: the notebooks compute the study)")
     if notebooks:

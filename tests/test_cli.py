@@ -369,18 +369,35 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
 
     folder = tiny_notebooks(tmp_path / "nbs")
     events = []
-    monkeypatch.setattr(study, "reproduce_tables", lambda *, progress: events.append("study") or [],
+    monkeypatch.setattr(study, "reproduce_tables", lambda *, progress: events.append(("study", progress)) or [],
                         raising=False)
     result = reproduce.reproduce(directory=folder, figures=False, bars=True,
                                  progress=lambda m: events.append(m))
     _, err = capfd.readouterr()
-    assert events[0] == "recomputing the study's tables" and events[1] == "study"
+    assert events[0] == "recomputing the study's tables" and events[1] == ("study", True)
     assert [r.path.name for r in result["notebooks"]] == ["00_a.ipynb", "01_b.ipynb"]   # no labs
     assert "without encryption" not in err and "Kernel is running over TCP" not in err
     assert "00_a.ipynb: 100%" in err and "2/2" in err and "01_b.ipynb: 100%" in err
     ran = nbformat.read(folder / "00_a.ipynb", as_version=4)
     assert ran.cells[0].outputs[0]["text"] == "42\n"
     assert nbformat.read(folder / "labs/00_lab.ipynb", as_version=4).cells[0].execution_count is None
+
+
+def test_reproduce_command_passes_its_flags(capsys, monkeypatch, tmp_path):
+    import safenav.reproduce
+
+    seen = {}
+
+    def fake(**options):
+        seen.update(options)
+        return {"study": None, "notebooks": [], "files": [tmp_path / "a.pdf"]}
+
+    monkeypatch.setattr(safenav.reproduce, "reproduce", fake)
+    code, out, _ = run(capsys, "reproduce", "--no-study", "--no-figures", "--timeout", 30, "--no-progress")
+    assert code == 0 and out == f"wrote {tmp_path / 'a.pdf'}\n"
+    assert (seen["study"], seen["figures"], seen["timeout"], seen["bars"]) == (False, False, 30.0, False)
+    run(capsys, "reproduce")
+    assert (seen["study"], seen["figures"], seen["timeout"], seen["bars"]) == (True, True, 600, True)
 
 
 def test_reproduce_without_study_tables_says_so(monkeypatch, tmp_path):
