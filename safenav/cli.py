@@ -139,6 +139,9 @@ def build_parser():
     """The argument parser of ``safenav`` (errors raise :class:`CommandLineError`)."""
     p = _Parser(prog="safenav", description="Safe navigation with A* and virtual obstacles: "
                 "plan on a map, write the paper's figures, or reproduce everything.")
+    from safenav import __version__
+
+    p.add_argument("--version", action="version", version=f"safenav {__version__}")
     sub = p.add_subparsers(dest="command", required=True, metavar="{plan,figures,reproduce}")
 
     suffixes = ", ".join(_map_suffixes())
@@ -378,8 +381,11 @@ def _no_path_text(a, grid, start, goal, inflated):
     if k is None:
         return "no path, even without virtual obstacles: the real obstacles separate start and goal"
     verb = "closes" if a.layers == 1 else "close"
-    return (f"no path: the {_rings_text(a)} of virtual obstacles {verb} every way from start to goal "
+    text = (f"no path: the {_rings_text(a)} of virtual obstacles {verb} every way from start to goal "
             f"(a door or corridor narrower than the rings); --layers {k} is the most that leaves one")
+    if a.on_virtual == "escape" and (inflated.virtual[start] or inflated.virtual[goal]):
+        text += " without entering the rings at the start or goal (which --on-virtual escape may cross)"
+    return text
 
 
 def _write_path(path_out, grid, plan, a, scenario):

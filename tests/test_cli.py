@@ -171,6 +171,11 @@ def test_messages_name_the_flag_not_the_python_keyword(capsys, tmp_path):
     assert code == 0 and "on_virtual" not in out
 
 
+def test_version(capsys):
+    code, out, _ = run(capsys, "--version")
+    assert code == 0 and out == f"safenav {sn.__version__}\n"
+
+
 def test_cli_words():
     assert cli.cli_words("or on_virtual='escape'.") == "or --on-virtual escape."
     assert cli.cli_words('with on_virtual="raise"') == "with --on-virtual raise"
