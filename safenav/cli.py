@@ -129,7 +129,9 @@ def _figures_description():
 
     names = list(figures.FIGURES)
     paper = f"the paper's figures ({names[0]} ... {names[-1]}, safenav.figures.FIGURES)" if names else ""
-    study = ", the study's figures (safenav.figures.study_figures)" if hasattr(figures, "study_figures") else ""
+    study = ""
+    if hasattr(figures, "study_figures"):
+        study = ", the study's figures (safenav.figures.study_figures)"
     return (f"Write what safenav.figures.write_all makes: {paper}{study}; by default as PDF "
             "and PNG in figures/ of the checkout, with the tables behind them (CSV) in data/ (both "
             "in DIR when --out is given).")
@@ -182,7 +184,8 @@ def build_parser():
     out = q.add_argument_group("output")
     out.add_argument("--out", type=Path, metavar="FILE",
                      help="figure file: " + ", ".join(FIGURE_SUFFIXES) + " (no suffix: both .pdf "
-                     "and .png); default <map>_k<K>.png (<map>_r<R>m.png with --radius-m) in the current folder")
+                     "and .png); default <map>_k<K>.png (<map>_r<R>m.png with --radius-m) in the "
+                     "current folder")
     out.add_argument("--no-figure", action="store_true", help="do not draw a figure")
     out.add_argument("--path-out", type=Path, metavar="FILE",
                      help="write the path: .csv (row, col, s_m: metres along the path) or .json "
@@ -347,7 +350,8 @@ def _scenario_query(a, grid):
         raise CommandLineError(f"--row {a.row}: {a.scenario.name} has {len(rows)} rows (0..{len(rows) - 1})")
     s = rows[a.row]
     if Path(s.map).name != a.map.name:
-        raise CommandLineError(f"{a.scenario.name} row {a.row} is for map {Path(s.map).name}, not {a.map.name}")
+        raise CommandLineError(f"{a.scenario.name} row {a.row} is for map {Path(s.map).name}, "
+                               f"not {a.map.name}")
     if (s.height, s.width) != grid.shape:
         raise CommandLineError(f"{a.scenario.name} row {a.row} is for a {s.width} x {s.height} (width x "
                                f"height) map; {a.map.name} is {grid.shape[1]} x {grid.shape[0]}")
@@ -399,7 +403,7 @@ def _write_path(path_out, grid, plan, a, scenario):
         with path_out.open("w", newline="", encoding="utf-8") as fh:
             w = csv.writer(fh, lineterminator="\n")
             w.writerow(["row", "col", "s_m"])
-            for (r, c), s in zip(cells.tolist(), steps):
+            for (r, c), s in zip(cells.tolist(), steps, strict=True):
                 w.writerow([r, c, f"{s:.6f}"])
         return path_out
     doc = {"map": a.map.name, "resolution_m": grid.resolution, "start": list(plan.start),
@@ -426,12 +430,16 @@ def _plan(a, say):
         a.start, a.goal = scenario.start, scenario.goal
     for what, flag, cell, code in (("start", "--start", a.start, -1), ("goal", "--goal", a.goal, -2)):
         if cell is None and getattr(grid, what) is None:
-            raise CommandLineError(f"{a.map.name} has no {what} cell (code {code}): pass {flag} ROW,COL"
-                                   + (" or --scenario FILE --row N" if a.map.suffix.lower() == ".map" else ""))
+            scenario = " or --scenario FILE --row N" if a.map.suffix.lower() == ".map" else ""
+            raise CommandLineError(f"{a.map.name} has no {what} cell (code {code}): "
+                                   f"pass {flag} ROW,COL{scenario}")
     start = grid.check_endpoint(a.start if a.start is not None else grid.start, "start")
     goal = grid.check_endpoint(a.goal if a.goal is not None else grid.goal, "goal")
     grid = grid.with_endpoints(start, goal)
-    inflated = inflate_radius_m(grid, a.radius_m) if a.radius_m is not None else sn.inflate(grid, layers=a.layers)
+    if a.radius_m is not None:
+        inflated = inflate_radius_m(grid, a.radius_m)
+    else:
+        inflated = sn.inflate(grid, layers=a.layers)
     plan = sn.shortest_path(inflated, start, goal, method=a.method, on_virtual=a.on_virtual)
     say(f"{a.map.name}: {grid.shape[0]} x {grid.shape[1]} cells of {grid.resolution:g} m, "
         f"{_rings_text(a)}, {int(inflated.virtual.sum())} virtual cells")
@@ -444,8 +452,12 @@ def _plan(a, say):
         if scenario is not None:
             opt = scenario.optimal_length
             diff = plan.length - opt
-            verdict = ("equal to it" if abs(diff) <= 1e-4 else
-                       f"{diff:+.4g} cells, {100 * diff / opt:+.2f} % for the rings" if opt > 0 else f"{diff:+.4g}")
+            if abs(diff) <= 1e-4:
+                verdict = "equal to it"
+            elif opt > 0:
+                verdict = f"{diff:+.4g} cells, {100 * diff / opt:+.2f} % for the rings"
+            else:
+                verdict = f"{diff:+.4g} cells"
             say(f"Moving AI optimum (no rings): {opt:.8g} cells; this path: {plan.length:.8g} ({verdict})")
         c = sn.clearance(grid, plan)
         say(f"clearance from real obstacles: min {_cells(c.min)} ({c.min_m:.4g} m), "
@@ -480,7 +492,8 @@ def _draw(a, inflated, plan):
     else:
         label = "classical A*" if a.layers == 0 else f"safe A*, k = {a.layers}"
     with plotting.style():
-        fig = plotting.plot_grid(inflated, [plan] if plan.found else [], labels=[label] if plan.found else None,
+        fig = plotting.plot_grid(inflated, [plan] if plan.found else [],
+                                 labels=[label] if plan.found else None,
                                  mark_min=plan.found, title=f"{a.map.name}, {_rings_text(a)}")
     formats = (out.suffix[1:].lower(),) if out.suffix else ("pdf", "png")
     return plotting.save_figure(fig, out.stem, directory=out.parent, formats=formats)

@@ -65,7 +65,8 @@ def as_path(path, shape=None):
         bad = (p[:, 0] < 0) | (p[:, 0] >= shape[0]) | (p[:, 1] < 0) | (p[:, 1] >= shape[1])
         if bad.any():
             i = int(np.argmax(bad))
-            raise InvalidQueryError(f"path cell {i} {tuple(int(v) for v in p[i])} is outside the grid of shape {shape}")
+            cell = tuple(int(v) for v in p[i])
+            raise InvalidQueryError(f"path cell {i} {cell} is outside the grid of shape {shape}")
     return p
 
 

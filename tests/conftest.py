@@ -53,7 +53,7 @@ def movingai_skip_reason(directory=None):
 
 
 def movingai_or_skip():
-    """The Moving AI folder holding all five maps and their scenarios, or skip the test saying how to get them."""
+    """The Moving AI folder with all five maps and their scenarios, or skip saying how to get them."""
     directory = movingai_location()
     if movingai_missing(directory):
         pytest.skip(movingai_skip_reason(directory))
@@ -103,7 +103,7 @@ def assert_valid_path(grid, plan, *, connectivity=8, corner_cutting=False, weigh
     if connectivity == 4:
         assert not diag.any(), "a diagonal step on a 4-connected grid"
     if not corner_cutting:
-        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag]):
+        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag], strict=True):
             assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc], "corner cut"
     steps = np.where(diag, math.sqrt(2.0), 1.0)
     assert plan.length == pytest.approx(steps.sum(), abs=1e-9)

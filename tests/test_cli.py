@@ -374,8 +374,8 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
 
     folder = tiny_notebooks(tmp_path / "nbs")
     events = []
-    monkeypatch.setattr(study, "reproduce_tables", lambda *, progress: events.append(("study", progress)) or [],
-                        raising=False)
+    monkeypatch.setattr(study, "reproduce_tables",
+                        lambda *, progress: events.append(("study", progress)) or [], raising=False)
     result = reproduce.reproduce(directory=folder, figures=False, bars=True,
                                  progress=lambda m: events.append(m))
     _, err = capfd.readouterr()

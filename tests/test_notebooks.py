@@ -72,7 +72,7 @@ def test_paper_notebook_conventions(path):
         "imports belong in the setup cell"
     text = json.dumps(nb)
     assert not re.search(r"\b\d+(\.\d+)?\s*(ms|seconds)\b|Wall time|CPU times", text), "timings"
-    for c, source in zip(cells[1:], later):
+    for source in later:
         if "inflation_explorer" in source:
             assert source.startswith("# NBVAL_IGNORE_OUTPUT")
     assert len(path.read_bytes()) < 400_000, "outputs too large"
@@ -195,7 +195,9 @@ def global_style_changes(source):
         elif isinstance(node, (ast.Assign, ast.AugAssign)):
             targets = node.targets if isinstance(node, ast.Assign) else [node.target]
             for t in targets:
-                if isinstance(t, ast.Subscript) and getattr(t.value, "attr", getattr(t.value, "id", "")) == "rcParams":
+                owner = getattr(t, "value", None)
+                owner_name = getattr(owner, "attr", getattr(owner, "id", ""))
+                if isinstance(t, ast.Subscript) and owner_name == "rcParams":
                     found.append("rcParams[...] = ...")
     return found
 

@@ -129,6 +129,7 @@ def test_submodules_are_attributes_in_a_fresh_interpreter():
     """Nothing imported them first: ``sn.paths`` works from ``import safenav`` alone."""
     code = ("import safenav as sn\n"
             "print(sn.paths.__name__, sn.paper.__name__, sn.cli.__name__, 'import_module' in dir(sn))\n")
-    done = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True, timeout=120)
+    done = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True,
+                          timeout=120)
     assert done.returncode == 0, done.stderr
     assert done.stdout.split() == ["safenav.paths", "safenav.paper", "safenav.cli", "False"]
