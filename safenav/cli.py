@@ -257,15 +257,10 @@ def cli_words(message):
 
 # ------------------------------------------------ calls that change at merge
 def inflate_radius_m(grid, radius_m):
-    """Euclidean inflation by ``radius_m`` metres (``sn.inflate(grid, radius_m=...)``).
-
-    The keyword was ``radius=`` before the units rename; both are handled
-    here so the command line needs no other change.
-    """
+    """Euclidean inflation by ``radius_m`` metres (``sn.inflate(grid, radius_m=...)``)."""
     import safenav as sn
 
-    key = "radius_m" if "radius_m" in inspect.signature(sn.inflate).parameters else "radius"
-    return sn.inflate(grid, **{key: radius_m}, metric="euclidean")
+    return sn.inflate(grid, radius_m=radius_m, metric="euclidean")
 
 
 def safe_layers(grid, start, goal):
