@@ -6,8 +6,9 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.errors import InvalidQueryError
-from safenav.stepwise import NEIGHBOURS, backtrack, check_against_astar, paper_astar
+from safenav.errors import InvalidOptionError, InvalidQueryError
+from safenav.stepwise import (NEIGHBOURS, PaperSearch, backtrack, check_against_astar, paper_astar,
+                              paper_steps)
 
 R2 = 10 * math.sqrt(2)
 
@@ -136,32 +137,64 @@ def _valid(path, grid, corner_cutting):
             assert not grid.blocked[r0 + dr, c0] and not grid.blocked[r0, c0 + dc]
 
 
-@pytest.mark.parametrize("corner_cutting", [False, True])
-def test_random_grids_match_astar(corner_cutting):
-    rng = np.random.default_rng(20240 + corner_cutting)
-    checked = found = 0
-    for i in range(120):
-        shape = tuple(int(v) for v in rng.integers(4, 13, size=2))
-        grid = sn.Grid(rng.random(shape) < rng.uniform(0.05, 0.4))
-        if i % 4 == 3:
-            grid = sn.inflate(grid, layers=1)
-        free = np.argwhere(grid.free)
-        if len(free) < 2:
+def _random_query(rng, i):
+    shape = tuple(int(v) for v in rng.integers(4, 15, size=2))
+    grid = sn.Grid(rng.random(shape) < rng.uniform(0.0, 0.4))
+    if i % 4 == 3:
+        grid = sn.inflate(grid, layers=1)
+    free = np.argwhere(grid.free)
+    if len(free) < 2:
+        return None
+    s, g = (tuple(int(v) for v in free[j]) for j in rng.choice(len(free), 2, replace=False))
+    return grid, s, g
+
+
+def test_twin_of_the_compiled_kernel_on_1000_random_grids():
+    """Same cost always; the same path and expansions wherever no pick met an F-and-G tie."""
+    rng = np.random.default_rng(20240)
+    checked = found = no_tie = tie = tie_same = 0
+    while checked < 1000:
+        q = _random_query(rng, checked)
+        if q is None:
             continue
-        s, g = (tuple(int(v) for v in free[j]) for j in rng.choice(len(free), 2, replace=False))
-        slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
-        for method in ("astar", "auto"):
-            fast = sn.shortest_path(grid, s, g, corner_cutting=corner_cutting, method=method)
-            assert slow.found == fast.found, (i, s, g, method)
-            if slow.found:
-                assert slow.cost == pytest.approx(fast.cost, abs=1e-9), (i, s, g, method)
+        grid, s, g = q
+        cc = bool(checked % 2)
+        slow = paper_astar(grid, s, g, corner_cutting=cc, record=False)
+        fast = sn.astar(grid, s, g, corner_cutting=cc)
+        where = (checked, grid.codes().tolist(), s, g, cc)
+        assert slow.found == fast.found, where
         checked += 1
+        if not slow.found:
+            continue
+        found += 1
+        assert slow.cost == pytest.approx(fast.cost, abs=1e-9), where
+        assert slow.path[0].tolist() == list(s) and slow.path[-1].tolist() == list(g)
+        _valid(slow.path, grid, cc)
+        assert 10 * sn.path_length(slow.path) == pytest.approx(slow.cost, abs=1e-9)
+        if slow.ties == 0:      # the tie rules are defined alike: the very same search
+            no_tie += 1
+            assert slow.path.tolist() == fast.path.tolist(), where
+            assert slow.expanded == fast.expanded, where
+        else:
+            tie += 1
+            tie_same += slow.path.tolist() == fast.path.tolist()
+    # the comparison is not vacuous: most searches are tie-free, and ties do occur
+    assert found >= 600 and no_tie >= 500 and tie >= 20, (found, no_tie, tie)
+
+
+@pytest.mark.parametrize("corner_cutting", [False, True])
+def test_same_cost_as_shortest_path_auto(corner_cutting):
+    rng = np.random.default_rng(7 + corner_cutting)
+    for i in range(150):
+        q = _random_query(rng, i)
+        if q is None:
+            continue
+        grid, s, g = q
+        slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
+        fast = sn.shortest_path(grid, s, g, corner_cutting=corner_cutting)
+        assert slow.found == fast.found
         if slow.found:
-            found += 1
-            assert slow.path[0].tolist() == list(s) and slow.path[-1].tolist() == list(g)
-            _valid(slow.path, grid, corner_cutting)
-            assert 10 * sn.path_length(slow.path) == pytest.approx(slow.cost, abs=1e-9)
-    assert checked >= 100 and found >= 50
+            assert slow.cost == pytest.approx(fast.cost, abs=1e-9)
 
 
 def test_check_against_astar_is_seeded():
@@ -180,3 +213,134 @@ def test_paper_environment_same_as_astar():
         assert slow.found == fast.found
         if fast.found:
             assert slow.cost == pytest.approx(fast.cost, abs=1e-9)
+
+
+# ------------------------------------------------------------------ the step-through
+#: The paper's Fig. 2 (a wall with one ring of virtual obstacles, written as codes 2) with one
+#: more free row under it, so that a way round exists; start left of the wall, goal right.
+FIG2_STYLE = [[1, 1, 1, 1, 1, 1, 1],
+              [2, 2, 2, 1, 2, 2, 2],
+              [0, 0, 2, 1, 2, 0, 0],
+              [0, -1, 2, 1, 2, -2, 0],
+              [0, 0, 2, 2, 2, 0, 0],
+              [0, 0, 0, 0, 0, 0, 0]]
+S17, S26, S29, S20, S13 = (10 * math.sqrt(v) for v in (17, 26, 29, 20, 13))
+
+
+def test_first_picks_on_the_fig2_grid_by_hand():
+    """Values worked out by hand: G = 10 per straight step, 10 sqrt 2 per diagonal,
+    H = 10 x the Euclidean distance to the goal (3, 5)."""
+    search = PaperSearch(_g(FIG2_STYLE))
+    assert search.closed_at_start == 23            # 8 obstacles + 15 virtual cells (Step 4)
+    s1 = search.step()
+    # S_1 = the start: G 0, H = 10 x 4 cells
+    assert (s1.k, s1.node, s1.G, s1.H, s1.F, s1.parent) == (1, (3, 1), 0.0, 40.0, 40.0, None)
+    # Q = 1 N (2,1); 2 NE, 3 E, 4 SE virtual; 5 S (4,1); 6 SW (4,0); 7 W (3,0); 8 NW (2,0)
+    assert s1.added == ((2, 1), (4, 1), (4, 0), (3, 0), (2, 0)) and s1.updated == ()
+    assert s1.closed == ((3, 1),)
+    want = [((4, 1), 10 + S17, 10.0, S17),   # ties with (2, 1) on F and G: opened later, first
+            ((2, 1), 10 + S17, 10.0, S17),
+            ((3, 0), 60.0, 10.0, 50.0),
+            ((2, 0), R2 + S26, R2, S26),      # ties with (4, 0): opened later, first
+            ((4, 0), R2 + S26, R2, S26)]
+    got = [(e.node, e.F, e.G, e.H) for e in s1.open]
+    assert [w[0] for w in want] == [g[0] for g in got]
+    for w, g in zip(want, got):
+        assert g[1:] == pytest.approx(w[1:], abs=1e-9), g
+    assert all(e.parent == (3, 1) for e in s1.open)
+    table = s1.open_table()
+    assert list(table.columns) == ["node", "F", "G", "H", "prev"] and len(table) == 5
+
+    s2 = search.step()
+    assert s2.node == (4, 1) and s2.ties == 1 and s2.parent == (3, 1)
+    assert (s2.G, s2.F) == pytest.approx((10.0, 10 + S17))
+    # SE (5,2) grazes the virtual cell (4,2): refused; W (4,0) and NW (3,0) are open already and
+    # not improved (20 > 10 sqrt 2 and 10 + 10 sqrt 2 > 10): only S (5,1) and SW (5,0) are new
+    assert s2.added == ((5, 1), (5, 0)) and s2.updated == ()
+    by_node = {e.node: e for e in s2.open}
+    assert (by_node[(5, 1)].G, by_node[(5, 1)].H) == pytest.approx((20.0, S20))
+    assert (by_node[(5, 0)].G, by_node[(5, 0)].H) == pytest.approx((10 + R2, S29))
+    assert s2.closed == ((3, 1), (4, 1))
+
+    s3, s4, s5 = search.step(), search.step(), search.step()
+    assert (s3.node, s3.ties, s3.added, s3.updated) == ((2, 1), 0, (), ())
+    assert (s4.node, s4.F, s4.G, s4.H, s4.added) == ((3, 0), 60.0, 10.0, 50.0, ())
+    assert s5.node == (5, 1) and (s5.G, s5.H) == pytest.approx((20.0, S20))
+    assert s5.added == ((5, 2),)
+    assert [(e.node, round(e.F, 4)) for e in s5.open] == [
+        ((2, 0), round(R2 + S26, 4)), ((4, 0), round(R2 + S26, 4)),
+        ((5, 2), round(30 + S13, 4)), ((5, 0), round(10 + R2 + S29, 4))]
+    r = search.result()
+    # round under the ring: (5,1) -> (5,2) is straight, (4,1) -> (5,2) would graze (4,2)
+    assert r.found and r.cost == 80.0 and r.path.tolist() == [
+        [3, 1], [4, 1], [5, 1], [5, 2], [5, 3], [5, 4], [5, 5], [4, 5], [3, 5]]
+    assert r.path.tolist() == sn.astar(_g(FIG2_STYLE)).path.tolist()
+
+
+def test_step_through_runs_to_the_same_result_as_paper_astar():
+    g = _g(FIG2_STYLE)
+    search = PaperSearch(g)
+    steps = list(search)
+    assert search.done and search.step() is None
+    r, ref = search.result(), paper_astar(g)
+    assert r.path.tolist() == ref.path.tolist() and r.expanded == len(steps) == ref.expanded
+    assert [s.node for s in steps] == [row["node"] for row in ref.trace]
+    assert steps[-1].goal and not any(s.goal for s in steps[:-1])
+    assert [s.node for s in paper_steps(g)] == [s.node for s in steps]
+    # closed grows by one node per pick, open = what was added and not yet picked
+    for s in steps:
+        assert len(s.closed) == s.k and s.closed[-1] == s.node
+        assert s.F == pytest.approx(s.G + s.H)
+
+
+def test_step15_updates_lower_g_and_reparent():
+    rng = np.random.default_rng(3)
+    seen = 0
+    for i in range(300):
+        q = _random_query(rng, i)
+        if q is None:
+            continue
+        grid, s, g = q
+        before = {}
+        for step in PaperSearch(grid, s, g, corner_cutting=True):
+            for node in step.updated:
+                entry = {e.node: e for e in step.open}[node]
+                assert entry.parent == step.node
+                dr, dc = node[0] - step.node[0], node[1] - step.node[1]
+                assert entry.G == pytest.approx(step.G + 10 * math.hypot(dr, dc))
+                assert entry.G < before[node] - 1e-9
+                seen += 1
+            before = {e.node: e.G for e in step.open}
+    assert seen >= 5
+
+
+def test_ties_prefer_larger_g_then_last_in():
+    # an open row: from the start every straight neighbour has G 10; the goal straight ahead
+    steps = list(paper_steps(_g([[0, 0, 0, 0, 0], [-1, 0, 0, 0, -2], [0, 0, 0, 0, 0]])))
+    assert [s.node for s in steps] == [(1, 0), (1, 1), (1, 2), (1, 3), (1, 4)]
+    for s in steps:
+        keys = [(round(e.F, 9), -round(e.G, 9)) for e in s.open]
+        assert keys == sorted(keys)
+
+
+def test_other_heuristics_and_callables():
+    g = _g(FIG2_STYLE)
+    ref = paper_astar(g)
+    for name in ("octile", "zero"):
+        r = paper_astar(g, heuristic=name)
+        assert r.cost == pytest.approx(ref.cost)
+    assert paper_astar(g, heuristic="zero").expanded > ref.expanded
+    r = paper_astar(g, heuristic=lambda cell, goal: 10 * math.dist(cell, goal))
+    assert r.path.tolist() == ref.path.tolist()
+    with pytest.raises(InvalidOptionError, match="heuristic"):
+        PaperSearch(g, heuristic="chebyshev")
+    with pytest.raises(TypeError, match="must return a number"):
+        paper_astar(g, heuristic=lambda cell, goal: "far")
+
+
+def test_detail_off_and_start_is_goal():
+    g = _g(FIG2_STYLE)
+    s = PaperSearch(g, detail=False).step()
+    assert s.open is None and s.closed is None and s.added
+    search = PaperSearch(g, (3, 1), (3, 1))
+    assert search.done and search.step() is None and search.result().reason == "start_is_goal"
