@@ -14,6 +14,7 @@ The layout of the package follows the flow of data, low to high::
     search                    astar / shortest_path / Planner
     _kernel, _jps, _escape    the numba kernels behind search (private)
     stepwise                  the paper's step-by-step A* (for teaching)
+    teaching, animation       lab feedback checks; the animated search
     metrics, robot            path length, clearance, collisions
     bottleneck                the largest inflation that still leaves a path
     generators, paper         random maps; the paper's environment and tables
@@ -72,6 +73,8 @@ _EXPORTS = {
     "Planner": "search",
     "Plan": "search",
     "paper_astar": "stepwise",
+    "PaperSearch": "stepwise",
+    "paper_steps": "stepwise",
     # metrics and robots
     "clearance": "metrics",
     "Clearance": "metrics",
@@ -97,12 +100,16 @@ _EXPORTS = {
     # widgets
     "explore": "widgets",
     "inflation_explorer": "widgets",
+    # teaching: the animated search
+    "animate_search": "animation",
+    "save_animation": "animation",
 }
 
 #: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
-               "plotting", "figures", "widgets", "paths", "reproduce")
+               "plotting", "figures", "widgets", "paths", "reproduce", "teaching",
+               "animation")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
