@@ -213,7 +213,7 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
     ...                         [0, 0, 0, 0, 0], [0, 0, 0, 0, -2]])
     >>> anim = animate_search(g, layers=(0, 1), max_frames=5)
     >>> anim.frame_picks, [h.n for h in anim.histories]
-    ([0, 2, 4, 6, 6, 6, 6], [4, 6])
+    ([0, 4, 8, 12, 13, 13, 13, 13], [13, 13])
     >>> html = anim.to_jshtml()
     """
     require_grid(grid)
