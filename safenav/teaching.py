@@ -32,7 +32,7 @@ __all__ = ["FeedbackError", "LAB_COSTS_MAP", "LAB_HEURISTIC_MAP", "HEURISTIC_QUE
            "reference_heuristic", "true_remaining_cost", "admissibility", "check_step_cost",
            "check_path_cost", "check_costs", "check_heuristic", "check_admissible",
            "check_admissibility", "check_inflation", "check_max_layers", "check_corner_rule",
-           "check_value", "lab_grid"]
+           "check_value", "lab_grid", "compare_heuristics", "tradeoff_table", "check_tradeoff"]
 
 _R2 = 10 * math.sqrt(2)
 _TEXT = {"#": 1, ".": 0, "S": -1, "G": -2}
@@ -346,6 +346,42 @@ def check_admissibility(answers):
                                 cell=name)
 
 
+def compare_heuristics(heuristics, grid=None, start=None, goal=None):
+    """Run the paper's search with each heuristic; one row each: expanded, cost, optimal.
+
+    ``heuristics`` maps a label to a name of :data:`safenav.stepwise.HEURISTICS`
+    or a function ``h(cell, goal)``; ``grid`` defaults to
+    :data:`LAB_HEURISTIC_MAP` with :data:`HEURISTIC_QUERY`.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by label: ``expanded``, ``cost``, ``optimal`` (the cost of
+        :func:`safenav.astar`, within 1e-9).
+
+    Examples
+    --------
+    >>> t = compare_heuristics({"zero": "zero", "manhattan": "manhattan"})
+    >>> t["optimal"].to_dict()
+    {'zero': True, 'manhattan': False}
+    """
+    import pandas as pd
+
+    from .search import astar
+    from .stepwise import paper_astar
+
+    if grid is None:
+        grid = lab_grid(LAB_HEURISTIC_MAP)
+        start, goal = HEURISTIC_QUERY if start is None and goal is None else (start, goal)
+    best = astar(grid, start, goal).cost
+    rows = []
+    for label, h in heuristics.items():
+        r = paper_astar(grid, start, goal, heuristic=h, record=False)
+        rows.append({"heuristic": label, "expanded": r.expanded, "cost": r.cost,
+                     "optimal": bool(abs(r.cost - best) <= 1e-9)})
+    return pd.DataFrame(rows).set_index("heuristic")
+
+
 # ------------------------------------------------------- lab 3: virtual obstacles
 _INFLATION_MAPS = {
     "one block": ("........", "........", "...##...", "........", "........", "........", "........"),
@@ -512,6 +548,73 @@ def check_corner_rule(fn):
         if got:
             raise FeedbackError(f"on an empty 2 x 2 map the step {move} from {cell} leaves the map, but "
                                 "your function allowed it", cell=cell)
+
+
+def tradeoff_table(grid=None, layers=(0, 1, 2, 3)):
+    """Length, clearance and body gap of the A* path with ``k`` rings, for each ``k``.
+
+    ``grid`` defaults to the paper map.  ``clearance`` is the least
+    centre-to-centre distance (cells) from a path cell to a real obstacle,
+    ``body_gap`` the least distance from the path polyline to an obstacle
+    square (:func:`safenav.body_clearance`): the largest radius, in cells, of
+    a disc robot that follows the path without touching.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Indexed by ``k``: ``found``, ``length``, ``clearance``, ``body_gap``.
+    """
+    import pandas as pd
+
+    from .metrics import clearance
+    from .robot import body_clearance
+    from .search import astar
+
+    if grid is None:
+        from .paper import paper_grid
+
+        grid = paper_grid()
+    rows = []
+    for k in layers:
+        p = astar(inflate(grid, layers=k))
+        rows.append({"k": k, "found": p.found, "length": p.length,
+                     "clearance": clearance(grid, p.path).min if p.found else math.nan,
+                     "body_gap": body_clearance(grid, p.path) if p.found else math.nan})
+    return pd.DataFrame(rows).set_index("k")
+
+
+def check_tradeoff(numbers, grid=None, *, tol=0.01):
+    """Check ``{k: (length, clearance, body_gap)}`` (cells) against :func:`tradeoff_table`.
+
+    Examples
+    --------
+    >>> t = tradeoff_table(layers=(0, 1))
+    >>> check_tradeoff({k: tuple(t.loc[k, ["length", "clearance", "body_gap"]]) for k in (0, 1)})
+    >>> check_tradeoff({0: (1, 1, 1), 1: (1, 1, 1)})
+    Traceback (most recent call last):
+    ...
+    safenav.teaching.FeedbackError: k = 0: your length is 1.0 cells, but the A* path with 0 rings has length 42.31 cells
+    """
+    if not isinstance(numbers, dict) or not numbers:
+        raise FeedbackError("give a dict {k: (length, clearance, body_gap)} with at least one k")
+    ks = sorted(numbers)
+    if any(isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 0 for k in ks):
+        raise FeedbackError(f"the keys must be numbers of rings k >= 0, got {ks!r}")
+    table = tradeoff_table(grid, layers=tuple(int(k) for k in ks))
+    for k in ks:
+        row = numbers[k]
+        if not isinstance(row, (tuple, list)) or len(row) != 3:
+            raise FeedbackError(f"k = {k}: give (length, clearance, body_gap), not {row!r}", cell=k)
+        for what, got in zip(("length", "clearance", "body_gap"), row):
+            want = float(table.loc[k, what])
+            g = _number(got, f"k = {k}: {what}")
+            if abs(g - want) > tol:
+                where = {"length": f"the A* path with {k} rings has length",
+                         "clearance": f"the A* path with {k} rings comes closest to a real obstacle at "
+                                      "(centre to centre)",
+                         "body_gap": f"a disc robot following the path with {k} rings has a gap of"}[what]
+                raise FeedbackError(f"k = {k}: your {what} is {_fmt(g)} cells, but {where} "
+                                    f"{want:.2f} cells", cell=k)
 
 
 def check_value(name, got, expected, *, tol=0.05, unit=""):
