@@ -135,6 +135,19 @@ def _matplotlib_animation():
         def _repr_html_(self):
             return self.to_jshtml()
 
+        @property
+        def figure(self):
+            """The :class:`matplotlib.figure.Figure` the frames are drawn on."""
+            return self._fig
+
+        def frame(self, i):
+            """Draw frame ``i`` (negative counts from the end) and return the figure."""
+            n = len(self.frame_picks)
+            if not -n <= i < n:
+                raise InvalidOptionError(f"frame {i} out of range: the animation has {n} frames")
+            self._func(i % n)
+            return self._fig
+
     return SearchAnimation
 
 

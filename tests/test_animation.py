@@ -1,0 +1,83 @@
+"""safenav.animation: the search history, the animation on a shared frame clock, GIF export."""
+
+import numpy as np
+import pytest
+
+import safenav as sn
+from safenav import animation
+from safenav.errors import InvalidOptionError
+
+GRID = sn.Grid.from_codes([[-1, 0, 0, 0, 0],
+                           [0, 0, 0, 0, 0],
+                           [0, 0, 1, 1, 0],
+                           [0, 0, 0, 0, 0],
+                           [0, 0, 0, 0, -2]])
+
+
+def test_history_matches_the_step_through():
+    h = animation.search_history(GRID)
+    steps = list(sn.PaperSearch(GRID))
+    assert h.n == len(steps) == h.result.expanded
+    assert h.picks.tolist() == [list(s.node) for s in steps]
+    for s in steps:
+        state = h.state(s.k)
+        assert state[s.node] == animation.CLOSED
+        assert sorted(map(tuple, np.argwhere(state == animation.OPEN).tolist())) == \
+            sorted(e.node for e in sn.PaperSearch(GRID).run()[s.k - 1].open)
+        assert (state[GRID.occupied] == animation.OBSTACLE).all()
+    assert h.state(0)[GRID.start] == animation.OPEN and (h.state(0) == animation.OPEN).sum() == 1
+    assert np.array_equal(h.state(10**6), h.state(h.n))
+    assert h.result.path.tolist() == sn.astar(GRID).path.tolist()
+
+
+def test_side_by_side_on_one_frame_clock():
+    anim = sn.animate_search(GRID, layers=(0, 1), max_frames=4, hold=2)
+    classical, safe = anim.histories
+    assert not classical.grid.virtual.any() and safe.grid.virtual.any()
+    n = max(classical.n, safe.n)
+    assert anim.frame_picks[0] == 0 and anim.frame_picks[-3:] == [n, n, n]
+    assert anim.frame_picks == sorted(anim.frame_picks) and len(anim.frame_picks) <= 4 + 2
+    fig = anim.figure
+    assert len(fig.axes) == 2
+    assert anim.frame(1) is fig
+    k = anim.frame_picks[1]
+    titles = [ax.get_title() for ax in fig.axes]
+    assert titles[0].startswith("classical A*") and titles[1].startswith("safe A*, k = 1")
+    assert all(f"pick {min(k, h.n)} of {h.n}" in t or "path" in t for t, h in zip(titles, anim.histories))
+    anim.frame(-1)
+    assert all("path" in ax.get_title() for ax in fig.axes)
+    html = anim._repr_html_()
+    assert html.count("data:image/png;base64") == len(anim.frame_picks)
+
+
+def test_no_path_panel_and_options():
+    wall = sn.Grid.from_codes([[0, 0, 1, 0, 0], [-1, 0, 1, 0, -2], [0, 0, 0, 0, 0]])
+    anim = sn.animate_search(wall, layers=(0, 1), max_frames=3, hold=0, titles=["a", "b"])
+    anim.frame(-1)
+    with pytest.raises(InvalidOptionError, match="out of range"):
+        anim.frame(len(anim.frame_picks))
+    assert "no path" in anim.figure.axes[1].get_title() and not anim.histories[1].result.found
+    one = sn.animate_search(wall, stride=1, hold=0)
+    assert one.frame_picks == list(range(one.histories[0].n + 1))
+    for bad in ({"max_frames": 0}, {"stride": 0}, {"dpi": -1}, {"hold": -1}, {"interval": 1.5},
+                {"titles": ["only one"], "layers": (0, 1)}, {"layers": ()}):
+        with pytest.raises(InvalidOptionError):
+            sn.animate_search(wall, **bad)
+    with pytest.raises(TypeError):
+        sn.animate_search(wall.codes())
+
+
+def test_save_gif(tmp_path):
+    from PIL import Image
+
+    anim = sn.animate_search(GRID, layers=(0, 1), max_frames=4, hold=0, dpi=40)
+    out = sn.save_animation(anim, tmp_path / "search.gif")
+    with Image.open(out) as im:
+        assert im.format == "GIF" and 2 <= im.n_frames <= len(anim.frame_picks)
+        assert im.size == (int(round(6.4 * 40)), int(round(3.4 * 40)))
+    page = sn.save_animation(anim, tmp_path / "search.html")
+    assert "<script" in page.read_text()
+    with pytest.raises(InvalidOptionError, match=r"\.gif"):
+        sn.save_animation(anim, tmp_path / "search.mp4")
+    with pytest.raises(TypeError):
+        sn.save_animation("not an animation", tmp_path / "x.gif")
