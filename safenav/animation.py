@@ -135,6 +135,11 @@ def _matplotlib_animation():
         def _repr_html_(self):
             return self.to_jshtml()
 
+        def __repr__(self):
+            panels = len(getattr(self, "histories", ()))
+            return (f"<SearchAnimation: {panels} panel{'s' * (panels != 1)}, "
+                    f"{len(getattr(self, 'frame_picks', ()))} frames>")
+
         @property
         def figure(self):
             """The :class:`matplotlib.figure.Figure` the frames are drawn on."""
@@ -148,6 +153,7 @@ def _matplotlib_animation():
             self._func(i % n)
             return self._fig
 
+    SearchAnimation.__module__ = __name__
     return SearchAnimation
 
 
