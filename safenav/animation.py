@@ -14,24 +14,37 @@ same number of picks, so the panels show which search finishes first.
 In a notebook the animation shows itself as HTML and JavaScript
 (:meth:`matplotlib.animation.Animation.to_jshtml`, frames embedded as PNG);
 :func:`save_animation` writes a GIF with Pillow.  Keep the embedded output
-small with ``max_frames`` (or ``stride``) and a low ``dpi``.
+small with ``max_frames`` (or ``stride``) and a low ``dpi``.  (This module
+imports matplotlib; ``import safenav`` loads it only on first use.)
 """
 
 import math
-from functools import lru_cache
 from dataclasses import dataclass, field
 from pathlib import Path
 
 import numpy as np
+from matplotlib.animation import FuncAnimation
 
 from .errors import InvalidOptionError
 from .grid import require_grid
 from .inflation import inflate
 from .stepwise import PaperResult, PaperSearch
 
-__all__ = ["SearchHistory", "SearchAnimation", "search_history", "animate_search",
-           "save_animation", "OPEN_COLOR", "CLOSED_COLOR", "CURRENT_COLOR",
-           "FREE", "OBSTACLE", "VIRTUAL", "OPEN", "CLOSED"]
+__all__ = [
+    "CLOSED",
+    "CLOSED_COLOR",
+    "CURRENT_COLOR",
+    "FREE",
+    "OBSTACLE",
+    "OPEN",
+    "OPEN_COLOR",
+    "VIRTUAL",
+    "SearchAnimation",
+    "SearchHistory",
+    "animate_search",
+    "save_animation",
+    "search_history",
+]
 
 #: Cell states of :meth:`SearchHistory.state`.
 FREE, OBSTACLE, VIRTUAL, OPEN, CLOSED = 0, 1, 2, 3, 4
@@ -117,50 +130,39 @@ def search_history(grid, start=None, goal=None, *, corner_cutting=False, heurist
     return SearchHistory(grid, picks, opened, closed, search.result())
 
 
-@lru_cache(maxsize=None)
-def _matplotlib_animation():
-    from matplotlib.animation import FuncAnimation
+class SearchAnimation(FuncAnimation):
+    """A :class:`~matplotlib.animation.FuncAnimation` that shows itself in a notebook.
 
-    class SearchAnimation(FuncAnimation):
-        """A :class:`~matplotlib.animation.FuncAnimation` that shows itself in a notebook.
+    Made by :func:`animate_search`.
 
-        Attributes
-        ----------
-        histories : list of SearchHistory
-            One per panel.
-        frame_picks : list of int
-            The number of picks shown by each frame.
-        """
+    Attributes
+    ----------
+    histories : list of SearchHistory
+        One per panel.
+    frame_picks : list of int
+        The number of picks shown by each frame.
+    """
 
-        def _repr_html_(self):
-            return self.to_jshtml()
+    def _repr_html_(self):
+        return self.to_jshtml()
 
-        def __repr__(self):
-            panels = len(getattr(self, "histories", ()))
-            return (f"<SearchAnimation: {panels} panel{'s' * (panels != 1)}, "
-                    f"{len(getattr(self, 'frame_picks', ()))} frames>")
+    def __repr__(self):
+        panels = len(getattr(self, "histories", ()))
+        return (f"<SearchAnimation: {panels} panel{'s' * (panels != 1)}, "
+                f"{len(getattr(self, 'frame_picks', ()))} frames>")
 
-        @property
-        def figure(self):
-            """The :class:`matplotlib.figure.Figure` the frames are drawn on."""
-            return self._fig
+    @property
+    def figure(self):
+        """The :class:`matplotlib.figure.Figure` the frames are drawn on."""
+        return self._fig
 
-        def frame(self, i):
-            """Draw frame ``i`` (negative counts from the end) and return the figure."""
-            n = len(self.frame_picks)
-            if not -n <= i < n:
-                raise InvalidOptionError(f"frame {i} out of range: the animation has {n} frames")
-            self._func(i % n)
-            return self._fig
-
-    SearchAnimation.__module__ = __name__
-    return SearchAnimation
-
-
-def __getattr__(name):
-    if name == "SearchAnimation":  # defined on first use: importing this module imports no matplotlib
-        return _matplotlib_animation()
-    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    def frame(self, i):
+        """Draw frame ``i`` (negative counts from the end) and return the figure."""
+        n = len(self.frame_picks)
+        if not -n <= i < n:
+            raise InvalidOptionError(f"frame {i} out of range: the animation has {n} frames")
+        self._func(i % n)
+        return self._fig
 
 
 def _panels(grid, layers, titles):
@@ -308,7 +310,7 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
     # layout recomputed for every frame would double the time to render the animation
     fig.draw_without_rendering()
     fig.set_layout_engine("none")
-    anim = _matplotlib_animation()(fig, draw, frames=len(picks), interval=interval, blit=False,
+    anim = SearchAnimation(fig, draw, frames=len(picks), interval=interval, blit=False,
                                    repeat=True)
     # a pyplot-free figure is never shown by a GUI event loop: the animation is rendered by
     # to_jshtml() or save_animation(), so matplotlib's "deleted without rendering" warning

@@ -54,8 +54,20 @@ import numpy as np
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 
-__all__ = ["NEIGHBOURS", "UNIT", "DIAG", "HEURISTICS", "OpenEntry", "Step", "PaperSearch",
-           "PaperResult", "paper_astar", "paper_steps", "backtrack", "check_against_astar"]
+__all__ = [
+    "DIAG",
+    "HEURISTICS",
+    "NEIGHBOURS",
+    "UNIT",
+    "OpenEntry",
+    "PaperResult",
+    "PaperSearch",
+    "Step",
+    "backtrack",
+    "check_against_astar",
+    "paper_astar",
+    "paper_steps",
+]
 
 #: ``(d_row, d_col)`` of the neighbours Q = 1..8 (clockwise from north).
 NEIGHBOURS = ((-1, 0), (-1, 1), (0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -1))

@@ -19,6 +19,7 @@ Costs are in the paper's units (10 per straight step, ``10 sqrt 2`` per
 diagonal), cells are ``(row, col)`` tuples.
 """
 
+import itertools
 import math
 
 import numpy as np
@@ -28,11 +29,29 @@ from .grid import Grid
 from .inflation import inflate
 from .stepwise import PaperSearch
 
-__all__ = ["FeedbackError", "LAB_COSTS_MAP", "LAB_HEURISTIC_MAP", "HEURISTIC_QUERY",
-           "reference_heuristic", "true_remaining_cost", "admissibility", "check_step_cost",
-           "check_path_cost", "check_costs", "check_heuristic", "check_admissible",
-           "check_admissibility", "check_inflation", "check_max_layers", "check_corner_rule",
-           "check_value", "lab_grid", "compare_heuristics", "tradeoff_table", "check_tradeoff"]
+__all__ = [
+    "HEURISTIC_QUERY",
+    "LAB_COSTS_MAP",
+    "LAB_HEURISTIC_MAP",
+    "FeedbackError",
+    "admissibility",
+    "check_admissibility",
+    "check_admissible",
+    "check_corner_rule",
+    "check_costs",
+    "check_heuristic",
+    "check_inflation",
+    "check_max_layers",
+    "check_path_cost",
+    "check_step_cost",
+    "check_tradeoff",
+    "check_value",
+    "compare_heuristics",
+    "lab_grid",
+    "reference_heuristic",
+    "tradeoff_table",
+    "true_remaining_cost",
+]
 
 _R2 = 10 * math.sqrt(2)
 _TEXT = {"#": 1, ".": 0, "S": -1, "G": -2}
@@ -140,7 +159,7 @@ def check_path_cost(fn):
              [(3, 3), (2, 2), (1, 1), (0, 1), (0, 2)], [(4, 0), (3, 0), (2, 0), (1, 1)])
     for p in paths:
         d = [max(abs(a[0] - b[0]), abs(a[1] - b[1])) + (a[0] != b[0] and a[1] != b[1])
-             for a, b in zip(p, p[1:])]
+             for a, b in itertools.pairwise(p)]
         diag, straight = d.count(2), d.count(1)
         want = 10 * straight + _R2 * diag
         got = _number(_call(fn, list(p), name="path_cost"), f"path_cost({p})")

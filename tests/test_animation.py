@@ -74,7 +74,7 @@ def test_save_gif(tmp_path):
     out = sn.save_animation(anim, tmp_path / "search.gif")
     with Image.open(out) as im:
         assert im.format == "GIF" and 2 <= im.n_frames <= len(anim.frame_picks)
-        assert im.size == (int(round(6.4 * 40)), int(round(3.4 * 40)))
+        assert im.size == (round(6.4 * 40), round(3.4 * 40))
     page = sn.save_animation(anim, tmp_path / "search.html")
     assert "<script" in page.read_text()
     with pytest.raises(InvalidOptionError, match=r"\.gif"):

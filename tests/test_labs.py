@@ -69,7 +69,7 @@ def test_instructor_notebook_metadata(path):
             assert "### BEGIN SOLUTION" in src and "### END SOLUTION" in src
         elif c["cell_type"] == "code":
             # every function the student writes lives in a solution cell; the rest are calls
-            assert not re.search(r"^\s*def |lambda\b", src, re.M), src
+            assert not re.search(r"^\s*def |lambda\b", src, re.MULTILINE), src
             assert "BEGIN SOLUTION" not in src
 
 
@@ -85,7 +85,7 @@ def release(tmp_path_factory):
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ["PATH"])
     run = subprocess.run([sys.executable, "-m", "nbgrader", "generate_assignment", ASSIGNMENT,
                           "--no-db", "--force", "--CourseDirectory.root=" + str(course)],
-                         cwd=course, env=env, capture_output=True, text=True, timeout=300)
+                         cwd=course, env=env, capture_output=True, text=True, timeout=300, check=False)
     out = course / "release" / ASSIGNMENT
     assert run.returncode == 0, run.stdout + run.stderr
     assert "ERROR" not in run.stdout + run.stderr, run.stdout + run.stderr

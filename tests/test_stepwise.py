@@ -1,5 +1,6 @@
 """The paper's step-by-step A* (safenav.stepwise) against hand-made grids and sn.astar."""
 
+import itertools
 import math
 
 import numpy as np
@@ -7,8 +8,14 @@ import pytest
 
 import safenav as sn
 from safenav.errors import InvalidOptionError, InvalidQueryError
-from safenav.stepwise import (NEIGHBOURS, PaperSearch, backtrack, check_against_astar, paper_astar,
-                              paper_steps)
+from safenav.stepwise import (
+    NEIGHBOURS,
+    PaperSearch,
+    backtrack,
+    check_against_astar,
+    paper_astar,
+    paper_steps,
+)
 
 R2 = 10 * math.sqrt(2)
 
@@ -108,7 +115,7 @@ def test_trace_follows_the_steps():
         assert row["H"] == pytest.approx(10 * math.hypot(r_ - 2, c_ - 3))
     # F never decreases along the expansions (consistent heuristic)
     fs = [row["F"] for row in t]
-    assert all(b >= a - 1e-9 for a, b in zip(fs, fs[1:]))
+    assert all(b >= a - 1e-9 for a, b in itertools.pairwise(fs))
     table = r.table()
     assert list(table.columns) == ["node", "G", "H", "F", "open", "added", "updated"]
     assert len(table) == r.expanded
@@ -129,7 +136,7 @@ def test_backtrack():
 
 
 def _valid(path, grid, corner_cutting):
-    for (r0, c0), (r1, c1) in zip(path[:-1], path[1:]):
+    for (r0, c0), (r1, c1) in itertools.pairwise(path):
         dr, dc = r1 - r0, c1 - c0
         assert max(abs(dr), abs(dc)) == 1
         assert not grid.blocked[r1, c1]

@@ -1,5 +1,6 @@
 """safenav.teaching: every check passes the right answer and names the mistake in wrong ones."""
 
+import itertools
 import math
 import re
 
@@ -44,7 +45,7 @@ def test_check_step_cost():
 
 
 def test_check_path_cost():
-    teaching.check_path_cost(lambda p: sum(10 * math.dist(a, b) for a, b in zip(p, p[1:])))
+    teaching.check_path_cost(lambda p: sum(10 * math.dist(a, b) for a, b in itertools.pairwise(p)))
     _fails(lambda: teaching.check_path_cost(lambda p: 10 * (len(p) - 1)),
            r"path_cost\(\[\(0, 0\), \(1, 1\), \(1, 2\)\]\) returned 20\.0, but G = 24\.142 "
            r"\(a path of 1 straight and 1 diagonal steps\)")
