@@ -7,7 +7,7 @@ returns None when it is right.  When it is wrong it raises
 cell, the value given and the value expected, for example::
 
     FeedbackError: your H overestimates at (3, 4): 52.0 > true remaining
-    cost 41.2 -- an inadmissible heuristic
+    cost 41.2 — an inadmissible heuristic
 
 A student function that raises :class:`NotImplementedError` (the stub of an
 nbgrader student notebook) lets it through unchanged, so the autograder
@@ -279,7 +279,7 @@ def _open_true(shape, goal):
 
 def _overestimates(worst):
     return (f"your H overestimates at {worst['cell']}: {worst['h']:.1f} > true remaining cost "
-            f"{worst['true']:.1f} -- an inadmissible heuristic")
+            f"{worst['true']:.1f} — an inadmissible heuristic")
 
 
 def check_admissible(h, grid=None, goal=None):
@@ -291,7 +291,7 @@ def check_admissible(h, grid=None, goal=None):
     >>> check_admissible(reference_heuristic("manhattan"))
     Traceback (most recent call last):
     ...
-    safenav.teaching.FeedbackError: your H overestimates at (5, 5): 100.0 > true remaining cost 70.7 -- an inadmissible heuristic
+    safenav.teaching.FeedbackError: your H overestimates at (5, 5): 100.0 > true remaining cost 70.7 — an inadmissible heuristic
     """
     worst = admissibility(h, grid, goal)
     if not worst["admissible"]:
@@ -311,7 +311,7 @@ def check_heuristic(h, name):
     >>> check_heuristic(lambda c, g: 10 * (abs(c[0] - g[0]) + abs(c[1] - g[1])), "euclidean")
     Traceback (most recent call last):
     ...
-    safenav.teaching.FeedbackError: your H overestimates at (5, 5): 100.0 > true remaining cost 70.7 -- an inadmissible heuristic; the euclidean H is 10 x sqrt(d_row^2 + d_col^2)
+    safenav.teaching.FeedbackError: your H overestimates at (5, 5): 100.0 > true remaining cost 70.7 — an inadmissible heuristic; the euclidean H is 10 x sqrt(d_row^2 + d_col^2)
     """
     ref = reference_heuristic(name)
     if name != "manhattan":
@@ -339,7 +339,7 @@ def check_admissibility(answers):
     >>> check_admissibility({"zero": True, "manhattan": True, "euclidean": True, "octile": True})
     Traceback (most recent call last):
     ...
-    safenav.teaching.FeedbackError: you marked 'manhattan' admissible, but on an 8-connected grid it overestimates at (5, 5): 100.0 > true remaining cost 70.7 (the goal at (0, 0)) -- an inadmissible heuristic
+    safenav.teaching.FeedbackError: you marked 'manhattan' admissible, but on an 8-connected grid it overestimates at (5, 5): 100.0 > true remaining cost 70.7 (the goal at (0, 0)) — an inadmissible heuristic
     """
     if not isinstance(answers, dict):
         raise FeedbackError(f"give a dict {{name: True or False}}, not {type(answers).__name__}")
@@ -354,7 +354,7 @@ def check_admissibility(answers):
         if said and not worst["admissible"]:
             raise FeedbackError(f"you marked {name!r} admissible, but on an 8-connected grid it "
                                 f"overestimates at {worst['cell']}: {worst['h']:.1f} > true remaining "
-                                f"cost {worst['true']:.1f} (the goal at (0, 0)) -- an inadmissible "
+                                f"cost {worst['true']:.1f} (the goal at (0, 0)) — an inadmissible "
                                 "heuristic", cell=name)
         if not said and worst["admissible"]:
             why = {"zero": "0 never exceeds a cost",

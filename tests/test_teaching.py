@@ -85,7 +85,7 @@ def test_check_heuristic_names_the_overestimate():
         teaching.check_heuristic(teaching.reference_heuristic(name), name)
     manhattan = teaching.reference_heuristic("manhattan")
     _fails(lambda: teaching.check_heuristic(manhattan, "euclidean"),
-           r"^your H overestimates at \(5, 5\): 100\.0 > true remaining cost 70\.7 -- an "
+           r"^your H overestimates at \(5, 5\): 100\.0 > true remaining cost 70\.7 — an "
            r"inadmissible heuristic; the euclidean H is 10 x sqrt")
     # squares without the root: inadmissible too
     _fails(lambda: teaching.check_heuristic(lambda c, g: 10 * ((c[0] - g[0]) ** 2 + (c[1] - g[1]) ** 2),
@@ -107,7 +107,7 @@ def test_check_heuristic_names_the_overestimate():
 def test_check_admissible_and_admissibility():
     teaching.check_admissible(teaching.reference_heuristic("euclidean"))
     _fails(lambda: teaching.check_admissible(lambda c, g: 1.5 * 10 * math.dist(c, g)),
-           r"^your H overestimates at \(5, 5\): 106\.1 > true remaining cost 70\.7 -- an inadmissible")
+           r"^your H overestimates at \(5, 5\): 106\.1 > true remaining cost 70\.7 — an inadmissible")
     # on a map with obstacles the true remaining cost is the real path's
     grid = teaching.lab_grid(teaching.LAB_HEURISTIC_MAP)
     report = teaching.admissibility(teaching.reference_heuristic("octile"), grid, (10, 5))
