@@ -19,7 +19,7 @@ The layout of the package follows the flow of data, low to high::
     generators, paper         random maps; the paper's environment and tables
     study, study_plots        the random-map study and its plots
     plotting, figures         plot functions; the paper's figures and their writer
-    widgets                   ipywidgets front-ends
+    widgets, explorer_view    ipywidgets front-ends; the explorer's model and figure
     paths, reproduce          where files live; the main job (notebooks, figures)
 
 Names are imported lazily, so ``import safenav`` compiles nothing and does not
@@ -97,12 +97,13 @@ _EXPORTS = {
     # widgets
     "explore": "widgets",
     "inflation_explorer": "widgets",
+    "explorer": "widgets",
 }
 
 #: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
-               "plotting", "figures", "widgets", "paths", "reproduce")
+               "plotting", "figures", "widgets", "explorer_view", "paths", "reproduce")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 

@@ -33,8 +33,16 @@ import numpy as np
 from .errors import InvalidOptionError, InvalidQueryError, check_choice
 from .grid import require_grid
 
-__all__ = ["SHAPES", "ExplorerModel", "Snapshot", "ExplorerPlot", "inflation_limit",
-           "inflate_disc", "axes_rect", "FIGSIZE"]
+__all__ = [
+    "FIGSIZE",
+    "SHAPES",
+    "ExplorerModel",
+    "ExplorerPlot",
+    "Snapshot",
+    "axes_rect",
+    "inflate_disc",
+    "inflation_limit",
+]
 
 #: Shapes of the virtual obstacles the explorer offers.
 SHAPES = {
@@ -468,7 +476,7 @@ class ExplorerPlot:
         """The ``(row, col)`` cell under data coordinates ``(x, y)``, or None outside the map."""
         if self._shape is None or x is None or y is None:
             return None
-        r, c = int(math.floor(y + 0.5)), int(math.floor(x + 0.5))
+        r, c = math.floor(y + 0.5), math.floor(x + 0.5)
         rows, cols = self._shape
         return (r, c) if 0 <= r < rows and 0 <= c < cols else None
 

@@ -19,8 +19,15 @@ from .errors import InvalidQueryError
 from .explorer_view import inflate_disc
 from .inflation import inflate
 
-__all__ = ["MODES", "MAP_FAMILIES", "explore", "inflation_explorer", "explorer", "explorer_figure",
-           "Explorer"]
+__all__ = [
+    "MAP_FAMILIES",
+    "MODES",
+    "Explorer",
+    "explore",
+    "explorer",
+    "explorer_figure",
+    "inflation_explorer",
+]
 
 #: How the slider's value is turned into virtual obstacles.
 MODES = {
@@ -275,9 +282,12 @@ class Explorer:
         c["robot"] = w.FloatSlider(value=radius, min=0.0, max=max(radius, 5 * res), step=res / 2,
                                    description="robot r (m)", continuous_update=False,
                                    readout_format=".3g")
-        c["classical"] = w.Checkbox(value=True, description="classical path (k = 0)", indent=False)
-        c["virtual"] = w.Checkbox(value=True, description="virtual cells", indent=False)
-        c["heat"] = w.Checkbox(value=False, description="clearance heat map", indent=False)
+        tight = {"width": "auto", "margin": "2px 12px 2px 4px"}
+        c["classical"] = w.Checkbox(value=True, description="classical path (k = 0)", indent=False,
+                                    layout=tight)
+        c["virtual"] = w.Checkbox(value=True, description="virtual cells", indent=False, layout=tight)
+        c["heat"] = w.Checkbox(value=False, description="clearance heat map", indent=False,
+                               layout=tight)
         maps = ([("the given map", "given")] if grid is not None else []) + [
             ("paper environment", "paper"), ("random map", "random"), ("map file", "file")]
         c["map"] = w.Dropdown(options=maps, value=maps[0][1], description="map")
@@ -297,6 +307,8 @@ class Explorer:
         self.canvas = canvas
         if canvas is not None:
             canvas.mpl_connect("button_press_event", self._on_click)
+            canvas.layout.width = "auto"
+            canvas.layout.flex = "0 0 auto"  # the figure's own width, not the page's
             c["plot"] = canvas
         else:
             c["plot"] = w.Output()
@@ -377,10 +389,11 @@ class Explorer:
     def _on_change(self, change=None):
         if self._busy:
             return
-        if change is not None and change["owner"] in (self.controls["family"], self.controls["seed"]):
-            if self.controls["map"].value == "random":
-                self._load_random()
         self.message = ""
+        c = self.controls
+        if (change is not None and change["owner"] in (c["family"], c["seed"])
+                and c["map"].value == "random"):
+            self._load_random()
         self.update()
 
     def _on_map(self, change=None):
@@ -505,8 +518,8 @@ class Explorer:
         if self.message:
             lines.append(f"note: {self.message}")
         c["readout"].value = ('<div style="font-family: monospace; white-space: pre-wrap; '
-                              'max-width: 40em; font-size: 12px">'
-                              + "<br>".join(html.escape(x) for x in lines) + "</div>")
+                              'max-width: 44em; font-size: 12px; line-height: 1.35">'
+                              + "\n".join(html.escape(x) for x in lines) + "</div>")
         if snap is None:
             return
         self.view.show(snap, self.model, show_classical=c["classical"].value,
@@ -523,7 +536,7 @@ class Explorer:
         import html
         import re
 
-        return html.unescape(re.sub(r"<br>", "\n", re.sub(r"<(?!br>)[^>]+>", "", self.controls["readout"].value)))
+        return html.unescape(re.sub(r"<[^>]+>", "", self.controls["readout"].value))
 
     def _repr_mimebundle_(self, **kwargs):
         return self.widget._repr_mimebundle_(**kwargs)

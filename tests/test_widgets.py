@@ -11,7 +11,12 @@ from matplotlib.backend_bases import MouseButton, MouseEvent
 
 import safenav as sn
 from safenav import widgets
-from safenav.explorer_view import ExplorerModel, ExplorerPlot, axes_rect, inflation_limit
+from safenav.explorer_view import (
+    ExplorerModel,
+    ExplorerPlot,
+    axes_rect,
+    inflation_limit,
+)
 
 pytest.importorskip("ipywidgets")
 pytest.importorskip("ipympl")
@@ -243,7 +248,7 @@ def test_toggles_change_the_image(paper):
 
 
 def test_old_static_view_still_works(paper):
-    fig, numbers = widgets.explore(paper, 2)
+    _, numbers = widgets.explore(paper, 2)
     assert numbers.loc["k=2", "gap"] == "B"
     box = widgets.inflation_explorer(paper, max_layers=3)
     assert box.children[0].children[0].max == 3
