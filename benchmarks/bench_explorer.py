@@ -47,8 +47,11 @@ def _median_ms(fn, repeats):
 
 
 def bench(name, grid, repeats, amounts):
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     model = ExplorerModel(grid)
     view = ExplorerPlot()
+    FigureCanvasAgg(view.fig)             # render with Agg, as ipympl does in the kernel
     shapes = [("rings", a) for a in amounts] + [("disc", amounts[-1]), ("soft", 2 * amounts[-1])]
     for shape, a in shapes:               # warm up: numba, caches, fonts
         view.show(model.compute(shape=shape, amount=a), model)
@@ -92,7 +95,7 @@ def bench(name, grid, repeats, amounts):
 
     def peer(i):
         fig, _ = widgets.explore(grid, amounts[i % len(amounts)], units="cells")
-        fig.canvas.draw()
+        FigureCanvasAgg(fig).draw()
     rows["new figure (peer)"] = _median_ms(peer, max(3, repeats // 3))
     redraw = rows["widget"] + rows["agg draw"]
     print(f"\n{name}: {grid.shape[0]}x{grid.shape[1]}, start {grid.start}, goal {grid.goal}, "
@@ -119,7 +122,7 @@ def main(argv=None):
     args = ap.parse_args(argv)
     results = {"paper 50x50": bench("paper environment", sn.paper.paper_grid(), args.repeats,
                                     [0, 1, 2, 3, 4])}
-    d = _movingai.movingai_dir()
+    d = _movingai.movingai_dir()        # ../shared/movingai or $SAFENAV_SHARED_DIR/movingai
     path = d / args.map if d is not None else None
     if path is None or not path.is_file():
         print(f"\nMoving AI map {args.map} not found (../shared/movingai): 512x512 part skipped")
