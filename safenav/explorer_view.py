@@ -188,9 +188,9 @@ class Snapshot:
         """The readout, one line of plain text per item."""
         g, res = self.grid, self.grid.resolution
         plan, cl = self.plan, self.classical
-        out = [f"setting: {SHAPES[self.shape]}, {self.label}; robot radius "
-               f"{self.robot_radius_m:.3g} m; start {plan.start if plan else g.start}, "
-               f"goal {plan.goal if plan else g.goal}"]
+        out = [(f"setting: {SHAPES[self.shape]}, {self.label}; robot radius "
+                f"{self.robot_radius_m:.3g} m; start {plan.start if plan else g.start}, "
+                f"goal {plan.goal if plan else g.goal}")]
         if plan is None:
             out.append(f"no path searched: {self.note}")
         elif not plan.found:
