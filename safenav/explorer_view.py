@@ -211,8 +211,8 @@ class Snapshot:
         layers, closes = self.limit
         if layers is None:
             lim = "none: no path even without rings"
-        elif math.isinf(layers):
-            lim = "rings never close the way (no obstacles)"
+        elif closes is None or math.isinf(layers):
+            lim = "rings never close the way"
         else:
             lim = f"k = {layers} rings (k = {closes} closes the way)"
         rad = ("" if not math.isfinite(self.radius_limit_m)
