@@ -71,7 +71,7 @@ def inflate_disc(grid, radius_m):
     """
     from .inflation import inflate
 
-    return inflate(grid, radius=radius_m, metric="euclidean")
+    return inflate(grid, radius_m=radius_m, metric="euclidean")
 
 
 def inflation_limit(grid, start, goal, *, distance=None):

@@ -72,7 +72,7 @@ def test_inflation_limit_cases():
 def test_disc_and_soft_shapes(paper):
     m = ExplorerModel(paper)
     disc = m.compute(shape="disc", amount=2)
-    expected = sn.astar(sn.inflate(paper, radius=0.2, metric="euclidean"))
+    expected = sn.astar(sn.inflate(paper, radius_m=0.2, metric="euclidean"))
     assert disc.plan.length == expected.length and disc.label == "r=0.2 m"
     soft = m.compute(shape="soft", amount=6, robot_radius_m=0.1)
     assert soft.weights is not None and soft.weights.min() >= 1.0
