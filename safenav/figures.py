@@ -1,12 +1,16 @@
 """The paper's figures, reproduced on the paper-style 50 x 50 environment.
 
-Each ``figN()`` returns ``(fig, numbers)``: a matplotlib figure and a small
+Each ``figN(*, width="single", style="safenav")`` returns ``(fig, numbers)``:
+a matplotlib figure ``width`` wide (``"single"`` column 3.5 in, ``"double"``
+column 7.16 in, or inches; the height follows) and a small
 :class:`pandas.DataFrame` of the numbers behind it (path length in cells and
 metres, minimum and mean clearance, cells expanded, whether a path exists,
 and which gap of the dividing wall the path uses), built by
 :func:`safenav.paper.path_numbers`.  :func:`write_all` is the one writer of
 ``figures/``: it saves every figure (PDF and PNG, byte-reproducible) and
-every table (CSV).
+every table (CSV).  ``style="safenav"`` draws in the package's house style
+(:data:`safenav.plotting.STYLE`, inside the call only); ``style=None`` keeps
+the caller's matplotlib rcParams.
 
 The environment and its tables live in :mod:`safenav.paper`.  Figures 1 and
 3 are the two flow charts (classical A* and the modified Steps 1-18), drawn
@@ -16,13 +20,14 @@ with :func:`safenav.plotting.plot_flowchart`.
 import numpy as np
 
 from . import plotting
+from .plotting import figure_width, style_context
 from .grid import Grid
 from .inflation import inflate
 from .paper import (PAPER_FIG2, SECOND_QUERY, best_clearance, layer_table, numbers_table,
                     paper_grid, path_numbers, plan_with_rings)
 from .search import astar
 
-__all__ = ["SAFE", "CLASSICAL", "EARLIER", "FIGURES",
+__all__ = ["SAFE", "CLASSICAL", "EARLIER", "CLOSED", "FIGURES",
            "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9",
            "write_all"]
 
@@ -31,12 +36,25 @@ def _grid(grid):
     return paper_grid() if grid is None else grid
 
 
+def _scale(width):
+    """Width in inches and its ratio to the single column (3.5 in)."""
+    w = figure_width(width)
+    return w, w / plotting.WIDTHS["single"]
+
+
+def _flowchart(nodes, edges, *, extent, width, style, regions=()):
+    w, f = _scale(width)
+    with style_context(style):
+        return plotting.plot_flowchart(nodes, edges, regions=regions, extent=extent,
+                                       size=(w, extent[1] * f), fontsize=6.5 * f)
+
+
 # ------------------------------------------------------------ flow charts
 def _box(x, y, w, h, text, kind="process", **kw):
     return {"x": x, "y": y, "w": w, "h": h, "text": text, "kind": kind, **kw}
 
 
-def fig1():
+def fig1(*, width="single", style="safenav"):
     """Fig. 1: flow chart of classical A*; numbers: its executed steps on a tiny map."""
     from .stepwise import paper_astar
 
@@ -65,23 +83,23 @@ def fig1():
         {"src": "back", "dst": "stop"},
         {"src": "nopath", "dst": "stop", "sides": "rr", "via": [(3.42, 2.65), (3.42, 0.50)]},
     ]
-    with plotting.style():
-        fig = plotting.plot_flowchart(n, e, size=(3.5, 3.9))
+    fig = _flowchart(n, e, extent=(3.5, 3.9), width=width, style=style)
     tiny = Grid.from_codes([[1, 1, 1, 1, 1, 1, 1], [0, 0, 0, 1, 0, 0, 0],
                             [0, 0, 0, 1, 0, 0, 0], [0, -1, 0, 1, 0, -2, 0],
                             [0, 0, 0, 0, 0, 0, 0]])
     return fig, paper_astar(tiny).table()
 
 
-def fig2():
+def fig2(*, width="single", style="safenav"):
     """Fig. 2: the paper's 5 x 7 example, before and after one ring of virtual obstacles."""
     import pandas as pd
 
     paper = np.array(PAPER_FIG2)
     grid = Grid.from_codes(np.where(paper == 2, 0, paper))
     ring = inflate(grid, layers=1)
-    with plotting.style():
-        fig, axes = plotting.new_figure(3.5, 1.85, ncols=2)
+    w, f = _scale(width)
+    with style_context(style):
+        fig, axes = plotting.new_figure(w, 1.95 * f, ncols=2)
         plotting.plot_grid(grid, ax=axes[0], annotate=True, legend=False,
                            title="(a) the map")
         plotting.plot_grid(ring, ax=axes[1], annotate=True, legend=False,
@@ -98,48 +116,70 @@ def fig2():
     return fig, table
 
 
-def fig3(grid=None):
-    """Fig. 3: the modified algorithm (Steps 1-18); numbers: the stepwise twin vs sn.astar."""
+def fig3(grid=None, *, width="single", style="safenav"):
+    """Fig. 3: the modified algorithm (Steps 1-18); numbers: the stepwise twin vs sn.astar.
+
+    Every step of the paper is drawn with all its exits: the neighbour loop
+    (Steps 9-12) returns to Step 10 until ``Q > 8``; Steps 15 and 16 go on
+    to Step 11.  The "Open empty? -> no path" exit is not among the paper's
+    steps (its Step 7 assumes the open list is not empty); it is drawn and
+    marked as added.  Box 10 states the diagonal rule the figures use: no
+    corner cutting (a diagonal ``Q`` is skipped when a cell beside the move
+    is blocked); the paper's literal rule allows it
+    (``corner_cutting=True``).
+    """
     from .stepwise import paper_astar
 
     n = {
-        "s12": _box(1.75, 5.0, 3.2, 0.34, "1-2  map: walkable 0, obstacles 1; virtual obstacles 2"
+        "s12": _box(1.75, 6.42, 3.3, 0.34, "1-2  map: walkable 0, obstacles 1; virtual obstacles 2"
                     "\naround every obstacle (the modification)", highlight=True),
-        "s34": _box(1.75, 4.5, 3.2, 0.34, "3-4  Open = {S};  Closed = obstacle list"
+        "s34": _box(1.75, 5.97, 3.3, 0.34, "3-4  Open = {S};  Closed = obstacle list"
                     " $\\cup$ virtual list", highlight=True),
-        "s5": _box(1.45, 3.95, 1.5, 0.4, "5  goal in Open?", "decision"),
-        "s67": _box(1.45, 3.35, 2.3, 0.38, "6-7  $S_k$ = node of Open with the smallest\n"
+        "s5": _box(1.45, 5.44, 1.5, 0.4, "5  goal in Open?", "decision"),
+        "sE": _box(1.45, 4.86, 1.5, 0.4, "Open empty?", "decision"),
+        "nop": _box(2.88, 4.86, 0.72, 0.36, "no path\n(not a step\nof the paper)", "terminal"),
+        "s67": _box(1.45, 4.28, 2.3, 0.38, "6-7  $S_k$ = node of Open with the smallest\n"
                     "$F = G + H$; move $S_k$ to Closed"),
-        "s8": _box(1.45, 2.75, 1.5, 0.4, "8  $S_k$ = goal?", "decision"),
-        "s10": _box(1.45, 1.85, 2.1, 0.5, "10  $Q \\in$ Closed $\\cup$\nobstacle $\\cup$ virtual?",
-                    "decision"),
-        "s14": _box(1.45, 1.2, 1.4, 0.4, "14  $Q \\in$ Open?", "decision"),
-        "s15": _box(0.75, 0.72, 0.95, 0.32, "15  update $F(Q)$\nif $G(Q)$ is lower"),
-        "s16": _box(2.35, 0.72, 1.55, 0.32, "16  put $Q$ on Open,\nprev$(Q) = S_k$, $F(Q)$"),
-        "s13": _box(1.45, 0.17, 2.3, 0.24, "13  Closed = Closed $\\cup$ {$S_k$}; go to 7"),
-        "s17": _box(3.05, 3.35, 0.75, 0.42, "17  backtrack\n18  stop", "terminal"),
+        "s8": _box(1.45, 3.7, 1.5, 0.4, "8  $S_k$ = goal?", "decision"),
+        "s17": _box(2.95, 3.7, 0.8, 0.42, "17  backtrack\n18  stop", "terminal"),
+        "s10": _box(1.45, 2.62, 2.5, 0.86, "10  $Q \\in$ Closed $\\cup$ obstacle\n"
+                    "$\\cup$ virtual, or $Q$ diagonal\npast a blocked cell?\n"
+                    "(the paper: corners may be cut)", "decision"),
+        "s14": _box(1.45, 1.9, 1.4, 0.38, "14  $Q \\in$ Open?", "decision"),
+        "s15": _box(0.72, 1.4, 0.95, 0.32, "15  update $F(Q)$\nif $G(Q)$ is lower"),
+        "s16": _box(2.25, 1.4, 1.3, 0.32, "16  put $Q$ on Open,\nprev$(Q) = S_k$, $F(Q)$"),
+        "s11": _box(1.45, 0.98, 0.95, 0.22, "11  $Q = Q + 1$"),
+        "s12q": _box(1.45, 0.55, 1.1, 0.36, "12  $Q \\leq 8$?", "decision"),
+        "s13": _box(1.45, 0.13, 2.5, 0.22, "13  Closed = Closed $\\cup$ {$S_k$}; go to 7"),
     }
     e = [
         {"src": "s12", "dst": "s34"},
-        {"src": "s34", "dst": "s5", "via": [(1.45, 4.33)], "sides": "bt"},
-        {"src": "s5", "dst": "s67", "label": "no"},
-        {"src": "s5", "dst": "s17", "sides": "rt", "via": [(3.05, 3.95)], "label": "yes"},
+        {"src": "s34", "dst": "s5", "via": [(1.45, 5.8)], "sides": "bt"},
+        {"src": "s5", "dst": "s17", "sides": "rt", "via": [(3.42, 5.44), (3.42, 4.1), (2.95, 4.1)],
+         "label": "yes"},
+        {"src": "s5", "dst": "sE", "label": "no"},
+        {"src": "sE", "dst": "nop", "sides": "rl", "label": "yes"},
+        {"src": "sE", "dst": "s67", "label": "no"},
         {"src": "s67", "dst": "s8"},
-        {"src": "s8", "dst": "s17", "sides": "rb", "via": [(3.05, 2.75)], "label": "yes"},
+        {"src": "s8", "dst": "s17", "sides": "rl", "label": "yes"},
         {"src": "s8", "dst": "s10", "label": "no"},
-        {"src": "s10", "dst": (3.38, 1.85), "sides": "rc", "label": "yes: next Q (11-12)"},
+        {"src": "s10", "dst": (1.925, 0.98), "sides": "rc", "via": [(3.2, 2.62), (3.2, 0.98)],
+         "label": "yes"},
         {"src": "s10", "dst": "s14", "label": "no"},
-        {"src": "s14", "dst": "s15", "sides": "lt", "via": [(0.75, 1.2)], "label": "yes",
+        {"src": "s14", "dst": "s15", "sides": "lt", "via": [(0.72, 1.9)], "label": "yes",
          "label_offset": (-0.25, 0.06)},
-        {"src": "s14", "dst": "s16", "sides": "rt", "via": [(2.35, 1.2)], "label": "no"},
-        {"src": (1.45, 0.5), "dst": "s13", "sides": "ct", "label": "12  Q > 8",
-         "label_offset": (0.05, -0.1)},
-        {"src": "s13", "dst": "s67", "sides": "ll", "via": [(0.12, 0.17), (0.12, 3.35)]},
+        {"src": "s14", "dst": "s16", "sides": "rt", "via": [(2.25, 1.9)], "label": "no"},
+        {"src": "s15", "dst": "s11", "sides": "bl", "via": [(0.72, 0.98)]},
+        {"src": "s16", "dst": "s11", "sides": "br", "via": [(2.25, 0.98)]},
+        {"src": "s11", "dst": "s12q"},
+        {"src": "s12q", "dst": "s10", "sides": "rt",
+         "via": [(3.35, 0.55), (3.35, 3.18), (1.45, 3.18)], "label": "yes"},
+        {"src": "s12q", "dst": "s13", "label": "no"},
+        {"src": "s13", "dst": "sE", "sides": "ll", "via": [(0.1, 0.13), (0.1, 4.86)]},
     ]
-    regions = [{"x0": 0.22, "y0": 0.5, "x1": 3.4, "y1": 2.42,
-                "label": "9-12  for each neighbour Q = 1, ..., 8 of $S_k$"}]
-    with plotting.style():
-        fig = plotting.plot_flowchart(n, e, regions=regions, size=(3.5, 5.25))
+    regions = [{"x0": 0.2, "y0": 0.33, "x1": 3.45, "y1": 3.3,
+                "label": "9-12  $Q = 1, ..., 8$"}]
+    fig = _flowchart(n, e, regions=regions, extent=(3.5, 6.62), width=width, style=style)
     grid = _grid(grid)
     rows = []
     for k in range(0, 5):
@@ -157,12 +197,15 @@ def fig3(grid=None):
 # ------------------------------------------------------------ map figures
 #: Line styles of the figures: the safe path, the classical path, an earlier route.
 SAFE, CLASSICAL, EARLIER = plotting.PATH_STYLES[0], plotting.PATH_STYLES[1], plotting.PATH_STYLES[2]
+#: A route the rings have closed (dashed, no white halo: it runs over virtual cells).
+CLOSED = {**CLASSICAL, "halo": False}
 
 
-def _map_figure(panels, *, clearance=None, size=(3.5, 3.95), mark_min=False):
+def _map_figure(panels, *, width, style, clearance=None, size=(3.5, 3.95), mark_min=False):
     """``panels``: list of (grid, [plans], [labels], [styles], title); one axes per panel."""
-    with plotting.style():
-        fig, axes = plotting.new_figure(size[0], size[1], ncols=len(panels), squeeze=False)
+    w, f = _scale(width)
+    with style_context(style):
+        fig, axes = plotting.new_figure(w, size[1] * f, ncols=len(panels), squeeze=False)
         for ax, (g, plans, labels, styles, title) in zip(axes[0], panels):
             plotting.plot_grid(g, plans, labels=labels, styles=styles, ax=ax, title=title,
                                legend=False, clearance=clearance, units="m", mark_min=mark_min)
@@ -173,35 +216,41 @@ def _map_figure(panels, *, clearance=None, size=(3.5, 3.95), mark_min=False):
     return fig
 
 
-def fig4(grid=None):
+def fig4(grid=None, *, width="single", style="safenav"):
     """Fig. 4: the classical A* path touches the disc, a jamb of gap A and the diagonal wall.
 
-    The numbers add ``clear_best`` (:func:`best_clearance`): no path of the
-    same length keeps more clearance, so the touching is forced.
+    Every cell where the path comes closest to an obstacle is ringed.  The
+    numbers add ``clear_best`` (:func:`best_clearance`): no path of the same
+    length keeps more clearance, so the touching is forced.
     """
     grid = _grid(grid)
     plan = plan_with_rings(grid, 0)
     fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL],
                         "classical A* (no virtual obstacles)")],
-                      mark_min=True)
-    row = path_numbers(grid, plan, label="classical", layers=0)
+                      mark_min=True, width=width, style=style)
+    row = path_numbers(grid, plan, label="classical", layers=0, body=True)
     row["clear_best"] = best_clearance(grid, plan.length)
     return fig, numbers_table([row])
 
 
-def fig5(grid=None):
-    """Fig. 5: a second classical path, sliding along the L-shaped wall, over the clearance map."""
+def fig5(grid=None, *, width="single", style="safenav"):
+    """Fig. 5: a second classical path, sliding along the L-shaped wall, over the clearance map.
+
+    The colour bar is the centre distance (cell centre to the nearest
+    obstacle cell's centre); the body gap to the obstacle's surface is half
+    a cell (0.05 m) less, straight on.
+    """
     grid = _grid(grid).with_endpoints(*SECOND_QUERY)
     plan = plan_with_rings(grid, 0)
     fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL], "classical A*, second query")],
-                      clearance=True, size=(3.5, 3.6), mark_min=True)
-    row = path_numbers(grid, plan, label="classical (2nd query)", layers=0)
+                      clearance=True, size=(3.5, 3.7), mark_min=True, width=width, style=style)
+    row = path_numbers(grid, plan, label="classical (2nd query)", layers=0, body=True)
     row["clear_best"] = best_clearance(grid, plan.length)
     return fig, numbers_table([row])
 
 
-def fig6(grid=None):
-    """Fig. 6: one ring of virtual obstacles (red): the safe path through the middle of gap A.
+def fig6(grid=None, *, width="single", style="safenav"):
+    """Fig. 6: one ring of virtual obstacles: the safe path through the middle of gap A.
 
     Every ``figN`` returns ``(fig, numbers)`` the same way.
 
@@ -211,53 +260,64 @@ def fig6(grid=None):
     >>> fig
     <Figure size 350x395 with 1 Axes>
     >>> row = numbers.loc["one ring"]
-    >>> float(row["clear_min"]), int(row["adjacent"]), row["gap"]
-    (2.0, 0, 'A')
+    >>> float(row["clear_min"]), float(row["body_gap_min"]), int(row["adjacent"]), row["gap"]
+    (2.0, 1.5, 0, 'A')
+    >>> fig6(width="double")[0]
+    <Figure size 716x808.057 with 1 Axes>
     """
     grid = _grid(grid)
     g1 = inflate(grid, layers=1)
     plan = astar(g1)
     fig = _map_figure([(g1, [plan], ["safe A*, k = 1"], [SAFE], "one ring of virtual obstacles")],
-                      mark_min=True)
-    return fig, numbers_table([path_numbers(grid, plan, label="one ring", layers=1)])
+                      mark_min=True, width=width, style=style)
+    return fig, numbers_table([path_numbers(grid, plan, label="one ring", layers=1, body=True)])
 
 
-def fig7(grid=None):
-    """Fig. 7: rings enlarged once more (k = 2): gap A closes and the path changes route."""
+def fig7(grid=None, *, width="single", style="safenav"):
+    """Fig. 7: rings enlarged once more (k = 2): gap A closes and the path changes route.
+
+    The closed k = 1 route is dotted and has no white halo, so the virtual
+    cells that close gap A stay visible under it.
+    """
     grid = _grid(grid)
     g2 = inflate(grid, layers=2)
     p1, p2 = plan_with_rings(grid, 1), astar(g2)
     fig = _map_figure([(g2, [p2, p1], ["safe A*, k = 2", "k = 1 route (closed)"], [SAFE, EARLIER],
-                        "two rings: another route")])
-    return fig, numbers_table([path_numbers(grid, p1, label="k = 1", layers=1),
-                        path_numbers(grid, p2, label="k = 2", layers=2)])
+                        "two rings: another route")], width=width, style=style)
+    return fig, numbers_table([path_numbers(grid, p1, label="k = 1", layers=1, body=True),
+                               path_numbers(grid, p2, label="k = 2", layers=2, body=True)])
 
 
-def fig8(grid=None):
-    """Fig. 8: three rings close gaps A and B (long safe detour); four rings: no path."""
+def fig8(grid=None, *, width="single", style="safenav"):
+    """Fig. 8: three rings close gaps A and B (long safe detour); four rings: no path.
+
+    Panel (b) says "safe A*: no path exists" in the map; the legend lists
+    only what is drawn.
+    """
     grid = _grid(grid)
     g3, g4 = inflate(grid, layers=3), inflate(grid, layers=4)
     p0, p3, p4 = plan_with_rings(grid, 0), astar(g3), astar(g4)
-    fig = _map_figure([(g3, [p3, p0], ["safe A*", "classical (closed)"], [SAFE, CLASSICAL],
+    fig = _map_figure([(g3, [p3, p0], ["safe A*", "classical (closed)"], [SAFE, CLOSED],
                         "(a) k = 3"),
-                       (g4, [p4], ["safe A*"], [SAFE], "(b) k = 4")], size=(3.5, 2.35))
-    return fig, numbers_table([path_numbers(grid, p3, label="(a) k = 3", layers=3),
-                        path_numbers(grid, p4, label="(b) k = 4", layers=4)])
+                       (g4, [p4], ["safe A*"], [SAFE], "(b) k = 4")], size=(3.5, 2.45),
+                      width=width, style=style)
+    return fig, numbers_table([path_numbers(grid, p3, label="(a) k = 3", layers=3, body=True),
+                               path_numbers(grid, p4, label="(b) k = 4", layers=4, body=True)])
 
 
-def fig9(grid=None):
+def fig9(grid=None, *, width="single", style="safenav"):
     """Fig. 9: classical A* and safe path planning (one ring) side by side."""
     grid = _grid(grid)
     g1 = inflate(grid, layers=1)
     p0, p1 = astar(grid), astar(g1)
     fig = _map_figure([(grid, [p0], ["classical A*"], [CLASSICAL], "(a) classical A*"),
                        (g1, [p1], ["safe A*, k = 1"], [SAFE], "(b) safe path planning")],
-                      size=(3.5, 2.35), mark_min=True)
-    return fig, numbers_table([path_numbers(grid, p0, label="(a) classical", layers=0),
-                        path_numbers(grid, p1, label="(b) safe", layers=1)])
+                      size=(3.5, 2.45), mark_min=True, width=width, style=style)
+    return fig, numbers_table([path_numbers(grid, p0, label="(a) classical", layers=0, body=True),
+                               path_numbers(grid, p1, label="(b) safe", layers=1, body=True)])
 
 
-#: name -> (function, file stem) for every figure, in order.
+#: name -> (function, file stem) for every paper figure, in order.
 FIGURES = {
     "fig1": (fig1, "fig1_classical_astar_flow"),
     "fig2": (fig2, "fig2_virtual_obstacles"),
@@ -271,49 +331,76 @@ FIGURES = {
 }
 
 
+def study_figures():
+    """The study's figures, ``{file stem: function}`` (``safenav.study_plots.STUDY_FIGURES``).
+
+    Each function is called as ``function(width=..., style=...)`` and
+    returns a Figure.  Empty when the study module defines none.
+    """
+    from . import study_plots
+
+    return dict(getattr(study_plots, "STUDY_FIGURES", {}))
+
+
 def _csv(table, path):
     text = table.to_csv(float_format="%.6f", lineterminator="\n")
     path.write_text(text, encoding="utf-8")
     return path
 
 
-def write_all(directory=None, *, tables_directory=None, dpi=300):
-    """Write every figure (PDF + PNG) and its numbers (CSV), reproducibly.
+def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300,
+              style="safenav"):
+    """Write every figure (paper and study) and the paper's tables, reproducibly.
 
     Parameters
     ----------
     directory : path, optional
-        Where the figures go; default ``figures/`` of the checkout.
-    tables_directory : path, optional
-        Where the CSV tables go; default ``data/`` of the checkout, or
-        ``directory`` when that is given.
+        Where the figures go; default ``figures/`` of the checkout (the
+        only place the package writes there).  The CSV tables go to
+        ``data/`` of the checkout, or to ``directory`` when it is given.
+    width : {"single", "double"} or float
+        Figure width: one column (3.5 in), two columns (7.16 in) or inches.
+    formats : sequence of {"pdf", "png", "svg"}
+        File formats of each figure.
     dpi : int
+        Resolution of the PNG (and of images inside PDF and SVG).
+    style : {"safenav", None}
+        The package's house style, or None to keep the caller's rcParams.
 
     Returns
     -------
     list of pathlib.Path
-        Every file written, figures first, in the order of :data:`FIGURES`,
-        then ``layers.csv`` (the sweep over k = 0..5).
+        Every file written: for each paper figure of :data:`FIGURES` its
+        files and its CSV, then each study figure's files
+        (:func:`study_figures`), then ``layers.csv`` (k = 0..5 under both
+        corner rules).
 
     Examples
     --------
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     files = write_all(d)
-    >>> len(files), files[0].name
-    (28, 'fig1_classical_astar_flow.pdf')
+    ...     files = write_all(d, formats=("svg",))
+    >>> files[0].name, files[-1].name
+    ('fig1_classical_astar_flow.svg', 'layers.csv')
     """
     from pathlib import Path
 
-    from .paths import data_dir
+    from .paths import data_dir, figures_dir
 
-    tables = Path(tables_directory) if tables_directory is not None else (
-        Path(directory) if directory is not None else data_dir())
+    figure_width(width)
+    style_context(style)
+    formats = tuple(formats)
+    figs = Path(directory) if directory is not None else figures_dir()
+    tables = Path(directory) if directory is not None else data_dir()
     tables.mkdir(parents=True, exist_ok=True)
     out = []
-    for func, stem in FIGURES.values():
-        fig, numbers = func()
-        out += plotting.save_figure(fig, stem, directory=directory, dpi=dpi)
-        out.append(_csv(numbers, tables / f"{stem}.csv"))
-    out.append(_csv(layer_table(), tables / "layers.csv"))
+    with style_context(style):      # save-time settings (font embedding) of the style too
+        for func, stem in FIGURES.values():
+            fig, numbers = func(width=width, style=style)
+            out += plotting.save_figure(fig, stem, directory=figs, dpi=dpi, formats=formats)
+            out.append(_csv(numbers, tables / f"{stem}.csv"))
+        for stem, func in study_figures().items():
+            fig = func(width=width, style=style)
+            out += plotting.save_figure(fig, stem, directory=figs, dpi=dpi, formats=formats)
+    out.append(_csv(layer_table(corner_cutting="both"), tables / "layers.csv"))
     return out

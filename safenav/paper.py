@@ -17,6 +17,7 @@ import numpy as np
 from .grid import Grid
 from .inflation import inflate, obstacle_distance
 from .metrics import clearance
+from .robot import body_clearance
 from .search import astar
 
 __all__ = ["PAPER_FIG2", "GAPS", "START", "GOAL", "SECOND_QUERY", "RESOLUTION", "WALL_COLS",
@@ -141,13 +142,24 @@ def route_of(path):
     return "+".join(sorted(names)) or "-"
 
 
-def path_numbers(grid, plan, *, label, layers, distance=None):
+def path_numbers(grid, plan, *, label, layers, distance=None, body=False):
     """One row of numbers for a plan, measured from ``grid``'s real obstacles (a dict).
 
     Keys: ``panel``, ``layers``, ``found``, ``length`` and ``length_m``,
     ``clear_min``/``clear_mean`` (cells) and ``_m`` (metres), ``adjacent``
     (path cells with a real obstacle among their 8 neighbours), ``expanded``
     and ``gap`` (:func:`route_of`).
+
+    Two distances, both named wherever they are shown: ``clear_*`` is the
+    **centre distance**, from a path cell's centre to the centre of the
+    nearest obstacle cell; with ``body=True`` the row adds
+    ``body_gap_min`` and ``body_gap_min_m``, the **body gap**: the least
+    distance from the path (the polyline through the cell centres) to an
+    obstacle cell's surface (:func:`safenav.robot.body_clearance`).  A robot
+    of radius ``r`` following the path keeps ``body_gap_min - r`` from the
+    obstacles.  Straight on, the body gap is half a cell less than the centre
+    distance: the classical path's 1 cell (0.1 m) is 0.05 m of body gap, one
+    ring's 2 cells (0.2 m) is 0.15 m, three times as much, not twice.
 
     Examples
     --------
@@ -156,18 +168,25 @@ def path_numbers(grid, plan, *, label, layers, distance=None):
     >>> row = path_numbers(g, sn.astar(g), label="classical", layers=0)
     >>> row["clear_min"], row["adjacent"], row["gap"]
     (1.0, 20, 'A')
+    >>> path_numbers(g, sn.astar(g), label="classical", layers=0, body=True)["body_gap_min"]
+    0.5
     """
     found = bool(plan.found)
     cl = clearance(grid, plan.path, distance=distance) if found else None
     res = grid.resolution
-    return {"panel": label, "layers": layers, "found": found,
-            "length": plan.length, "length_m": plan.length * res if found else math.inf,
+    row = {"panel": label, "layers": layers, "found": found,
+           "length": plan.length, "length_m": plan.length * res if found else math.inf,
             "clear_min": cl.min if found else math.nan,
             "clear_min_m": cl.min_m if found else math.nan,
             "clear_mean": cl.mean if found else math.nan,
             "clear_mean_m": cl.mean_m if found else math.nan,
             "adjacent": int((cl.values < 1.5).sum()) if found else 0,
             "expanded": int(plan.expanded), "gap": route_of(plan.path)}
+    if body:
+        gap = body_clearance(grid, plan.path, distance=distance) if found else math.nan
+        row["body_gap_min"] = float(gap)
+        row["body_gap_min_m"] = float(gap) * res
+    return row
 
 
 def numbers_table(rows):
@@ -182,28 +201,52 @@ def plan_with_rings(grid, layers, **options):
     return astar(inflate(grid, layers=layers), **options)
 
 
-def layer_table(grid=None, max_layers=5):
-    """Plan with ``k = 0..max_layers`` rings; one row per ``k``.
+def layer_table(grid=None, max_layers=5, *, corner_cutting=False):
+    """Plan with ``k = 0..max_layers`` rings; one row per ``k`` (and per corner rule).
 
-    A start or goal that falls inside the rings is reported as
-    ``found=False`` with ``gap="start/goal inside rings"``.
+    Columns: those of :func:`path_numbers` with the body gap
+    (``body=True``), then ``corner_cutting``.  A start or goal that falls
+    inside the rings is reported as ``found=False`` with
+    ``gap="start/goal inside rings"``.
+
+    Parameters
+    ----------
+    grid : Grid, optional
+        Default the paper environment.
+    max_layers : int
+    corner_cutting : bool or "both"
+        The diagonal rule of the search: False (safenav's default, no
+        diagonal step past a blocked cell), True (the paper's literal rule),
+        or ``"both"``: the rows of False, then those of True (labelled
+        ``"k=0, corners cut"``...), as in ``data/layers.csv``.
 
     Examples
     --------
     >>> layer_table(max_layers=5)["gap"].tolist()
     ['A', 'A', 'B', 'C', '-', 'start/goal inside rings']
+    >>> cut = layer_table(max_layers=3, corner_cutting=True)
+    >>> cut["length"].round(2).tolist(), cut["body_gap_min"].tolist()[0]
+    ([42.31, 44.8, 52.01, 79.43], 0.0)
     """
-    from .errors import InvalidQueryError
+    from .errors import InvalidQueryError, check_choice
 
+    if corner_cutting == "both":
+        import pandas as pd
+
+        return pd.concat([layer_table(grid, max_layers, corner_cutting=False),
+                          layer_table(grid, max_layers, corner_cutting=True)])
+    check_choice(corner_cutting, (False, True), "corner_cutting")
     grid = _grid(grid)
     dist = obstacle_distance(grid)
     rows = []
     for k in range(max_layers + 1):
+        label = f"k={k}, corners cut" if corner_cutting else f"k={k}"
         try:
-            rows.append(path_numbers(grid, plan_with_rings(grid, k), label=f"k={k}", layers=k,
-                                     distance=dist))
+            plan = plan_with_rings(grid, k, corner_cutting=corner_cutting)
+            row = path_numbers(grid, plan, label=label, layers=k, distance=dist, body=True)
         except InvalidQueryError:
-            rows.append(not_searched(f"k={k}", k))
+            row = {**not_searched(label, k), "body_gap_min": math.nan, "body_gap_min_m": math.nan}
+        rows.append({**row, "corner_cutting": bool(corner_cutting)})
     return numbers_table(rows)
 
 
@@ -274,16 +317,19 @@ def comparison(grid=None, max_layers=4):
     """:func:`layer_table` plus the change against the classical path (k = 0).
 
     ``longer_pct``: how much longer the path is, in percent; ``clearance_x``:
-    minimum clearance as a multiple of the classical one.
+    minimum centre distance as a multiple of the classical one; ``body_gap_x``:
+    the same for the body gap (the room a point on the path has to the
+    obstacles' surfaces), which grows faster: 0.5 -> 1.5 cells is three times.
 
     Examples
     --------
-    >>> comparison().loc["k=1", ["longer_pct", "clearance_x"]].round(1).tolist()
-    [5.9, 2.0]
+    >>> comparison().loc["k=1", ["longer_pct", "clearance_x", "body_gap_x"]].round(1).tolist()
+    [5.9, 2.0, 3.0]
     """
     t = layer_table(grid, max_layers)
     base = t.iloc[0]
     t["longer_pct"] = 100.0 * (t["length"] / base["length"] - 1.0)
     t["clearance_x"] = t["clear_min"] / base["clear_min"]
+    t["body_gap_x"] = t["body_gap_min"] / base["body_gap_min"]
     return t[["layers", "found", "length_m", "longer_pct", "clear_min_m", "clearance_x",
-              "adjacent", "gap"]]
+              "body_gap_min_m", "body_gap_x", "adjacent", "gap"]]

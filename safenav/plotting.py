@@ -1,43 +1,69 @@
 """Figures of grids and paths, and byte-reproducible figure files.
 
-:func:`plot_grid` draws a map in the paper's colours (obstacles black,
-virtual obstacles red) with start, goal and any number of paths;
-:func:`save_figure` writes a figure as PDF and PNG with no timestamps, so
-that regenerating it gives identical bytes.
+:func:`plot_grid` draws a map in the paper's manner (obstacles black,
+virtual obstacles filled; the paper draws them red, here they are a light
+orange so that they stay distinct from the paths in greyscale) with start,
+goal and any number of paths; :func:`save_figure` writes a figure as PDF,
+PNG or SVG with no timestamps, so that regenerating it gives identical
+bytes.
 
-Colours come from the Okabe-Ito palette (safe for colour-blind readers) and
-every path also has its own line style, so the figures survive greyscale
+Map convention: in metres (``units="m"``) a map is drawn as ROS and MATLAB
+draw one, x to the right and **y up, the origin at the bottom-left corner**
+of the map; cell ``(row, col)`` covers ``x = col * res .. (col + 1) * res``
+and ``y = (rows - 1 - row) * res .. (rows - row) * res``.  In cells
+(``units="cells"``) the axes are the array indices, column to the right and
+row *down* (row 0 on top), as the axis labels say.
+
+Colours come from the Okabe-Ito palette (safe for colour-blind readers),
+every path also has its own line style, and the lightness of every pair of
+marks that can overlap differs by at least 25 CIE L* units (measured on the
+saved PNGs by ``tests/test_figures.py``), so the figures survive greyscale
 printing.  Importing this module changes no global matplotlib setting: the
 house style is the rc dictionary :data:`STYLE`, applied explicitly with
-``with style(): ...``.  Figures are :class:`matplotlib.figure.Figure`
+``with style(): ...``.  Without it, the plot functions still lay out under
+plain matplotlib defaults (constrained layout, the legend outside the axes
+with room made for it).  Figures are :class:`matplotlib.figure.Figure`
 objects made without :mod:`matplotlib.pyplot`, so nothing is shown or kept
 alive behind the caller's back (``plt.show()`` is never called).
 """
 
-from contextlib import contextmanager
+from contextlib import contextmanager, nullcontext
+from numbers import Real
 from pathlib import Path
 
 import numpy as np
 
+from .errors import InvalidOptionError
 from .grid import require_grid
 from .inflation import obstacle_distance
 
-__all__ = ["STYLE", "OKABE_ITO", "CELL_COLORS", "PATH_STYLES", "style", "new_figure",
-           "plot_grid", "figure_legend", "plot_flowchart", "save_figure"]
+__all__ = ["STYLE", "OKABE_ITO", "CELL_COLORS", "MARK_COLORS", "PATH_STYLES", "WIDTHS",
+           "figure_width", "style", "style_context", "new_figure", "plot_grid", "figure_legend",
+           "plot_flowchart", "save_figure"]
 
 #: The Okabe-Ito colour-blind-safe palette.
 OKABE_ITO = {"black": "#000000", "orange": "#E69F00", "sky": "#56B4E9", "green": "#009E73",
              "yellow": "#F0E442", "blue": "#0072B2", "vermillion": "#D55E00",
              "purple": "#CC79A7"}
-#: Cell colours: free white, obstacle near-black, virtual vermillion (the paper's red).
-CELL_COLORS = {"free": "#FFFFFF", "obstacle": "#262626", "virtual": OKABE_ITO["vermillion"]}
-#: Colour, line style and marker of the 1st, 2nd, ... path (distinct in greyscale).
+#: Cell colours (CIE L* in brackets): free white (100), obstacle near-black
+#: (15), virtual a light vermillion (74; the paper's red, lightened so that the
+#: blue path (46) and the start (45) differ from it by more than 25 L*).
+CELL_COLORS = {"free": "#FFFFFF", "obstacle": "#262626", "virtual": "#F2A36E"}
+#: Fill colours of the marks (L* in brackets): start a dark green (45), goal a
+#: purple star (35), "closest to an obstacle" a black ring with a white halo.
+MARK_COLORS = {"start": "#00785A", "goal": "#7B3294", "closest": "#000000",
+               "virtual_outline": OKABE_ITO["vermillion"]}
+#: Colour, line style and white halo of the 1st, 2nd, ... path (distinct in
+#: greyscale).  The third is drawn without a halo: it is the style of a route
+#: that rings have closed, and a halo would paint over the closed cells.
 PATH_STYLES = (
-    {"color": OKABE_ITO["blue"], "linestyle": "-", "marker": None},
-    {"color": OKABE_ITO["black"], "linestyle": (0, (4, 1.5)), "marker": None},
-    {"color": OKABE_ITO["sky"], "linestyle": (0, (1, 1)), "marker": None},
-    {"color": OKABE_ITO["green"], "linestyle": (0, (5, 1, 1, 1)), "marker": None},
+    {"color": OKABE_ITO["blue"], "linestyle": "-", "marker": None, "halo": True},
+    {"color": OKABE_ITO["black"], "linestyle": (0, (4, 1.5)), "marker": None, "halo": True},
+    {"color": OKABE_ITO["black"], "linestyle": (0, (1, 1.2)), "marker": None, "halo": False},
+    {"color": "#005A42", "linestyle": (0, (5, 1, 1, 1)), "marker": None, "halo": True},
 )
+#: Figure widths in inches: a journal's single column and double column.
+WIDTHS = {"single": 3.5, "double": 7.16}
 
 #: The house style: small type for single-column figures (3.5 in wide).
 STYLE = {
@@ -64,6 +90,27 @@ STYLE = {
 }
 
 
+def figure_width(width):
+    """A figure width in inches: ``"single"`` (3.5), ``"double"`` (7.16) or a number.
+
+    Examples
+    --------
+    >>> figure_width("single"), figure_width("double"), figure_width(5)
+    (3.5, 7.16, 5.0)
+    """
+    if isinstance(width, str):
+        if width not in WIDTHS:
+            raise InvalidOptionError(f"width must be 'single', 'double' or inches, got {width!r}")
+        return WIDTHS[width]
+    if isinstance(width, bool) or not isinstance(width, Real):
+        raise TypeError(f"width must be 'single', 'double' or a number of inches, "
+                        f"not {type(width).__name__}")
+    w = float(width)
+    if not (np.isfinite(w) and 0.5 <= w <= 40):
+        raise InvalidOptionError(f"width must be between 0.5 and 40 inches, got {width!r}")
+    return w
+
+
 @contextmanager
 def style(**overrides):
     """Apply :data:`STYLE` (plus ``overrides``) inside a ``with`` block only.
@@ -81,6 +128,25 @@ def style(**overrides):
 
     with mpl.rc_context({**STYLE, **overrides}):
         yield
+
+
+def style_context(style_):
+    """The context of a plot function's ``style=`` option.
+
+    ``"safenav"`` is :func:`style`; ``None`` keeps the caller's rcParams.
+
+    Examples
+    --------
+    >>> with style_context(None):
+    ...     pass
+    """
+    if style_ is None:
+        return nullcontext()
+    if style_ == "safenav":
+        return style()
+    if isinstance(style_, str):
+        raise InvalidOptionError(f"style must be 'safenav' or None, got {style_!r}")
+    raise TypeError(f"style must be 'safenav' or None, not {type(style_).__name__}")
 
 
 def new_figure(width=3.5, height=3.0, **subplots):
@@ -117,6 +183,49 @@ def _cell_image(grid, show_virtual):
     return rgb
 
 
+def _clearance_field(grid, clearance):
+    """The field a ``clearance=`` option asks for (centre distances, cells), or None."""
+    from .metrics import Clearance
+
+    if clearance is None or clearance is False:
+        return None
+    if clearance is True:
+        return obstacle_distance(grid)
+    if isinstance(clearance, Clearance):
+        # its values are this field sampled along a path: show the whole field
+        if not np.isclose(clearance.resolution, grid.resolution):
+            raise InvalidOptionError(
+                f"clearance was measured at {clearance.resolution} m per cell, the grid has "
+                f"{grid.resolution}")
+        return obstacle_distance(grid)
+    field = np.asarray(clearance, dtype=float)
+    if field.shape != grid.shape:
+        raise InvalidOptionError(f"clearance field has shape {field.shape}, grid has {grid.shape}")
+    return field
+
+
+class _Frame:
+    """Cell (row, col) to plot coordinates for one unit system."""
+
+    def __init__(self, grid, units):
+        self.rows, self.cols = grid.shape
+        self.metres = units == "m"
+        self.s = grid.resolution if self.metres else 1.0
+
+    def x(self, col):
+        return (np.asarray(col) + 0.5) * self.s if self.metres else np.asarray(col) * 1.0
+
+    def y(self, row):
+        return ((self.rows - np.asarray(row) - 0.5) * self.s if self.metres
+                else np.asarray(row) * 1.0)
+
+    @property
+    def extent(self):   # (left, right, bottom, top) of the image, row 0 on top either way
+        if self.metres:
+            return (0.0, self.cols * self.s, 0.0, self.rows * self.s)
+        return (-0.5, self.cols - 0.5, self.rows - 0.5, -0.5)
+
+
 def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="cells",
               show_virtual=True, title=None, legend=True, annotate=False, mark_min=False,
               styles=None, size=(3.5, 3.9)):
@@ -127,68 +236,86 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     grid : Grid
     paths : sequence of Plan or (n, 2) arrays, or one of them
         Paths to draw, each in its own colour and line style.  A plan that
-        found no path is listed in the legend as "no path" and announced in
-        the middle of the map.
+        found no path is announced in the middle of the map ("<label>: no
+        path exists") and gets no legend entry.
     ax : matplotlib.axes.Axes, optional
-        Draw into this axes; by default a new figure of ``size`` inches.
+        Draw into this axes; by default a new figure of ``size`` inches
+        with constrained layout.
     labels : sequence of str, optional
         Legend labels of the paths.
-    clearance : bool or ndarray, optional
-        ``True`` shades every free cell by its Euclidean distance to the
-        nearest real obstacle (a heat map with a colour bar); an array is
-        used as the field.  Virtual cells are then outlined in red instead
-        of filled.
+    clearance : bool, Clearance or ndarray, optional
+        ``True`` (or a :class:`safenav.Clearance` of this grid, as
+        ``sn.clearance(grid, path)`` returns) shades every free cell by its
+        *centre distance*: the Euclidean distance from the cell's centre to
+        the centre of the nearest real obstacle cell, with a colour bar.  (The
+        *body gap*, from a point on the path to the obstacle's surface, is
+        half a cell less straight on; a robot of radius ``r`` has that gap
+        minus ``r`` to spare.)  An array of the grid's shape is used as the
+        field.  Virtual cells are then outlined instead of filled.
     units : {"cells", "m"}
-        Axis units; metres use ``grid.resolution``.
+        Axis units.  ``"m"``: x right, y up, origin at the map's bottom-left
+        corner (the ROS/MATLAB map convention), scaled by
+        ``grid.resolution``.  ``"cells"``: column right, row down (array
+        indices, row 0 on top).
     show_virtual : bool
-        Draw the virtual cells (code 2) in red.
+        Draw the virtual cells (code 2).
     title : str, optional
     legend : bool
-        Put a legend under the map.
+        Add a legend outside the axes.  On a figure with constrained layout
+        (every figure this package makes) it is a figure legend under the
+        axes, with room made for it; on an axes of a figure without a
+        layout engine it goes to the right of the axes.  For several panels
+        pass ``legend=False`` and call :func:`figure_legend` once.
     annotate : bool
         Write each cell's code in it (for small grids such as Fig. 2).
     mark_min : bool
-        Mark the cell of each path closest to a real obstacle.
+        Ring every cell of each path where its minimum centre distance to a
+        real obstacle is reached (all of them when there are ties).
     styles : sequence of dict, optional
-        Line style of each path (``color``, ``linestyle``); default
-        :data:`PATH_STYLES` in turn.
+        Line style of each path (``color``, ``linestyle``, ``halo``);
+        default :data:`PATH_STYLES` in turn.
     size : (float, float)
         Figure size in inches when ``ax`` is None.
 
     Returns
     -------
     matplotlib.figure.Figure
+        Always the figure (``ax.figure`` when ``ax`` is given, so calls can
+        be chained into an existing layout); the map's axes is ``ax``, or
+        ``fig.axes[0]`` of a new figure.
 
     Examples
     --------
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[-1, 0, 0, 0], [0, 0, 1, 0], [0, 0, 0, -2]])
-    >>> fig = plot_grid(g, [sn.astar(g)], labels=["A*"])
+    >>> plan = sn.astar(g)
+    >>> fig = plot_grid(g, plan, labels=["A*"], clearance=sn.clearance(g, plan.path))
     >>> fig
-    <Figure size 350x390 with 1 Axes>
+    <Figure size 350x390 with 2 Axes>
     """
     require_grid(grid)
     if units not in ("cells", "m"):
-        raise ValueError(f"units must be 'cells' or 'm', got {units!r}")
+        raise InvalidOptionError(f"units must be 'cells' or 'm', got {units!r}")
     if hasattr(paths, "path") or (isinstance(paths, np.ndarray) and paths.ndim == 2):
         paths = [paths]
     paths = list(paths)
     labels = list(labels) if labels is not None else [f"path {i + 1}" for i in range(len(paths))]
     if len(labels) != len(paths):
-        raise ValueError(f"{len(paths)} paths but {len(labels)} labels")
+        raise InvalidOptionError(f"{len(paths)} paths but {len(labels)} labels")
     styles = list(styles) if styles is not None else [
         PATH_STYLES[i % len(PATH_STYLES)] for i in range(len(paths))]
     if len(styles) != len(paths):
-        raise ValueError(f"{len(paths)} paths but {len(styles)} styles")
-    if ax is None:
+        raise InvalidOptionError(f"{len(paths)} paths but {len(styles)} styles")
+    field = _clearance_field(grid, clearance)
+    own = ax is None
+    if own:
         fig, ax = new_figure(*size)
     fig = ax.figure
-    s = grid.resolution if units == "m" else 1.0
+    fr = _Frame(grid, units)
+    s = fr.s
     rows, cols = grid.shape
-    extent = (-0.5 * s, (cols - 0.5) * s, (rows - 0.5) * s, -0.5 * s)
-    heat = None
-    if clearance is not None and clearance is not False:
-        field = obstacle_distance(grid) if clearance is True else np.asarray(clearance, float)
+    extent = fr.extent
+    if field is not None:
         shown = np.ma.masked_where(grid.occupied, field * s)
         from matplotlib import colormaps
         from matplotlib.colors import ListedColormap
@@ -200,92 +327,131 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
                          vmin=0, vmax=float(np.nanmax(np.where(np.isfinite(field), field, 0))) * s)
         ax.set_facecolor(CELL_COLORS["obstacle"])
         if show_virtual and grid.virtual.any():
-            yy, xx = np.mgrid[0:rows, 0:cols]
-            ax.contour(xx * s, yy * s, grid.virtual.astype(float), levels=[0.5],
-                       colors=[CELL_COLORS["virtual"]], linewidths=1.0)
+            rr, cc = np.mgrid[0:rows, 0:cols]
+            ax.contour(fr.x(cc), fr.y(rr), grid.virtual.astype(float), levels=[0.5],
+                       colors=[MARK_COLORS["virtual_outline"]], linewidths=1.0)
         cb = fig.colorbar(heat, ax=ax, shrink=0.8, pad=0.02, aspect=25)
-        cb.set_label(f"clearance ({'m' if units == 'm' else 'cells'})")
+        u = "m" if units == "m" else "cells"
+        cb.set_label(f"centre distance to an obstacle ({u})\n"
+                     f"body gap: {0.5 * s:g} {u} less (straight on)")
         cb.outline.set_linewidth(0.5)
     else:
         ax.imshow(_cell_image(grid, show_virtual), extent=extent, interpolation="nearest")
     if annotate:
         codes = grid.codes()
         for (r, c), v in np.ndenumerate(codes):
-            dark = grid.occupied[r, c] or (show_virtual and grid.virtual[r, c])
-            ax.text(c * s, r * s, str(v), ha="center", va="center",
+            dark = grid.occupied[r, c]
+            ax.text(fr.x(c), fr.y(r), str(v), ha="center", va="center",
                     color="white" if dark else "black", fontsize=7)
     if max(rows, cols) <= 25:
-        ax.set_xticks(np.arange(-0.5, cols) * s, minor=True)
-        ax.set_yticks(np.arange(-0.5, rows) * s, minor=True)
+        if fr.metres:
+            ax.set_xticks(np.arange(cols + 1) * s, minor=True)
+            ax.set_yticks(np.arange(rows + 1) * s, minor=True)
+        else:
+            ax.set_xticks(np.arange(-0.5, cols) * s, minor=True)
+            ax.set_yticks(np.arange(-0.5, rows) * s, minor=True)
+            ax.set_xticks(np.arange(cols))
+            ax.set_yticks(np.arange(rows))
         ax.grid(which="minor", color="#9a9a9a", linewidth=0.5)
         ax.tick_params(which="minor", length=0)
-        ax.set_xticks(np.arange(cols) * s)
-        ax.set_yticks(np.arange(rows) * s)
     # proxies for the legend (empty data: they do not change the limits)
     ax.plot([], [], "s", color=CELL_COLORS["obstacle"], markersize=5, label="obstacle")
     if show_virtual and grid.virtual.any():
-        ax.plot([], [], "s", color=CELL_COLORS["virtual"], markersize=5, label="virtual obstacle")
+        if field is None:
+            ax.plot([], [], "s", color=CELL_COLORS["virtual"], markersize=5,
+                    label="virtual obstacle")
+        else:
+            ax.plot([], [], "s", markerfacecolor="none", markersize=5,
+                    markeredgecolor=MARK_COLORS["virtual_outline"], label="virtual obstacle")
     from matplotlib import patheffects
 
     halo = [patheffects.withStroke(linewidth=3.0, foreground="white")]
+    ring_halo = [patheffects.withStroke(linewidth=2.0, foreground="white")]
     missing = []
+    closest = []
     for p, label, st in zip(paths, labels, styles):
         xy = _as_path(p)
         if len(xy) == 0:
             missing.append(label)
-            ax.plot([], [], color=st["color"], linestyle=st["linestyle"], label=f"{label}: no path")
             continue
-        ax.plot(xy[:, 1] * s, xy[:, 0] * s, color=st["color"], linestyle=st["linestyle"],
+        ax.plot(fr.x(xy[:, 1]), fr.y(xy[:, 0]), color=st["color"], linestyle=st["linestyle"],
                 linewidth=1.4, solid_capstyle="round", dash_capstyle="round", label=label,
-                path_effects=halo, zorder=3)
+                path_effects=halo if st.get("halo", True) else None, zorder=3)
         if mark_min:
             d = obstacle_distance(grid)[xy[:, 0], xy[:, 1]]
-            j = int(np.argmin(d))
-            ax.plot(xy[j, 1] * s, xy[j, 0] * s, marker="o", markersize=6, markerfacecolor="none",
-                    markeredgecolor=st["color"], markeredgewidth=1.2, zorder=4)
-    if mark_min and any(len(_as_path(p)) for p in paths):
-        ax.plot([], [], "o", markersize=6, markerfacecolor="none", markeredgecolor="black",
-                markeredgewidth=1.0, label="closest to an obstacle")
-    for cell, marker, colour, label, ms in ((grid.start, "o", OKABE_ITO["green"], "start", 5.5),
-                                            (grid.goal, "*", OKABE_ITO["yellow"], "goal", 9)):
+            closest.append(xy[np.isclose(d, d.min())])
+    if closest:
+        cells = np.unique(np.concatenate(closest), axis=0)
+        ax.plot(fr.x(cells[:, 1]), fr.y(cells[:, 0]), linestyle="none", marker="o",
+                markersize=4.2, markerfacecolor="none", markeredgecolor=MARK_COLORS["closest"],
+                markeredgewidth=0.9, path_effects=ring_halo, zorder=4,
+                label="closest to an obstacle")
+    for cell, marker, label, ms in ((grid.start, "o", "start", 5.5), (grid.goal, "*", "goal", 9)):
         if cell is not None:
-            ax.plot(cell[1] * s, cell[0] * s, marker=marker, markersize=ms, markerfacecolor=colour,
-                    markeredgecolor="black", markeredgewidth=0.7, linestyle="none", label=label,
-                    zorder=5)
+            ax.plot(fr.x(cell[1]), fr.y(cell[0]), marker=marker, markersize=ms,
+                    markerfacecolor=MARK_COLORS[label], markeredgecolor="black",
+                    markeredgewidth=0.7, linestyle="none", label=label, zorder=5)
     if missing:
-        ax.text(0.5, 0.5, "no path exists", transform=ax.transAxes, ha="center", va="center",
+        text = f"{missing[0]}: no path exists" if len(missing) == 1 else "no path exists"
+        ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center",
                 fontsize=8, fontweight="bold",
                 bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "black",
                       "linewidth": 0.6})
     ax.set_xlim(extent[0], extent[1])
     ax.set_ylim(extent[2], extent[3])
     ax.set_aspect("equal")
-    unit = "m" if units == "m" else "cells"
-    ax.set_xlabel(f"column ({unit})" if units == "cells" else "x (m)")
-    ax.set_ylabel(f"row ({unit})" if units == "cells" else "y (m)")
+    if fr.metres:
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+    else:
+        ax.set_xlabel("column (cells)")
+        ax.set_ylabel("row (cells, down)")
     if title:
         ax.set_title(title)
     if legend:
-        ax.legend(loc="upper center", bbox_to_anchor=(0.5, -0.13), ncol=3, frameon=False,
-                  handlelength=2.2, columnspacing=1.0, borderaxespad=0.0)
+        if fig.get_layout_engine() is not None and type(fig.get_layout_engine()).__name__ == \
+                "ConstrainedLayoutEngine":
+            figure_legend(fig, [ax])
+        else:
+            ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False,
+                      handlelength=2.2, borderaxespad=0.0)
     return fig
 
 
 def figure_legend(fig, axes=None, *, ncol=3):
     """One legend under all ``axes`` (default: every axes) with each label once.
 
+    The legend sits outside the axes, below them ("outside lower center":
+    constrained layout makes room for it), and uses at most ``ncol``
+    columns, fewer when the rows would be wider than the figure (as with
+    matplotlib's default 10 pt type), so nothing is clipped.
+
     Returns
     -------
     matplotlib.legend.Legend
     """
+    from matplotlib.backends.backend_agg import RendererAgg
+
     handles, labels = [], []
     for ax in axes if axes is not None else fig.axes:
         for h, lab in zip(*ax.get_legend_handles_labels()):
             if lab not in labels:
                 handles.append(h)
                 labels.append(lab)
-    return fig.legend(handles, labels, loc="outside lower center", ncol=ncol, frameon=False,
-                      handlelength=2.2, columnspacing=1.0)
+    # cells first, then the paths, then the marks (a stable order)
+    rank = {"obstacle": 0, "virtual obstacle": 1, "closest to an obstacle": 8, "start": 9,
+            "goal": 10}
+    order = sorted(range(len(labels)), key=lambda i: rank.get(labels[i], 5))
+    handles, labels = [handles[i] for i in order], [labels[i] for i in order]
+    ncol = max(1, min(ncol, len(labels)))
+    leg = fig.legend(handles, labels, loc="outside lower center", ncols=ncol, frameon=False,
+                     handlelength=2.2, columnspacing=1.0)
+    w, h = fig.get_size_inches()
+    renderer = RendererAgg(int(w * fig.dpi), int(h * fig.dpi), fig.dpi)
+    while ncol > 1 and leg.get_window_extent(renderer).width > 0.98 * w * fig.dpi:
+        ncol -= 1
+        leg.set_ncols(ncol)
+    return leg
 
 
 def _anchor(node, side):
@@ -294,7 +460,7 @@ def _anchor(node, side):
             "r": (x + w / 2, y), "c": (x, y)}[side]
 
 
-def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5):
+def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5, extent=None):
     """Draw a flow chart of boxes and arrows (the paper's Figs. 1 and 3).
 
     Coordinates are inches from the lower-left corner of the figure.
@@ -316,6 +482,12 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5):
         ``{"x0", "y0", "x1", "y1", "label"}``: dashed frames (a loop).
     size : (float, float)
         Figure size in inches.
+    fontsize : float
+        Type size of the boxes, in points.
+    extent : (float, float), optional
+        Width and height of the drawing in its own coordinates; default
+        ``size``.  A larger ``size`` with the same ``extent`` enlarges the
+        whole chart (pass a proportionally larger ``fontsize`` too).
 
     Returns
     -------
@@ -337,8 +509,9 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5):
 
     fig = Figure(figsize=size)
     ax = fig.add_axes((0, 0, 1, 1))
-    ax.set_xlim(0, size[0])
-    ax.set_ylim(0, size[1])
+    extent = size if extent is None else extent
+    ax.set_xlim(0, extent[0])
+    ax.set_ylim(0, extent[1])
     ax.set_axis_off()
     for reg in regions:
         ax.add_patch(Rectangle((reg["x0"], reg["y0"]), reg["x1"] - reg["x0"], reg["y1"] - reg["y0"],
@@ -388,23 +561,28 @@ _METADATA = {
 }
 
 
-def save_figure(fig, name, *, directory=None, dpi=300, formats=("pdf", "png")):
-    """Write ``fig`` as ``<directory>/<name>.pdf`` and ``.png``, byte-reproducibly.
+def save_figure(fig, name, *, directory=None, dpi=300, formats=None):
+    """Write ``fig`` as ``<name>.pdf`` and ``<name>.png`` (or other formats), byte-reproducibly.
 
-    No timestamps, software versions or random ids are written, so saving
-    the same figure again (in this or another process) gives identical
-    bytes.
+    No timestamps, software versions or random ids are written (SVG ids
+    come from a fixed ``svg.hashsalt``), so saving the same figure again, in
+    this or another process, gives identical bytes.
 
     Parameters
     ----------
     fig : matplotlib.figure.Figure
-    name : str
-        File name without suffix (no directory part).
+    name : str or os.PathLike
+        File name without suffix, or a path such as ``"out/map"``; relative
+        names are relative to ``directory``.  A name ending in a known
+        suffix (``"map.png"``) writes that one format.
     directory : str or os.PathLike, optional
-        Default :func:`safenav.paths.figures_dir`; created if missing.
+        Default the current directory: a user's figures go where the user
+        is.  (Only :func:`safenav.figures.write_all` writes the checkout's
+        ``figures/``.)  Created if missing.
     dpi : int
         Resolution of raster output (and of images inside the PDF).
-    formats : sequence of {"pdf", "png", "svg"}
+    formats : sequence of {"pdf", "png", "svg"}, optional
+        Default ``("pdf", "png")``, or the suffix of ``name``.
 
     Returns
     -------
@@ -421,20 +599,28 @@ def save_figure(fig, name, *, directory=None, dpi=300, formats=("pdf", "png")):
     """
     import matplotlib as mpl
 
-    name = str(name)
-    if not name or Path(name).name != name or name in (".", ".."):
-        raise ValueError(f"name must be a plain file name without directory, got {name!r}")
-    if directory is None:
-        from .paths import figures_dir
-
-        directory = figures_dir()
-    directory = Path(directory)
-    directory.mkdir(parents=True, exist_ok=True)
-    out = []
+    if not isinstance(name, (str, Path)):
+        raise TypeError(f"name must be a str or path, not {type(name).__name__}")
+    target = Path(name)
+    if not target.name or target.name in (".", ".."):
+        raise InvalidOptionError(f"name must name a file, got {str(name)!r}")
+    suffix = target.suffix[1:].lower()
+    if suffix in _METADATA:
+        target = target.with_suffix("")
+        if formats is None:
+            formats = (suffix,)
+    formats = ("pdf", "png") if formats is None else tuple(formats)
     for fmt in formats:
         if fmt not in _METADATA:
-            raise ValueError(f"format must be one of {tuple(_METADATA)}, got {fmt!r}")
-        path = directory / f"{name}.{fmt}"
+            raise InvalidOptionError(f"format must be one of {tuple(_METADATA)}, got {fmt!r}")
+    if isinstance(dpi, bool) or not isinstance(dpi, Real) or not 10 <= dpi <= 5000:
+        raise InvalidOptionError(f"dpi must be a number between 10 and 5000, got {dpi!r}")
+    base = Path.cwd() if directory is None else Path(directory)
+    target = base / target
+    target.parent.mkdir(parents=True, exist_ok=True)
+    out = []
+    for fmt in formats:
+        path = target.parent / f"{target.name}.{fmt}"
         with mpl.rc_context({"svg.hashsalt": "safenav", "pdf.compression": 6}):
             fig.savefig(path, format=fmt, dpi=dpi, metadata=_METADATA[fmt])
         out.append(path)
