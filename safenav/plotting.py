@@ -444,13 +444,15 @@ def figure_legend(fig, axes=None, *, ncol=3):
     order = sorted(range(len(labels)), key=lambda i: rank.get(labels[i], 5))
     handles, labels = [handles[i] for i in order], [labels[i] for i in order]
     ncol = max(1, min(ncol, len(labels)))
-    leg = fig.legend(handles, labels, loc="outside lower center", ncols=ncol, frameon=False,
-                     handlelength=2.2, columnspacing=1.0)
     w, h = fig.get_size_inches()
     renderer = RendererAgg(int(w * fig.dpi), int(h * fig.dpi), fig.dpi)
-    while ncol > 1 and leg.get_window_extent(renderer).width > 0.98 * w * fig.dpi:
+    while True:
+        leg = fig.legend(handles, labels, loc="outside lower center", ncols=ncol, frameon=False,
+                         handlelength=2.2, columnspacing=1.0)
+        if ncol == 1 or leg.get_window_extent(renderer).width <= 0.98 * w * fig.dpi:
+            break
+        leg.remove()
         ncol -= 1
-        leg.set_ncols(ncol)
     return leg
 
 

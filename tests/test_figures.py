@@ -13,6 +13,7 @@ from safenav.paths import data_dir, figures_dir
 
 COLUMNS = ["layers", "found", "length", "length_m", "clear_min", "clear_min_m", "clear_mean",
            "clear_mean_m", "adjacent", "expanded", "gap"]
+BODY = ["body_gap_min", "body_gap_min_m"]
 
 
 @pytest.fixture(scope="module")
@@ -124,7 +125,10 @@ def test_touching_is_forced_not_a_tie_break(grid):
 
 def test_layer_table(grid):
     t = paper.layer_table(grid, max_layers=5)
-    assert list(t.columns) == COLUMNS
+    assert list(t.columns) == COLUMNS + BODY + ["corner_cutting"]
+    # centre distance 1 / 2 cells, body gap 0.5 / 1.5 cells: three times, not twice
+    assert t["body_gap_min"].tolist()[:4] == [0.5, 1.5, 2.5, 3.5]
+    assert t.loc["k=1", "body_gap_min_m"] == pytest.approx(3 * t.loc["k=0", "body_gap_min_m"])
     assert t["found"].tolist() == [True, True, True, True, False, False]
     assert t["gap"].tolist() == ["A", "A", "B", "C", "-", "start/goal inside rings"]
     assert t.loc["k=0", "clear_min"] == 1.0 and t.loc["k=1", "clear_min"] == 2.0
@@ -132,6 +136,26 @@ def test_layer_table(grid):
     assert t.loc["k=1", "length_m"] == pytest.approx(0.1 * t.loc["k=1", "length"])
     cmp = paper.comparison(grid)
     assert cmp.loc["k=1", "clearance_x"] == 2.0 and 0 < cmp.loc["k=1", "longer_pct"] < 10
+    assert cmp.loc["k=1", "body_gap_x"] == 3.0
+
+
+def test_both_corner_rules_on_the_paper_map(grid):
+    both = paper.layer_table(grid, max_layers=5, corner_cutting="both")
+    assert len(both) == 12 and both["corner_cutting"].tolist() == [False] * 6 + [True] * 6
+    cut = both[both["corner_cutting"]]
+    assert cut.index[2] == "k=2, corners cut"
+    # the paper's literal rule: shorter detours (k = 2: 52.01, k = 3: 79.43 cells)
+    assert cut["length"].round(2).tolist()[:4] == [42.31, 44.8, 52.01, 79.43]
+    assert both.loc["k=2", "length"] == pytest.approx(53.18, abs=0.005)
+    assert both.loc["k=3", "length"] == pytest.approx(81.18, abs=0.005)
+    # ... and the classical path grazes a corner: body gap 0
+    assert cut.loc["k=0, corners cut", "body_gap_min"] == 0.0
+    assert both.loc["k=0", "body_gap_min"] == 0.5
+    for k in range(4):
+        p = sn.astar(sn.inflate(grid, layers=k), corner_cutting=True)
+        assert cut.iloc[k]["length"] == pytest.approx(p.length)
+    with pytest.raises(sn.InvalidOptionError):
+        paper.layer_table(grid, corner_cutting="sometimes")
 
 
 # ------------------------------------------------------------ the figures
@@ -143,7 +167,31 @@ def test_each_figure_returns_a_figure_and_numbers(name):
     assert isinstance(numbers, pd.DataFrame) and len(numbers) >= 1
     assert stem.startswith(name + "_")
     w, h = fig.get_size_inches()
-    assert w == 3.5 and h <= 5.5                                   # single-column width
+    assert w == 3.5 and h <= 7                                     # single-column width
+
+
+@pytest.mark.parametrize("name", ["fig3", "fig6", "fig9"])
+def test_width_and_style_options(name):
+    import matplotlib as mpl
+
+    func, _ = figures.FIGURES[name]
+    single, n1 = func()
+    double, n2 = func(width="double")
+    inches, _ = func(width=5)
+    assert double.get_size_inches()[0] == 7.16 and inches.get_size_inches()[0] == 5.0
+    ratio = single.get_size_inches()[1] / single.get_size_inches()[0]
+    assert double.get_size_inches()[1] / 7.16 == pytest.approx(ratio)
+    pd.testing.assert_frame_equal(n1, n2)
+    with mpl.rc_context({"font.size": 13.0, "axes.titlesize": 13.0}):
+        own, _ = func(style=None)                                  # the user's rcParams
+    house = max(t.get_fontsize() for t in single.findobj(mpl.text.Text) if t.get_text())
+    if name != "fig3":                                             # flow charts set their type
+        assert house == 7.5
+        assert max(t.get_fontsize() for t in own.findobj(mpl.text.Text) if t.get_text()) == 13.0
+    with pytest.raises(sn.InvalidOptionError):
+        func(width="triple")
+    with pytest.raises(sn.InvalidOptionError):
+        func(style="dark")
 
 
 def test_fig1_steps_and_fig2_paper_cells():
@@ -166,7 +214,7 @@ def test_fig3_stepwise_agrees(grid):
 
 def test_map_figure_numbers(grid, plans):
     _, n4 = figures.fig4(grid)
-    assert list(n4.columns) == COLUMNS + ["clear_best"]
+    assert list(n4.columns) == COLUMNS + BODY + ["clear_best"]
     row = n4.iloc[0]
     assert row["length"] == pytest.approx(plans[0].length) and row["clear_min"] == 1.0
     assert row["clear_min_m"] == pytest.approx(0.1) and row["expanded"] == plans[0].expanded
@@ -182,25 +230,153 @@ def test_map_figure_numbers(grid, plans):
     assert n9.iloc[1]["clear_min"] > n9.iloc[0]["clear_min"]
 
 
-def test_write_all_matches_the_committed_files(tmp_path):
-    written = figures.write_all(tmp_path)
-    names = sorted(p.name for p in written)
+_WRITE = """
+import sys
+from safenav import figures
+figures.write_all(sys.argv[1], formats=("pdf", "png", "svg"))
+"""
+FORMATS = ("pdf", "png", "svg")
+
+
+@pytest.fixture(scope="module")
+def written(tmp_path_factory):
+    """write_all once in this process (PDF, PNG and SVG)."""
+    d = tmp_path_factory.mktemp("written")
+    return d, figures.write_all(d, formats=FORMATS)
+
+
+def test_write_all_matches_the_committed_files(written):
+    _, files = written
+    names = sorted(p.name for p in files)
     stems = [stem for _, stem in figures.FIGURES.values()]
-    expected = sorted([f"{s}.{ext}" for s in stems for ext in ("pdf", "png", "csv")]
-                      + ["layers.csv"])
+    study = list(figures.study_figures())
+    expected = sorted([f"{s}.{ext}" for s in stems for ext in (*FORMATS, "csv")]
+                      + [f"{s}.{ext}" for s in study for ext in FORMATS] + ["layers.csv"])
     assert names == expected
-    for path in written:
+    for path in files:
+        if path.suffix == ".svg":                                  # not committed
+            continue
         committed = (data_dir() if path.suffix == ".csv" else figures_dir()) / path.name
         assert committed.is_file(), f"{committed} is missing: run python -m safenav figures"
         assert committed.read_bytes() == path.read_bytes(), (
             f"{committed.name} is stale: run python -m safenav figures")
 
 
-def test_csv_tables_have_fixed_formatting(tmp_path):
-    (path,) = [p for p in figures.write_all(tmp_path) if p.name == "layers.csv"]
-    text = path.read_text()
+def test_write_all_is_byte_identical_in_another_process(written, tmp_path):
+    import subprocess
+    import sys
+
+    d, files = written
+    subprocess.run([sys.executable, "-c", _WRITE, str(tmp_path)], check=True, timeout=600)
+    for path in files:
+        again = tmp_path / path.name
+        assert again.read_bytes() == path.read_bytes(), f"{path.name} differs between processes"
+    svg = (d / "fig6_one_ring_safe.svg").read_text()
+    assert "<dc:date>" not in svg and "safenav" not in svg.split("<metadata>")[0]
+
+
+def test_write_all_options(tmp_path):
+    files = figures.write_all(tmp_path, width="double", formats=["svg"], dpi=72)
+    assert {p.suffix for p in files} == {".svg", ".csv"}
+    with pytest.raises(sn.InvalidOptionError):
+        figures.write_all(tmp_path, formats=("gif",))
+    with pytest.raises(sn.InvalidOptionError):
+        figures.write_all(tmp_path, width="wide")
+
+
+def test_csv_tables_have_fixed_formatting(written):
+    d, _ = written
+    text = (d / "layers.csv").read_text()
     assert text.splitlines()[0].startswith("panel,layers,found,length,")
-    assert "42.313708" in text and "\r" not in text
+    assert text.splitlines()[0].endswith(",body_gap_min,body_gap_min_m,corner_cutting")
+    assert "42.313708" in text and "52.012193" in text and "\r" not in text
+
+
+# ------------------------------------------------------------ greyscale
+def lightness(rgb):
+    """CIE L* (0 black .. 100 white) of sRGB values in 0..255 (the greyscale of a print)."""
+    c = np.asarray(rgb, dtype=float)[..., :3] / 255.0
+    lin = np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+    y = lin @ np.array([0.2126, 0.7152, 0.0722])
+    return np.where(y > 216 / 24389, 116 * np.cbrt(y) - 16, 24389 / 27 * y)
+
+
+def _png_lightness(fig, tmp_path, name):
+    """Save ``fig`` as PNG (300 dpi), read it back as L*, and a cell -> pixel function."""
+    from PIL import Image
+
+    (png,) = sn.plotting.save_figure(fig, name, directory=tmp_path, formats=("png",))
+    with Image.open(png) as im:
+        L = lightness(np.asarray(im.convert("RGB")))
+    h, w = L.shape
+
+    def pixel(ax, grid, cell):
+        rows, res = grid.shape[0], grid.resolution
+        xy = ((cell[1] + 0.5) * res, (rows - cell[0] - 0.5) * res)
+        fx, fy = fig.transFigure.inverted().transform(ax.transData.transform(xy))
+        return int((1 - fy) * h), int(fx * w)               # PNG rows run downwards
+
+    return L, pixel
+
+
+def _sample(L, px, r=0):
+    i, j = px
+    return L[i - r:i + r + 1, j - r:j + r + 1]
+
+
+def measure_greyscale(tmp_path):
+    """L* of every mark of Figs. 6 and 7 measured on their PNGs (a dict of name -> L*)."""
+    g = paper.paper_grid()
+    g1, g2 = sn.inflate(g, layers=1), sn.inflate(g, layers=2)
+    p1, p2 = sn.astar(g1), sn.astar(g2)
+    fig, _ = figures.fig6()
+    L, pixel = _png_lightness(fig, tmp_path, "fig6")
+    ax = fig.axes[0]
+    dist = sn.obstacle_distance(g)
+    def far_path(c, path=p1.path, cells=3):
+        return np.min(np.abs(path - c).max(axis=1)) > cells
+
+    virtual = [c for c in np.argwhere(g1.virtual) if far_path(c)][:20]
+    free = [c for c in np.argwhere(~g1.blocked & (dist > 4)) if far_path(c)][:20]
+    obstacle = [(45, 24), (30, 24), (8, 38)]                    # inside three blocks
+    d1 = dist[p1.path[:, 0], p1.path[:, 1]]
+    line = [c for c, d in zip(p1.path[3:-3], d1[3:-3]) if d > d1.min()]
+    m = {"free": np.median([_sample(L, pixel(ax, g, c)) for c in free]),
+         "virtual": np.median([_sample(L, pixel(ax, g, c)) for c in virtual]),
+         "obstacle": np.median([_sample(L, pixel(ax, g, c)) for c in obstacle]),
+         "safe path": np.median([_sample(L, pixel(ax, g, c)) for c in line]),
+         "start": float(_sample(L, pixel(ax, g, g.start))[0, 0]),
+         "goal": float(_sample(L, pixel(ax, g, g.goal))[0, 0])}
+    ring = [c for c, d in zip(p1.path, d1) if d == d1.min()]
+    m["closest ring"] = np.median([_sample(L, pixel(ax, g, c), 9).min() for c in ring])
+    fig, _ = figures.fig7()
+    L, pixel = _png_lightness(fig, tmp_path, "fig7")
+    ax = fig.axes[0]
+    closed = [c for c in p1.path if g2.virtual[tuple(c)] and far_path(c, p2.path, 2)]
+    dots = [_sample(L, pixel(ax, g, c), 3) for c in closed]
+    m["closed route"] = np.median([d.min() for d in dots])
+    # between the dots the closed cells show, not a white halo
+    m["under closed route"] = np.median([d.max() for d in dots])
+    m["virtual (fig7)"] = np.median([_sample(L, pixel(ax, g, c)) for c in np.argwhere(g2.virtual)
+                                     if far_path(c) and far_path(c, p2.path)][:20])
+    return {k: float(v) for k, v in m.items()}
+
+
+#: Pairs of marks that overlap in the map figures; each must differ by >= 25 L*.
+OVERLAPPING = [("free", "virtual"), ("virtual", "obstacle"), ("free", "obstacle"),
+               ("safe path", "virtual"), ("safe path", "free"), ("start", "virtual"),
+               ("start", "free"), ("goal", "virtual"), ("goal", "free"),
+               ("closest ring", "safe path"), ("closest ring", "virtual"),
+               ("closed route", "virtual (fig7)"), ("closed route", "free"),
+               ("closed route", "safe path")]
+
+
+def test_greyscale_lightness_of_overlapping_marks(tmp_path):
+    m = measure_greyscale(tmp_path)
+    for a, b in OVERLAPPING:
+        assert abs(m[a] - m[b]) >= 25, f"{a} (L* {m[a]:.1f}) vs {b} (L* {m[b]:.1f})"
+    # Fig. 7: the closed route has no white halo over the closed cells
+    assert abs(m["under closed route"] - m["virtual (fig7)"]) < 5
 
 
 # ------------------------------------------------------------ widget, reproduce, CLI

@@ -58,7 +58,8 @@ def test_plot_grid_draws_cells_paths_and_markers(grid):
     fig = plotting.plot_grid(grid, [plan, plan.path], labels=["a", "b"], title="t")
     ax = fig.axes[0]
     assert ax.get_title() == "t"
-    labels = [t.get_text() for t in ax.get_legend().get_texts()]
+    (legend,) = fig.legends                              # outside the axes, under them
+    labels = [t.get_text() for t in legend.get_texts()]
     assert labels == ["obstacle", "a", "b", "start", "goal"]
     lines = {ln.get_label(): ln for ln in ax.get_lines()}
     xy = lines["a"].get_xydata()
@@ -80,9 +81,15 @@ def test_virtual_cells_in_red_and_units_in_metres(grid):
     img = ax.get_images()[0].get_array()
     r, c = np.argwhere(g.virtual)[0]
     assert np.allclose(img[r, c], to_rgb(plotting.CELL_COLORS["virtual"]))
-    assert "virtual obstacle" in [t.get_text() for t in ax.get_legend().get_texts()]
-    assert ax.get_xlim() == (-0.25, 2.75)                # 6 cells of 0.5 m
-    assert ax.get_xlabel() == "x (m)"
+    assert "virtual obstacle" in [t.get_text() for t in fig.legends[0].get_texts()]
+    # the map convention: origin at the bottom-left corner, y up
+    assert ax.get_xlim() == (0.0, 3.0) and ax.get_ylim() == (0.0, 2.0)   # 6 x 4 cells of 0.5 m
+    assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
+    line = [ln for ln in ax.get_lines() if ln.get_label() == "path 1"][0]
+    x, y = line.get_xydata()[0]                          # the start, cell (0, 0): top left
+    assert (x, y) == (0.25, 1.75)
+    start = [ln for ln in ax.get_lines() if ln.get_label() == "start"][0]
+    assert tuple(start.get_xydata()[0]) == (0.25, 1.75)
     hidden = plotting.plot_grid(g, show_virtual=False).axes[0].get_images()[0].get_array()
     assert np.allclose(hidden[r, c], to_rgb(plotting.CELL_COLORS["free"]))
 
@@ -90,18 +97,89 @@ def test_virtual_cells_in_red_and_units_in_metres(grid):
 def test_clearance_heat_map_and_no_path(grid):
     fig = plotting.plot_grid(grid, [sn.astar(grid)], clearance=True, legend=False)
     assert len(fig.axes) == 2                            # the map and its colour bar
-    assert fig.axes[0].get_legend() is None
+    assert fig.axes[0].get_legend() is None and not fig.legends
+    label = fig.axes[1].get_ylabel()
+    assert "centre distance" in label and "body gap" in label
     blocked = sn.Grid.from_codes([[-1, 1, -2]])
     fig = plotting.plot_grid(blocked, [sn.astar(blocked)], labels=["A*"])
     texts = [t.get_text() for t in fig.axes[0].texts]
-    assert "no path exists" in texts
-    assert "A*: no path" in [t.get_text() for t in fig.axes[0].get_legend().get_texts()]
+    assert texts == ["A*: no path exists"]
+    # nothing in the legend that is not drawn
+    assert [t.get_text() for t in fig.legends[0].get_texts()] == ["obstacle", "start", "goal"]
+
+
+def test_clearance_accepts_the_objects_the_library_returns(grid):
+    plan = sn.astar(grid)
+    c = sn.clearance(grid, plan.path)
+    a = plotting.plot_grid(grid, plan, clearance=c)      # a Plan and a Clearance
+    b = plotting.plot_grid(grid, [plan.path], clearance=True)
+    ia, ib = a.axes[0].get_images()[0].get_array(), b.axes[0].get_images()[0].get_array()
+    assert np.array_equal(ia, ib) and len(a.axes) == 2
+    field = sn.obstacle_distance(grid)
+    ic = plotting.plot_grid(grid, clearance=field).axes[0].get_images()[0].get_array()
+    assert np.array_equal(ic, ia)
+    other = sn.Grid(grid.occupied, resolution=0.1)
+    with pytest.raises(sn.InvalidOptionError, match="0.1 m per cell"):
+        plotting.plot_grid(grid, clearance=sn.clearance(other, plan.path))
+    with pytest.raises(sn.InvalidOptionError, match="shape"):
+        plotting.plot_grid(grid, clearance=np.zeros((2, 2)))
+
+
+def test_every_closest_cell_is_ringed_in_the_legend_colour():
+    g = sn.Grid.from_codes([[0, 0, 0, 0, 0, 0], [-1, 0, 0, 0, 0, -2], [1, 1, 1, 1, 1, 1]])
+    plan = sn.astar(g)
+    fig = plotting.plot_grid(g, plan, mark_min=True)
+    ax = fig.axes[0]
+    (ring,) = [ln for ln in ax.get_lines() if ln.get_label() == "closest to an obstacle"]
+    d = sn.clearance(g, plan.path).values
+    ties = plan.path[d == d.min()]
+    assert len(ties) == len(plan.path) == 6              # the whole path runs along the wall
+    assert np.array_equal(np.sort(ring.get_xydata(), axis=0), np.sort(ties[:, ::-1], axis=0))
+    (handle,) = [h for h, t in zip(fig.legends[0].legend_handles, fig.legends[0].get_texts())
+                 if t.get_text() == "closest to an obstacle"]
+    assert handle.get_markeredgecolor() == ring.get_markeredgecolor()
+    assert handle.get_marker() == ring.get_marker() == "o"
+
+
+@pytest.mark.parametrize("rc", ["defaults", "house", "large"])
+def test_legend_outside_and_unclipped_under_plain_matplotlib(rc):
+    import matplotlib as mpl
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
+    g = sn.inflate(sn.Grid.from_codes(np.pad([[-1, 0, 0, 1, 0, 0, 0, -2]], ((3, 3), (1, 1)))),
+                   layers=1)
+    with mpl.rc_context():
+        mpl.rcdefaults()
+        if rc == "house":
+            mpl.rcParams.update(plotting.STYLE)
+        if rc == "large":
+            mpl.rcParams.update({"font.size": 14, "legend.fontsize": 14})
+        for units in ("cells", "m"):
+            fig = plotting.plot_grid(g, [sn.astar(g), sn.astar(g).path[::-1]],
+                                     labels=["a long label for the first path", "second"],
+                                     units=units, mark_min=True, title="t")
+            canvas = FigureCanvasAgg(fig)
+            canvas.draw()
+            r = canvas.get_renderer()
+            (leg,) = fig.legends
+            box, whole = leg.get_window_extent(r), fig.bbox
+            assert whole.x0 - 1 <= box.x0 and box.x1 <= whole.x1 + 1, "legend clipped"
+            assert whole.y0 - 1 <= box.y0 and box.y1 <= whole.y1 + 1, "legend clipped"
+            ax = fig.axes[0]
+            labels = [ax.xaxis.label, ax.yaxis.label, *ax.get_xticklabels()]
+            # the legend's content: its box less the (invisible, frameless) border padding
+            pad = leg.borderpad * leg.get_texts()[0].get_fontsize() * fig.dpi / 72
+            inner = box.padded(-pad)
+            for text in labels:
+                if text.get_text():
+                    assert not inner.overlaps(text.get_window_extent(r)), text.get_text()
+            assert not box.overlaps(ax.get_window_extent(r))
 
 
 def test_plot_grid_validates(grid):
-    with pytest.raises(ValueError, match="labels"):
+    with pytest.raises(sn.InvalidOptionError, match="labels"):
         plotting.plot_grid(grid, [sn.astar(grid)], labels=["a", "b"])
-    with pytest.raises(ValueError, match="units"):
+    with pytest.raises(sn.InvalidOptionError, match="units"):
         plotting.plot_grid(grid, units="inch")
     with pytest.raises(TypeError):
         plotting.plot_grid(np.zeros((3, 3)))
@@ -140,21 +218,22 @@ _SAVE = """
     with plotting.style():
         g = sn.Grid.from_codes([[-1, 0, 0, 1], [0, 1, 0, 0], [0, 0, 0, -2]])
         fig = plotting.plot_grid(g, [sn.astar(g)], labels=["A*"], clearance=True, title="tiny")
-    plotting.save_figure(fig, "tiny", directory=sys.argv[1])
+    plotting.save_figure(fig, "tiny", directory=sys.argv[1], formats=("pdf", "png", "svg"))
 """
 
 
 def test_save_figure_is_byte_reproducible(tmp_path):
     a, b, c, d = (tmp_path / x for x in "abcd")
     fig = _figure()
-    files_a = plotting.save_figure(fig, "tiny", directory=a)
-    files_b = plotting.save_figure(_figure(), "tiny", directory=b)
-    assert [p.name for p in files_a] == ["tiny.pdf", "tiny.png"]
+    three = ("pdf", "png", "svg")
+    files_a = plotting.save_figure(fig, "tiny", directory=a, formats=three)
+    files_b = plotting.save_figure(_figure(), "tiny", directory=b, formats=three)
+    assert [p.name for p in files_a] == ["tiny.pdf", "tiny.png", "tiny.svg"]
     for pa, pb in zip(files_a, files_b):
         assert pa.read_bytes() == pb.read_bytes(), pa.name
     for directory in (c, d):   # two fresh processes
         subprocess.run([sys.executable, "-c", textwrap.dedent(_SAVE), str(directory)], check=True)
-    for name in ("tiny.pdf", "tiny.png"):
+    for name in ("tiny.pdf", "tiny.png", "tiny.svg"):
         assert (c / name).read_bytes() == (d / name).read_bytes() == (a / name).read_bytes()
 
 
@@ -172,12 +251,44 @@ def test_saved_files_hold_no_varying_metadata(tmp_path):
     assert b"<dc:date>" not in svg.read_bytes()
 
 
-def test_save_figure_names_and_default_directory(tmp_path, monkeypatch):
+def test_save_figure_writes_where_the_user_is(tmp_path, monkeypatch):
     fig = _figure()
-    with pytest.raises(ValueError):
-        plotting.save_figure(fig, "sub/name", directory=tmp_path)
-    with pytest.raises(ValueError):
-        plotting.save_figure(fig, "x", directory=tmp_path, formats=("gif",))
-    monkeypatch.setenv("SAFENAV_PROJECT_DIR", str(tmp_path))
-    (path,) = plotting.save_figure(fig, "here", formats=("png",))
-    assert path == tmp_path / "figures" / "here.png"
+    monkeypatch.chdir(tmp_path)
+    monkeypatch.setenv("SAFENAV_PROJECT_DIR", str(tmp_path / "checkout"))
+    assert [p.name for p in plotting.save_figure(fig, "here")] == ["here.pdf", "here.png"]
+    assert (tmp_path / "here.pdf").is_file() and (tmp_path / "here.png").is_file()
+    assert not (tmp_path / "checkout").exists()          # never the checkout's figures/
+    (png,) = plotting.save_figure(fig, "sub/name.png")   # a path; the suffix picks the format
+    assert png == tmp_path / "sub" / "name.png" and png.is_file()
+    (svg,) = plotting.save_figure(fig, "x", directory=tmp_path / "out", formats=["svg"])
+    assert svg == tmp_path / "out" / "x.svg"
+    with pytest.raises(sn.InvalidOptionError, match="format"):
+        plotting.save_figure(fig, "x", formats=("gif",))
+    with pytest.raises(sn.InvalidOptionError, match="dpi"):
+        plotting.save_figure(fig, "x", dpi=0)
+    with pytest.raises(sn.InvalidOptionError):
+        plotting.save_figure(fig, "..")
+    with pytest.raises(TypeError):
+        plotting.save_figure(fig, 3)
+
+
+def test_figure_width_and_style_options():
+    import matplotlib as mpl
+
+    assert plotting.figure_width("single") == 3.5 and plotting.figure_width("double") == 7.16
+    assert plotting.figure_width(4) == 4.0
+    with pytest.raises(sn.InvalidOptionError, match="width"):
+        plotting.figure_width("triple")
+    with pytest.raises(sn.InvalidOptionError):
+        plotting.figure_width(-1)
+    with pytest.raises(TypeError):
+        plotting.figure_width([3.5])
+    with plotting.style_context("safenav"):
+        assert mpl.rcParams["font.size"] == 7.5
+    size = mpl.rcParams["font.size"]
+    with plotting.style_context(None):
+        assert mpl.rcParams["font.size"] == size
+    with pytest.raises(sn.InvalidOptionError, match="style"):
+        plotting.style_context("ggplot")
+    with pytest.raises(TypeError):
+        plotting.style_context(1)
