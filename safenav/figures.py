@@ -20,16 +20,39 @@ with :func:`safenav.plotting.plot_flowchart`.
 import numpy as np
 
 from . import plotting
-from .plotting import figure_width, style_context
 from .grid import Grid
 from .inflation import inflate
-from .paper import (PAPER_FIG2, SECOND_QUERY, best_clearance, layer_table, numbers_table,
-                    paper_grid, path_numbers, plan_with_rings)
+from .paper import (
+    PAPER_FIG2,
+    SECOND_QUERY,
+    best_clearance,
+    layer_table,
+    numbers_table,
+    paper_grid,
+    path_numbers,
+    plan_with_rings,
+)
+from .plotting import figure_width, style_context
 from .search import astar
 
-__all__ = ["SAFE", "CLASSICAL", "EARLIER", "CLOSED", "FIGURES",
-           "fig1", "fig2", "fig3", "fig4", "fig5", "fig6", "fig7", "fig8", "fig9",
-           "write_all"]
+__all__ = [
+    "CLASSICAL",
+    "CLOSED",
+    "EARLIER",
+    "FIGURES",
+    "SAFE",
+    "fig1",
+    "fig2",
+    "fig3",
+    "fig4",
+    "fig5",
+    "fig6",
+    "fig7",
+    "fig8",
+    "fig9",
+    "study_figures",
+    "write_all",
+]
 
 
 def _grid(grid):
@@ -182,7 +205,7 @@ def fig3(grid=None, *, width="single", style="safenav"):
     fig = _flowchart(n, e, regions=regions, extent=(3.5, 6.62), width=width, style=style)
     grid = _grid(grid)
     rows = []
-    for k in range(0, 5):
+    for k in range(5):
         g = inflate(grid, layers=k)
         fast, slow = astar(g), paper_astar(g, record=False)
         rows.append({"panel": f"k={k}", "layers": k, "found": slow.found,

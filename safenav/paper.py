@@ -20,10 +20,27 @@ from .metrics import clearance
 from .robot import body_clearance
 from .search import astar
 
-__all__ = ["PAPER_FIG2", "GAPS", "START", "GOAL", "SECOND_QUERY", "RESOLUTION", "WALL_COLS",
-           "paper_environment", "paper_env_text", "paper_grid", "route_of", "path_numbers",
-           "numbers_table", "plan_with_rings", "not_searched", "best_clearance", "layer_table", "gap_table",
-           "comparison"]
+__all__ = [
+    "GAPS",
+    "GOAL",
+    "PAPER_FIG2",
+    "RESOLUTION",
+    "SECOND_QUERY",
+    "START",
+    "WALL_COLS",
+    "best_clearance",
+    "comparison",
+    "gap_table",
+    "layer_table",
+    "not_searched",
+    "numbers_table",
+    "paper_env_text",
+    "paper_environment",
+    "paper_grid",
+    "path_numbers",
+    "plan_with_rings",
+    "route_of",
+]
 
 #: The paper's Fig. 2, cell for cell: a wall with one ring of virtual obstacles.
 PAPER_FIG2 = ((1, 1, 1, 1, 1, 1, 1),

@@ -37,9 +37,22 @@ from .errors import InvalidOptionError
 from .grid import require_grid
 from .inflation import obstacle_distance
 
-__all__ = ["STYLE", "OKABE_ITO", "CELL_COLORS", "MARK_COLORS", "PATH_STYLES", "WIDTHS",
-           "figure_width", "style", "style_context", "new_figure", "plot_grid", "figure_legend",
-           "plot_flowchart", "save_figure"]
+__all__ = [
+    "CELL_COLORS",
+    "MARK_COLORS",
+    "OKABE_ITO",
+    "PATH_STYLES",
+    "STYLE",
+    "WIDTHS",
+    "figure_legend",
+    "figure_width",
+    "new_figure",
+    "plot_flowchart",
+    "plot_grid",
+    "save_figure",
+    "style",
+    "style_context",
+]
 
 #: The Okabe-Ito colour-blind-safe palette.
 OKABE_ITO = {"black": "#000000", "orange": "#E69F00", "sky": "#56B4E9", "green": "#009E73",
@@ -409,8 +422,9 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     if title:
         ax.set_title(title)
     if legend:
-        if fig.get_layout_engine() is not None and type(fig.get_layout_engine()).__name__ == \
-                "ConstrainedLayoutEngine":
+        from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+        if isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):
             figure_legend(fig, [ax])
         else:
             ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False,

@@ -66,7 +66,7 @@ def test_gaps_close_one_after_another(grid):
     table = paper.gap_table(grid)
     assert table["width"].tolist() == [3, 5, 7]
     assert table["closes_at"].tolist() == [2, 3, 4]                # open while 2k + 1 <= width
-    for name, (lo, hi) in paper.GAPS.items():
+    for (lo, hi) in paper.GAPS.values():
         assert not grid.occupied[lo:hi + 1, 24:26].any()
         assert grid.occupied[lo - 1, 24:26].all() and grid.occupied[hi + 1, 24:26].all()
 

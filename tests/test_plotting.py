@@ -85,10 +85,10 @@ def test_virtual_cells_in_red_and_units_in_metres(grid):
     # the map convention: origin at the bottom-left corner, y up
     assert ax.get_xlim() == (0.0, 3.0) and ax.get_ylim() == (0.0, 2.0)   # 6 x 4 cells of 0.5 m
     assert ax.get_xlabel() == "x (m)" and ax.get_ylabel() == "y (m)"
-    line = [ln for ln in ax.get_lines() if ln.get_label() == "path 1"][0]
+    line = next(ln for ln in ax.get_lines() if ln.get_label() == "path 1")
     x, y = line.get_xydata()[0]                          # the start, cell (0, 0): top left
     assert (x, y) == (0.25, 1.75)
-    start = [ln for ln in ax.get_lines() if ln.get_label() == "start"][0]
+    start = next(ln for ln in ax.get_lines() if ln.get_label() == "start")
     assert tuple(start.get_xydata()[0]) == (0.25, 1.75)
     hidden = plotting.plot_grid(g, show_virtual=False).axes[0].get_images()[0].get_array()
     assert np.allclose(hidden[r, c], to_rgb(plotting.CELL_COLORS["free"]))
