@@ -41,6 +41,7 @@ __all__ = [
     "EARLIER",
     "FIGURES",
     "SAFE",
+    "classical_astar_chart",
     "fig1",
     "fig2",
     "fig3",
@@ -50,6 +51,7 @@ __all__ = [
     "fig7",
     "fig8",
     "fig9",
+    "safe_astar_chart",
     "study_figures",
     "write_all",
 ]
@@ -77,9 +79,8 @@ def _box(x, y, w, h, text, kind="process", **kw):
     return {"x": x, "y": y, "w": w, "h": h, "text": text, "kind": kind, **kw}
 
 
-def fig1(*, width="single", style="safenav"):
-    """Fig. 1: flow chart of classical A*; numbers: its executed steps on a tiny map."""
-    from .stepwise import paper_astar
+def classical_astar_chart():
+    """The boxes and arrows of Fig. 1 (classical A*): ``(nodes, edges, regions)``."""
 
     n = {
         "start": _box(1.3, 3.70, 0.8, 0.22, "Start", "terminal"),
@@ -106,6 +107,14 @@ def fig1(*, width="single", style="safenav"):
         {"src": "back", "dst": "stop"},
         {"src": "nopath", "dst": "stop", "sides": "rr", "via": [(3.42, 2.65), (3.42, 0.50)]},
     ]
+    return n, e, ()
+
+
+def fig1(*, width="single", style="safenav"):
+    """Fig. 1: flow chart of classical A*; numbers: its executed steps on a tiny map."""
+    from .stepwise import paper_astar
+
+    n, e, _ = classical_astar_chart()
     fig = _flowchart(n, e, extent=(3.5, 3.9), width=width, style=style)
     tiny = Grid.from_codes([[1, 1, 1, 1, 1, 1, 1], [0, 0, 0, 1, 0, 0, 0],
                             [0, 0, 0, 1, 0, 0, 0], [0, -1, 0, 1, 0, -2, 0],
@@ -139,19 +148,12 @@ def fig2(*, width="single", style="safenav"):
     return fig, table
 
 
-def fig3(grid=None, *, width="single", style="safenav"):
-    """Fig. 3: the modified algorithm (Steps 1-18); numbers: the stepwise twin vs sn.astar.
+def safe_astar_chart():
+    """The boxes and arrows of Fig. 3 (Steps 1-18): ``(nodes, edges, regions)``.
 
-    Every step of the paper is drawn with all its exits: the neighbour loop
-    (Steps 9-12) returns to Step 10 until ``Q > 8``; Steps 15 and 16 go on
-    to Step 11.  The "Open empty? -> no path" exit is not among the paper's
-    steps (its Step 7 assumes the open list is not empty); it is drawn and
-    marked as added.  Box 10 states the diagonal rule the figures use: no
-    corner cutting (a diagonal ``Q`` is skipped when a cell beside the move
-    is blocked); the paper's literal rule allows it
-    (``corner_cutting=True``).
+    Nodes are ``name -> dict`` and edges ``{"src", "dst", ...}`` as
+    :func:`safenav.plotting.plot_flowchart` takes them.
     """
-    from .stepwise import paper_astar
 
     n = {
         "s12": _box(1.75, 6.42, 3.3, 0.34, "1-2  map: walkable 0, obstacles 1; virtual obstacles 2"
@@ -202,6 +204,24 @@ def fig3(grid=None, *, width="single", style="safenav"):
     ]
     regions = [{"x0": 0.2, "y0": 0.33, "x1": 3.45, "y1": 3.3,
                 "label": "9-12  $Q = 1, ..., 8$"}]
+    return n, e, regions
+
+
+def fig3(grid=None, *, width="single", style="safenav"):
+    """Fig. 3: the modified algorithm (Steps 1-18); numbers: the stepwise twin vs sn.astar.
+
+    Every step of the paper is drawn with all its exits: the neighbour loop
+    (Steps 9-12) returns to Step 10 until ``Q > 8``; Steps 15 and 16 go on
+    to Step 11.  The "Open empty? -> no path" exit is not among the paper's
+    steps (its Step 7 assumes the open list is not empty); it is drawn and
+    marked as added.  Box 10 states the diagonal rule the figures use: no
+    corner cutting (a diagonal ``Q`` is skipped when a cell beside the move
+    is blocked); the paper's literal rule allows it
+    (``corner_cutting=True``).
+    """
+    from .stepwise import paper_astar
+
+    n, e, regions = safe_astar_chart()
     fig = _flowchart(n, e, regions=regions, extent=(3.5, 6.62), width=width, style=style)
     grid = _grid(grid)
     rows = []

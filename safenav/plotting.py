@@ -486,7 +486,7 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5, e
     nodes : dict
         ``name -> {"x", "y", "w", "h", "text", "kind"}``; ``kind`` is
         ``"process"`` (box), ``"decision"`` (diamond) or ``"terminal"``
-        (rounded); ``"highlight": True`` draws it in red (the paper's
+        (rounded); ``"highlight": True`` draws it in vermillion (the paper's
         modification).
     edges : sequence of dict
         ``{"src", "dst", "sides": "bt", "via": [(x, y), ...], "label"}``:

@@ -212,6 +212,74 @@ def test_fig3_stepwise_agrees(grid):
     assert t["found"].tolist() == [True, True, True, True, False]
 
 
+def _ends(nodes, edge, key, side_index):
+    """Which node an arrow's end touches: its name, or the node whose side a bare point is on."""
+    end = edge[key]
+    if isinstance(end, str):
+        return end
+    x, y = end
+    for name, nd in nodes.items():
+        on_x = abs(abs(x - nd["x"]) - nd["w"] / 2) < 1e-9 and abs(y - nd["y"]) <= nd["h"] / 2
+        on_y = abs(abs(y - nd["y"]) - nd["h"] / 2) < 1e-9 and abs(x - nd["x"]) <= nd["w"] / 2
+        if on_x or on_y:
+            return name
+    return None
+
+
+@pytest.mark.parametrize("chart", ["classical_astar_chart", "safe_astar_chart"])
+def test_flow_charts_have_every_exit(chart):
+    nodes, edges, _ = getattr(figures, chart)()
+    ends = [(_ends(nodes, e, "src", 0), _ends(nodes, e, "dst", 1)) for e in edges]
+    assert all(a in nodes and b in nodes for a, b in ends), "an arrow ends in the void"
+    out = {name: [b for a, b in ends if a == name] for name in nodes}
+    for name, node in nodes.items():
+        kind = node.get("kind", "process")
+        if kind == "decision":                                     # a yes and a no
+            labels = sorted(e.get("label", "")[:3] for e in edges if _ends(nodes, e, "src", 0)
+                            == name)
+            assert len(out[name]) == 2 and labels[0].startswith("no") \
+                and labels[1].startswith("yes"), (name, labels)
+        elif kind == "process":
+            assert len(out[name]) == 1, f"box {name} has {len(out[name])} exits"
+    # every box is reachable from the first, and a terminal from every box
+    first = next(iter(nodes))
+    seen, todo = {first}, [first]
+    while todo:
+        for b in out[todo.pop()]:
+            if b not in seen:
+                seen.add(b)
+                todo.append(b)
+    assert seen == set(nodes)
+    sinks = [n for n in nodes if not out[n]]
+    assert sinks and all(nodes[n].get("kind") == "terminal" for n in sinks)
+    assert any("no path" in nd["text"] for nd in nodes.values())   # the open-list-empty exit
+
+
+def test_fig3_states_the_diagonal_rule_and_the_loop():
+    nodes, edges, _ = figures.safe_astar_chart()
+    assert "diagonal" in nodes["s10"]["text"] and "corners" in nodes["s10"]["text"]
+    loop = [e for e in edges if e["src"] == "s12q" and e.get("label") == "yes"]
+    assert loop and loop[0]["dst"] == "s10"                        # Step 12 -> Step 10
+    for step in ("s15", "s16"):
+        assert [e["dst"] for e in edges if e["src"] == step] == ["s11"]   # -> Step 11
+
+
+def test_citation_file():
+    import yaml
+
+    from safenav.paths import project_dir
+
+    cff = yaml.safe_load((project_dir() / "CITATION.cff").read_text(encoding="utf-8"))
+    assert cff["cff-version"] == "1.2.0" and cff["type"] == "software"
+    assert cff["version"] == sn.__version__ and cff["license"] == "MIT"
+    (paper_ref,) = cff["references"]
+    assert paper_ref["title"] == "Safe Navigation of Mobile Robot Using A* Algorithm"
+    text = (sn.paths.shared_dir() / "paper" / "safe-navigation-astar.txt").read_text() \
+        if sn.paths.shared_dir() else None
+    if text is not None:
+        assert paper_ref["title"] in text
+
+
 def test_map_figure_numbers(grid, plans):
     _, n4 = figures.fig4(grid)
     assert list(n4.columns) == COLUMNS + BODY + ["clear_best"]
