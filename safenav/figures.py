@@ -137,6 +137,7 @@ def fig2(*, width="single", style="safenav"):
         plotting.plot_grid(ring, ax=axes[1], annotate=True, legend=False,
                            title="(b) one ring (Fig. 2)")
         plotting.figure_legend(fig, ncol=2)
+        plotting.fit_height(fig)
     rows = []
     for label, g in (("obstacles", grid), ("one ring", ring)):
         c = g.codes()
@@ -256,6 +257,7 @@ def _map_figure(panels, *, width, style, clearance=None, size=(3.5, 3.95), mark_
             for ax in axes[0][1:]:
                 ax.set_ylabel("")
         plotting.figure_legend(fig, ncol=3)
+        plotting.fit_height(fig)
     return fig
 
 
@@ -301,7 +303,7 @@ def fig6(grid=None, *, width="single", style="safenav"):
     --------
     >>> fig, numbers = fig6()
     >>> fig
-    <Figure size 350x395 with 1 Axes>
+    <Figure size 350x402 with 1 Axes>
     >>> row = numbers.loc["one ring"]
     >>> float(row["clear_min"]), float(row["body_gap_min"]), int(row["adjacent"]), row["gap"]
     (2.0, 1.5, 0, 'A')

@@ -46,6 +46,7 @@ __all__ = [
     "WIDTHS",
     "figure_legend",
     "figure_width",
+    "fit_height",
     "new_figure",
     "plot_flowchart",
     "plot_grid",
@@ -288,7 +289,8 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
         Line style of each path (``color``, ``linestyle``, ``halo``);
         default :data:`PATH_STYLES` in turn.
     size : (float, float)
-        Figure size in inches when ``ax`` is None.
+        Figure size in inches when ``ax`` is None; the height grows if the
+        title, labels and legend need more (:func:`fit_height`).
 
     Returns
     -------
@@ -429,6 +431,63 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
         else:
             ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False,
                       handlelength=2.2, borderaxespad=0.0)
+    if own:
+        fit_height(fig)
+    return fig
+
+
+def fit_height(fig, *, steps=6):
+    """Make ``fig`` fit its content: titles wrapped, then the height grown (width kept).
+
+    Constrained layout cannot always fit titles, labels and an outside
+    legend into a fixed size (with larger type than the house style, e.g.
+    matplotlib's defaults): an axes title wider than the figure allows is
+    broken onto two lines at the space nearest its middle, and the height
+    grows by whatever still sticks out above or below, measured on the
+    laid-out figure (by a quarter first if constrained layout found no
+    room at all).  Deterministic; a figure that fits is unchanged.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+        ``fig``, for chaining.
+    """
+    import warnings
+
+    from matplotlib.backends.backend_agg import RendererAgg
+
+    for _ in range(steps):
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always")
+            fig.draw_without_rendering()
+        collapsed = False
+        for wrn in caught:
+            if "axes sizes collapsed" in str(wrn.message):
+                collapsed = True
+            else:
+                warnings.warn(wrn.message, wrn.category, stacklevel=2)
+        w, h = fig.get_size_inches()
+        if collapsed:                                  # no layout to measure: grow, retry
+            fig.set_size_inches(w, round(h * 1.25, 2))
+            continue
+        renderer = RendererAgg(int(w * fig.dpi), int(h * fig.dpi), fig.dpi)
+        wrapped = False
+        for ax in fig.axes:
+            title = ax.title
+            text = title.get_text()
+            box = title.get_window_extent(renderer)
+            if " " in text and "\n" not in text and (box.x0 < -0.5 or box.x1 > w * fig.dpi + 0.5):
+                spaces = [i for i, ch in enumerate(text) if ch == " "]
+                cut = min(spaces, key=lambda i: abs(i - len(text) / 2))
+                title.set_text(text[:cut] + "\n" + text[cut + 1:])
+                wrapped = True
+        if wrapped:
+            continue
+        bb = fig.get_tightbbox()                       # inches
+        over = max(0.0, bb.y1 - h) + max(0.0, -bb.y0)
+        if over <= 0.005:
+            break
+        fig.set_size_inches(w, round(h + over + 0.05, 2))
     return fig
 
 

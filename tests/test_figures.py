@@ -180,7 +180,8 @@ def test_width_and_style_options(name):
     inches, _ = func(width=5)
     assert double.get_size_inches()[0] == 7.16 and inches.get_size_inches()[0] == 5.0
     ratio = single.get_size_inches()[1] / single.get_size_inches()[0]
-    assert double.get_size_inches()[1] / 7.16 == pytest.approx(ratio)
+    # the same drawing, scaled (the single column may be a little taller: fit_height)
+    assert double.get_size_inches()[1] / 7.16 == pytest.approx(ratio, rel=0.03)
     pd.testing.assert_frame_equal(n1, n2)
     with mpl.rc_context({"font.size": 13.0, "axes.titlesize": 13.0}):
         own, _ = func(style=None)                                  # the user's rcParams
@@ -210,6 +211,25 @@ def test_fig3_stepwise_agrees(grid):
     _, t = figures.fig3(grid)
     assert t["same_cost"].all()
     assert t["found"].tolist() == [True, True, True, True, False]
+
+
+@pytest.mark.parametrize("name", ["fig2", "fig5", "fig8", "fig9"])
+def test_nothing_clipped_under_plain_matplotlib(name):
+    import matplotlib as mpl
+
+    func, _ = figures.FIGURES[name]
+    with mpl.rc_context():
+        mpl.rcdefaults()                                           # 10 pt type, no house style
+        fig, _ = func(style=None)
+        fig.draw_without_rendering()
+        w, h = fig.get_size_inches()
+        bb = fig.get_tightbbox()
+        assert -0.01 <= bb.x0 and bb.x1 <= w + 0.01 and -0.01 <= bb.y0 and bb.y1 <= h + 0.01
+        (leg,) = fig.legends
+        r = fig._get_renderer()
+        box = leg.get_window_extent(r)
+        for ax in fig.axes[:1]:
+            assert not box.overlaps(ax.get_window_extent(r))
 
 
 def _ends(nodes, edge, key, side_index):
