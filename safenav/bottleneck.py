@@ -23,23 +23,71 @@ A corridor two cells wide between walls: one ring closes it.
 ...                         [0, 0, 0, 0, 0, 0],
 ...                         [0, 0, 0, 0, 0, 0],
 ...                         [1, 1, 1, 1, 1, 1]])
->>> max_safe_inflation(g, (1, 0), (2, 5))
-0
->>> max_safe_radius(g, (1, 0), (2, 5))
+>>> lim = max_safe_inflation(g, (1, 0), (2, 5))
+>>> lim.layers, lim.closes_at
+(0, 1)
+>>> max_safe_radius(g, (1, 0), (2, 5)).radius_cells
 1.0
 """
 
 import math
+from dataclasses import dataclass
+from heapq import heappop, heappush
 
 import numpy as np
-from heapq import heappop, heappush
 from numba import njit
 
-from .errors import InvalidGridError
+from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
-from .inflation import _check_metric, obstacle_distance
+from .inflation import _check_metric, obstacle_distance  # check_metric once the formats branch lands
 
-__all__ = ["bottleneck_value", "max_safe_inflation", "max_safe_radius"]
+__all__ = ["bottleneck_value", "max_safe_inflation", "max_safe_radius", "InflationLimit",
+           "RadiusLimit"]
+
+
+@dataclass(frozen=True)
+class InflationLimit:
+    """How many rings a query survives (:func:`max_safe_inflation`).
+
+    Attributes
+    ----------
+    layers : int or float or None
+        The largest ``k`` whose rings still leave a path; ``None`` when even
+        ``k = 0`` (the bare map) has none; ``math.inf`` on a map without
+        obstacles.
+    closes_at : int or None
+        The smallest ``k`` whose rings leave no path (``layers + 1``, or
+        ``0``); ``None`` when no number of rings ever closes the query.
+    message : str
+        One sentence saying the above.
+    """
+
+    layers: object
+    closes_at: object
+    message: str
+
+
+@dataclass(frozen=True)
+class RadiusLimit:
+    """The critical Euclidean inflation radius of a query (:func:`max_safe_radius`).
+
+    A path exists for every inflation radius *below* the limit and for none
+    at or above it.
+
+    Attributes
+    ----------
+    radius_m : float or None
+        The limit in metres; ``None`` when there is no path even without
+        inflation; ``math.inf`` on a map without obstacles.
+    radius_cells : float or None
+        The same in cells.
+    message : str
+        One sentence saying the above.
+    """
+
+    radius_m: object
+    radius_cells: object
+    message: str
 
 
 @njit(cache=True, nogil=True)
@@ -104,11 +152,11 @@ def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=Fa
     start = grid.cell(start, "start")
     goal = grid.cell(goal, "goal")
     if start is None or goal is None:
-        raise InvalidGridError("give both a start and a goal")
+        raise InvalidQueryError("give both a start and a goal")
     if distance is None:
         distance = obstacle_distance(grid, metric=metric)
     elif np.shape(distance) != grid.shape:
-        raise InvalidGridError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
+        raise InvalidOptionError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
     if not grid.occupied.any():
         return math.inf  # everything is free: no inflation ever blocks
     rows, cols = grid.shape
@@ -133,10 +181,10 @@ def max_safe_inflation(grid, start, goal, *, metric="chebyshev", corner_cutting=
 
     Returns
     -------
-    int or float
-        ``k >= 0`` when ``sn.astar(sn.inflate(grid, layers=k), start, goal)``
-        finds a path and ``k + 1`` rings do not; ``-1`` when there is no path
-        even without rings; ``math.inf`` on a grid without obstacles.
+    InflationLimit
+        ``.layers`` (largest ``k`` with a path, ``None`` when the bare map
+        has none), ``.closes_at`` (smallest ``k`` without, ``None`` when
+        never) and ``.message``.
 
     Examples
     --------
@@ -144,39 +192,54 @@ def max_safe_inflation(grid, start, goal, *, metric="chebyshev", corner_cutting=
     >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0, 0, 0],
     ...                         [0, 0, 0, 1, 0, 0, 0],
     ...                         [0, 0, 0, 0, 0, 0, 0]])
-    >>> max_safe_inflation(g, (1, 0), (1, 6))   # every way round passes next to the obstacle
-    0
-    >>> max_safe_inflation(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 2))
-    -1
+    >>> lim = max_safe_inflation(g, (1, 0), (1, 6))   # every way round passes next to the obstacle
+    >>> lim.layers, lim.closes_at
+    (0, 1)
+    >>> lim.message
+    'a path exists with up to 0 rings; 1 ring closes it'
+    >>> max_safe_inflation(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 2)).layers is None
+    True
     """
     w = bottleneck_value(grid, start, goal, metric=metric, corner_cutting=corner_cutting,
                          distance=distance)
     if math.isinf(w):
-        return math.inf
+        return InflationLimit(math.inf, None, "the map has no obstacle: no number of rings closes the path")
     # path at k  <=>  every cell has distance > k  <=>  k < w
-    return int(math.ceil(w - 1e-9)) - 1
+    k = int(math.ceil(w - 1e-9)) - 1
+    if k < 0:
+        return InflationLimit(None, 0, "no path exists even without rings")
+    c = k + 1
+    return InflationLimit(k, c, f"a path exists with up to {k} ring{'s' if k != 1 else ''}; "
+                                f"{c} ring{'s' if c != 1 else ''} close{'s' if c == 1 else ''} it")
 
 
 def max_safe_radius(grid, start, goal, *, corner_cutting=False, distance=None):
-    """The critical Euclidean inflation radius of a query, in metres.
+    """The critical Euclidean inflation radius of a query.
 
-    ``sn.inflate(grid, radius=r)`` blocks the cells whose centre is within
-    ``r`` of an obstacle centre, so a path exists for every radius below the
-    returned value and for none at or above it.
+    ``sn.inflate(grid, radius_m=r, metric="euclidean")`` blocks the cells
+    whose centre is within ``r`` of an obstacle centre, so a path exists for
+    every radius below the returned value and for none at or above it.
 
     Returns
     -------
-    float
-        Metres (cells times ``grid.resolution``); ``0.0`` when there is no path
-        even without inflation, ``inf`` on a grid without obstacles.
+    RadiusLimit
+        ``.radius_m`` and ``.radius_cells`` (``None`` when there is no path
+        even without inflation, ``inf`` on a grid without obstacles) and
+        ``.message``.
 
     Examples
     --------
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[1, 0, 0, 0, 1]], resolution=0.5)
-    >>> max_safe_radius(g, (0, 1), (0, 3))
-    0.5
+    >>> lim = max_safe_radius(g, (0, 1), (0, 3))
+    >>> lim.radius_m, lim.radius_cells
+    (0.5, 1.0)
     """
     w = bottleneck_value(grid, start, goal, metric="euclidean", corner_cutting=corner_cutting,
                          distance=distance)
-    return w * grid.resolution
+    if math.isinf(w):
+        return RadiusLimit(math.inf, math.inf, "the map has no obstacle: no radius closes the path")
+    if w <= 0:
+        return RadiusLimit(None, None, "no path exists even without inflation")
+    m = w * grid.resolution
+    return RadiusLimit(m, w, f"a path exists for every inflation radius below {m:g} m ({w:g} cells)")

@@ -29,32 +29,14 @@ import numbers
 import numpy as np
 from scipy import ndimage
 
-from .errors import InvalidGridError, InvalidQueryError
+from .errors import InvalidOptionError, InvalidQueryError
 from .grid import Grid, check_size, require_grid
+from .rng import as_rng
 
 __all__ = ["SHAPES", "random_map", "random_queries", "free_region", "as_rng"]
 
 #: Obstacle shapes :func:`random_map` can draw.
 SHAPES = ("rect", "disc", "L", "diagonal")
-
-
-def as_rng(seed=None, rng=None):
-    """A PCG64 :class:`numpy.random.Generator` from ``seed`` or ``rng`` (not both).
-
-    ``seed`` may be an int, a :class:`numpy.random.SeedSequence` or None (fresh
-    entropy); ``rng`` an existing Generator, used as is.
-    """
-    if rng is not None:
-        if seed is not None:
-            raise InvalidGridError("give seed= or rng=, not both")
-        if not isinstance(rng, np.random.Generator):
-            raise InvalidGridError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
-        return rng
-    if seed is not None and not isinstance(seed, np.random.SeedSequence):
-        if isinstance(seed, (bool, np.bool_)) or not isinstance(seed, numbers.Integral) or seed < 0:
-            raise InvalidGridError(f"seed must be a non-negative int or a SeedSequence, got {seed!r}")
-        seed = int(seed)
-    return np.random.Generator(np.random.PCG64(seed))
 
 
 # ------------------------------------------------------------------ shapes
@@ -85,20 +67,20 @@ def _stamp(kind, rng, size):
         else:  # a right triangle
             s = i[None, :] <= i[:, None]
         return np.fliplr(s).copy() if rng.integers(2) else s
-    raise InvalidGridError(f"unknown shape {kind!r}; choose from {SHAPES}")
+    raise InvalidOptionError(f"unknown shape {kind!r}; choose from {SHAPES}")
 
 
 def _check_shape(shape):
     try:
         rows, cols = shape
     except (TypeError, ValueError):
-        raise InvalidGridError(f"shape must be (rows, cols), got {shape!r}") from None
+        raise TypeError(f"shape must be (rows, cols), got {shape!r}") from None
     for v in (rows, cols):
         if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Integral):
-            raise InvalidGridError(f"shape must hold integers, got {shape!r}")
+            raise TypeError(f"shape must hold integers, got {shape!r}")
     rows, cols = int(rows), int(cols)
     if rows < 3 or cols < 3:
-        raise InvalidGridError(f"shape must be at least 3 x 3, got {rows} x {cols}")
+        raise InvalidOptionError(f"shape must be at least 3 x 3, got {rows} x {cols}")
     check_size((rows, cols), what="random map")
     return rows, cols
 
@@ -140,8 +122,10 @@ def random_map(shape=(50, 50), *, density=0.2, seed=None, rng=None, shapes=SHAPE
 
     Raises
     ------
-    InvalidGridError
-        For a bad shape, density, shape name, size or seed.
+    InvalidOptionError
+        For a bad shape, density, shape name, size or seed value.
+    TypeError
+        For an option of the wrong type.
 
     Examples
     --------
@@ -151,19 +135,22 @@ def random_map(shape=(50, 50), *, density=0.2, seed=None, rng=None, shapes=SHAPE
     ((12, 12), True, True)
     """
     rows, cols = _check_shape(shape)
-    if isinstance(density, (bool, np.bool_)) or not isinstance(density, numbers.Real) \
-            or not 0.0 <= float(density) <= 0.9:
-        raise InvalidGridError(f"density must be a number in [0, 0.9], got {density!r}")
+    if isinstance(density, (bool, np.bool_)) or not isinstance(density, numbers.Real):
+        raise TypeError(f"density must be a number in [0, 0.9], got {density!r}")
+    if not 0.0 <= float(density) <= 0.9:
+        raise InvalidOptionError(f"density must be a number in [0, 0.9], got {density!r}")
     kinds = tuple(shapes) if not isinstance(shapes, str) else (shapes,)
     if not kinds:
-        raise InvalidGridError(f"shapes must name at least one of {SHAPES}")
+        raise InvalidOptionError(f"shapes must name at least one of {SHAPES}")
     for k in kinds:
         if k not in SHAPES:
-            raise InvalidGridError(f"unknown shape {k!r}; choose from {SHAPES}")
+            raise InvalidOptionError(f"unknown shape {k!r}; choose from {SHAPES}")
     if max_size is None:
         max_size = max(3, min(rows, cols) // 6)
-    if isinstance(max_size, (bool, np.bool_)) or not isinstance(max_size, numbers.Integral) or max_size < 2:
-        raise InvalidGridError(f"max_size must be an int >= 2, got {max_size!r}")
+    if isinstance(max_size, (bool, np.bool_)) or not isinstance(max_size, numbers.Integral):
+        raise TypeError(f"max_size must be an int >= 2, got {max_size!r}")
+    if max_size < 2:
+        raise InvalidOptionError(f"max_size must be an int >= 2, got {max_size!r}")
     max_size = int(max_size)
     gen = as_rng(seed, rng)
 
@@ -255,16 +242,18 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
     safenav.errors.InvalidQueryError: no two cells of the largest free region (5 cells) are at least 5 cells apart...
     """
     require_grid(grid)
-    if isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Integral) or n < 0:
-        raise InvalidQueryError(f"n must be a non-negative int, got {n!r}")
+    if isinstance(n, (bool, np.bool_)) or not isinstance(n, numbers.Integral):
+        raise TypeError(f"n must be a non-negative int, got {n!r}")
+    if n < 0:
+        raise InvalidOptionError(f"n must be a non-negative int, got {n!r}")
     if min_distance is None:
         min_distance = min(grid.shape) / 2
     if isinstance(min_distance, (bool, np.bool_)) or not isinstance(min_distance, numbers.Real) \
             or not np.isfinite(min_distance) or min_distance < 0:
-        raise InvalidQueryError(f"min_distance must be a finite number >= 0, got {min_distance!r}")
+        raise InvalidOptionError(f"min_distance must be a finite number >= 0, got {min_distance!r}")
     if isinstance(min_clearance, (bool, np.bool_)) or not isinstance(min_clearance, numbers.Integral) \
             or min_clearance < 0:
-        raise InvalidQueryError(f"min_clearance must be an int >= 0, got {min_clearance!r}")
+        raise InvalidOptionError(f"min_clearance must be an int >= 0, got {min_clearance!r}")
     gen = as_rng(seed, rng)
     labels, count = free_region(grid)
     if count == 0:

@@ -12,10 +12,12 @@ the definitions are:
   segment-to-square distances, not from cell centres: a path through the
   centres of the cells next to a wall has body clearance 0.5, not 1.
 * **Collision.**  A disc robot of radius ``r`` whose centre follows the
-  polyline collides when the body clearance is *less* than ``r`` (by more
-  than 1e-9 cells): touching is not a collision, so a robot of radius 0.5
-  just fits along a wall, and on an 8-connected path without corner cutting
-  it never collides.
+  polyline collides when its *body gap* (body clearance minus ``r``) is at
+  most :data:`CONTACT_TOL` (``1e-9`` cells): **contact is a collision**.  So
+  a robot of radius 0.5 cells moving along a wall through the centres of the
+  cells next to it (body clearance 0.5, gap 0) collides; one of radius
+  ``0.5 - 2e-9`` does not.  The tolerance only absorbs rounding in the
+  geometry; it is far below any physical margin.
 * **Tracking noise.**  :func:`collision_probability` moves every interior
   vertex of the polyline sideways (perpendicular to the local direction of
   travel, the direction from the previous to the next vertex) by an
@@ -32,7 +34,7 @@ Examples
 >>> path = [(0, 0), (0, 1), (0, 2)]          # along the wall
 >>> body_clearance(g, path)
 0.5
->>> sn.collides(g, path, 0.5), sn.collides(g, path, 0.6)
+>>> sn.collides(g, path, 0.4), sn.collides(g, path, 0.5)     # contact collides
 (False, True)
 """
 
@@ -43,61 +45,78 @@ from dataclasses import dataclass
 import numpy as np
 from numba import njit
 
-from .errors import InvalidGridError, InvalidQueryError
+from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 from .metrics import as_path
+from .rng import as_rng
 
-__all__ = ["DiscRobot", "body_clearance", "collides", "collision_probability",
-           "wilson_interval", "EPS"]
+__all__ = ["DiscRobot", "CollisionEstimate", "body_clearance", "collides", "collision_probability",
+           "noisy_clearances", "wilson_interval", "CONTACT_TOL", "TURTLEBOT3_BURGER",
+           "TURTLEBOT3_WAFFLE", "polyline_body_clearance", "noisy_polyline_clearances"]
 
-#: Tolerance, in cells, below which a distance counts as touching, not colliding.
-EPS = 1e-9
-_UNITS = ("cells", "m")
+#: Contact tolerance in cells: a body gap (clearance minus radius) ``<= CONTACT_TOL`` is a collision.
+CONTACT_TOL = 1e-9
+
+
+def _real(value, name, *, positive=False):
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a number, got {value!r}")
+    v = float(value)
+    if not math.isfinite(v) or v < 0 or (positive and v == 0):
+        raise InvalidOptionError(f"{name} must be a finite number {'>' if positive else '>='} 0, got {value!r}")
+    return v
 
 
 @dataclass(frozen=True)
 class DiscRobot:
-    """A round robot of a given radius.
+    """A round robot, its radius given in metres or in cells (exactly one).
 
     Parameters
     ----------
-    radius : float
-        Radius, >= 0.
-    units : {"cells", "m"}
-        Unit of ``radius`` (and of ``sigma`` where a robot is given).
+    radius_m : float, optional
+        Radius in metres (converted with the grid's ``resolution``).
+    radius_cells : float, optional
+        Radius in cells.
+    name : str
+        A label for tables and plots.
 
     Examples
     --------
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[0, 1]], resolution=0.05)
-    >>> sn.DiscRobot(0.1, units="m").radius_cells(g)
+    >>> sn.DiscRobot(radius_m=0.1).in_cells(g)
     2.0
+    >>> TURTLEBOT3_WAFFLE.radius_m
+    0.22
     """
 
-    radius: float
-    units: str = "cells"
+    radius_m: float = None
+    radius_cells: float = None
+    name: str = ""
 
     def __post_init__(self):
-        r = self.radius
-        if isinstance(r, (bool, np.bool_)) or not isinstance(r, numbers.Real) or not math.isfinite(r) or r < 0:
-            raise InvalidGridError(f"radius must be a finite number >= 0, got {r!r}")
-        if self.units not in _UNITS:
-            raise InvalidGridError(f"units must be one of {_UNITS}, got {self.units!r}")
-        object.__setattr__(self, "radius", float(r))
+        if (self.radius_m is None) == (self.radius_cells is None):
+            raise TypeError("give exactly one of radius_m= and radius_cells=")
+        field = "radius_m" if self.radius_m is not None else "radius_cells"
+        object.__setattr__(self, field, _real(getattr(self, field), field))
 
-    def to_cells(self, value, grid):
-        """``value`` (in this robot's units) in cells of ``grid``."""
-        return float(value) / grid.resolution if self.units == "m" else float(value)
-
-    def radius_cells(self, grid):
+    def in_cells(self, grid):
         """The radius in cells of ``grid``."""
-        return self.to_cells(self.radius, grid)
+        if self.radius_cells is not None:
+            return self.radius_cells
+        return self.radius_m / grid.resolution
 
 
-def _robot(robot_or_radius):
-    if isinstance(robot_or_radius, DiscRobot):
-        return robot_or_radius
-    return DiscRobot(robot_or_radius)
+#: TurtleBot3 Burger, radius 0.105 m (the ``robot_radius`` of its Nav2 configuration).
+TURTLEBOT3_BURGER = DiscRobot(radius_m=0.105, name="TurtleBot3 Burger")
+#: TurtleBot3 Waffle, radius 0.22 m (the ``robot_radius`` of its Nav2 configuration).
+TURTLEBOT3_WAFFLE = DiscRobot(radius_m=0.22, name="TurtleBot3 Waffle")
+
+
+def _radius_cells(robot_or_radius_cells, grid):
+    if isinstance(robot_or_radius_cells, DiscRobot):
+        return robot_or_radius_cells.in_cells(grid)
+    return _real(robot_or_radius_cells, "radius_cells")
 
 
 # ------------------------------------------------------------- kernels
@@ -296,23 +315,23 @@ def body_clearance(grid, path, *, distance=None):
 
         distance = obstacle_distance(grid, metric="euclidean")
     # point-to-square <= centre-to-centre - 0.5: an exact cap for the window
-    return _body_fast(occ, p, distance[p[:, 0], p[:, 1]])
+    return polyline_body_clearance(occ, p, distance[p[:, 0], p[:, 1]])
 
 
-def collides(grid, path, robot_or_radius):
-    """Whether a disc robot following ``path`` hits a real obstacle.
+def collides(grid, path, robot_or_radius_cells):
+    """Whether a disc robot following ``path`` touches or hits a real obstacle.
 
     Parameters
     ----------
     grid : Grid
     path : array_like, shape (n, 2)
-    robot_or_radius : DiscRobot or float
+    robot_or_radius_cells : DiscRobot or float
         A robot, or a radius in cells.
 
     Returns
     -------
     bool
-        ``body_clearance < radius - EPS``: touching is not a collision.
+        ``body_clearance - radius <= CONTACT_TOL``: contact is a collision.
 
     Examples
     --------
@@ -320,15 +339,17 @@ def collides(grid, path, robot_or_radius):
     >>> g = sn.Grid.from_codes([[0, 0, 0], [0, 0, 0], [0, 0, 1]])
     >>> collides(g, [(0, 0), (1, 1)], 0.70), collides(g, [(0, 0), (1, 1)], 0.71)
     (False, True)
+    >>> collides(g, [(0, 0), (1, 1)], sn.DiscRobot(radius_cells=2 ** -0.5))   # exact contact
+    True
     """
-    robot = _robot(robot_or_radius)
+    r = _radius_cells(robot_or_radius_cells, grid)
     p = _check(grid, path)
-    r = robot.radius_cells(grid)
-    if r <= EPS or not grid.occupied.any():
+    if not grid.occupied.any():
         return False
     xs = p[:, 0].astype(np.float64)
     ys = p[:, 1].astype(np.float64)
-    return bool(_polyline_clearance(xs, ys, grid.occupied, r, r - EPS) < r - EPS)
+    limit = r + CONTACT_TOL
+    return bool(_polyline_clearance(xs, ys, grid.occupied, limit + CONTACT_TOL, limit) <= limit)
 
 
 def wilson_interval(successes, n, *, z=1.959963984540054):
@@ -357,60 +378,116 @@ def wilson_interval(successes, n, *, z=1.959963984540054):
     return lo, hi
 
 
-def _body_fast(occ, path, dv):
-    """:func:`body_clearance` without validation (``dv``: centre distances of the path cells)."""
-    reach = float(dv.min()) - 0.5 + 1e-6
+def polyline_body_clearance(occupied, path, centre_distance):
+    """:func:`body_clearance` without validation, for inner loops.
+
+    Parameters
+    ----------
+    occupied : ndarray of bool
+        ``grid.occupied``.
+    path : ndarray of int, shape (n, 2)
+        A valid path on that grid (not checked).
+    centre_distance : ndarray of float, shape (n,)
+        Euclidean centre distance of each path cell to the nearest obstacle
+        cell (``obstacle_distance(grid, metric="euclidean")[path.T]``).
+
+    Returns
+    -------
+    float
+        As :func:`body_clearance` (0.0 when the path touches an obstacle).
+    """
+    reach = float(np.min(centre_distance)) - 0.5 + 1e-6
     if reach <= 0:
         return 0.0
     xs = path[:, 0].astype(np.float64)
     ys = path[:, 1].astype(np.float64)
-    return float(min(_polyline_clearance(xs, ys, occ, reach, 0.0), reach))
+    return float(min(_polyline_clearance(xs, ys, occupied, reach, 0.0), reach))
 
 
-def _noisy_fast(occ, path, dv, sigma, n_samples, rng, reach, stop):
-    """:func:`noisy_clearances` without validation."""
-    offsets = rng.standard_normal((int(n_samples), max(len(path) - 2, 0))) * float(sigma)
+def noisy_polyline_clearances(occupied, path, centre_distance, offsets, reach, stop=0.0):
+    """Body clearances of noisy copies of ``path``, without validation.
+
+    ``offsets`` (shape ``(m, n - 2)``, cells) moves each interior vertex of
+    copy ``i`` sideways by ``offsets[i]``.  A value is exact when it lies in
+    ``[stop, reach)``; values at or above ``reach`` read ``reach``, values
+    below ``stop`` are some value below ``stop``.  See
+    :func:`noisy_clearances` for the validated version.
+    """
     xs = path[:, 0].astype(np.float64)
     ys = path[:, 1].astype(np.float64)
-    return _noisy_clearances(xs, ys, np.ascontiguousarray(dv, dtype=np.float64), offsets, occ,
+    return _noisy_clearances(xs, ys, np.ascontiguousarray(centre_distance, dtype=np.float64),
+                             np.ascontiguousarray(offsets, dtype=np.float64), occupied,
                              float(reach), float(stop))
 
 
-def noisy_clearances(grid, path, sigma, n_samples, rng, reach, stop=0.0, *, distance=None):
+def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0, *, distance=None):
     """Body clearances of ``n_samples`` noisy copies of ``path``.
 
     The building block of :func:`collision_probability`, exposed so that a
-    study can evaluate several radii on one set of samples.  ``sigma`` is in
-    cells.  Offsets are drawn as one ``(n_samples, len(path) - 2)`` block of
-    ``rng.standard_normal``.  A value is exact when it lies in
-    ``[stop, reach)``; values at or above ``reach`` read ``reach``, values
-    below ``stop`` are some value below ``stop``.  ``distance`` is the
-    Euclidean :func:`safenav.obstacle_distance` of ``grid``, if at hand.
+    study can evaluate several radii on one set of samples.  ``sigma_cells``
+    is the lateral noise in cells.  Offsets are drawn as one
+    ``(n_samples, len(path) - 2)`` block of ``rng.standard_normal``.  A value
+    is exact when it lies in ``[stop, reach)``; values at or above ``reach``
+    read ``reach``, values below ``stop`` are some value below ``stop``.
+    ``distance`` is the Euclidean :func:`safenav.obstacle_distance` of
+    ``grid``, if at hand.
     """
     p = _check(grid, path)
+    z = rng.standard_normal((int(n_samples), max(len(p) - 2, 0)))
     if not grid.occupied.any():
-        rng.standard_normal((int(n_samples), max(len(p) - 2, 0)))  # same stream either way
         return np.full(int(n_samples), float(reach))
     if distance is None:
         from .inflation import obstacle_distance
 
         distance = obstacle_distance(grid, metric="euclidean")
-    return _noisy_fast(grid.occupied, p, distance[p[:, 0], p[:, 1]], sigma, n_samples, rng, reach, stop)
+    return noisy_polyline_clearances(grid.occupied, p, distance[p[:, 0], p[:, 1]],
+                                     z * float(sigma_cells), reach, stop)
 
 
-def collision_probability(grid, path, radius, *, sigma, n_samples=1000, seed=None, rng=None):
+@dataclass(frozen=True)
+class CollisionEstimate:
+    """A Monte Carlo collision probability (:func:`collision_probability`).
+
+    Attributes
+    ----------
+    p : float
+        Fraction of the ``n`` noisy runs that touch or hit an obstacle.
+    lo, hi : float
+        Wilson 95% interval of ``p``.
+    n : int
+        Samples drawn.
+    hits : int
+        Samples that collided.
+    radius_cells, sigma_cells : float
+        The robot radius and the lateral noise, in cells.
+    message : str
+        One sentence saying the above.
+    """
+
+    p: float
+    lo: float
+    hi: float
+    n: int
+    hits: int
+    radius_cells: float
+    sigma_cells: float
+    message: str
+
+
+def collision_probability(grid, path, robot_or_radius_cells, *, sigma_cells=None, sigma_m=None,
+                          n_samples=1000, seed=None, rng=None, **old):
     """Monte Carlo probability that a robot tracking ``path`` with lateral noise collides.
 
     Parameters
     ----------
     grid : Grid
     path : array_like, shape (n, 2)
-    radius : DiscRobot or float
-        Robot, or radius in cells.
-    sigma : float
+    robot_or_radius_cells : DiscRobot or float
+        A robot (radius in metres or cells), or a radius in cells.
+    sigma_cells, sigma_m : float
         Standard deviation of the lateral offset of each interior vertex, in
-        the robot's units (cells for a bare radius); ``0`` gives the
-        deterministic :func:`collides`.
+        cells or in metres (give exactly one); ``0`` gives the deterministic
+        :func:`collides`.
     n_samples : int
         Number of noisy copies (>= 1).
     seed, rng
@@ -418,32 +495,43 @@ def collision_probability(grid, path, radius, *, sigma, n_samples=1000, seed=Non
 
     Returns
     -------
-    p : float
-        Fraction of samples with body clearance below the radius.
-    (lo, hi) : (float, float)
-        Wilson 95% interval of ``p``.
+    CollisionEstimate
+        ``.p`` with its Wilson 95% interval ``.lo``, ``.hi``.  Contact is a
+        collision (see the module notes).
 
     Examples
     --------
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
     >>> path = [(0, c) for c in range(5)]
-    >>> p, (lo, hi) = collision_probability(g, path, 0.5, sigma=0.2, n_samples=2000, seed=0)
-    >>> 0.8 < p < 0.9, lo < p < hi                   # 1 - 0.5**3 = 0.875
-    (True, True)
+    >>> est = collision_probability(g, path, 0.4, sigma_cells=0.2, n_samples=4000, seed=0)
+    >>> q = 1 - (1 - 0.3085) ** 3     # 3 vertices, each >= 0.1 cells towards the wall w.p. P(z > 0.5)
+    >>> est.lo < q < est.hi, est.n
+    (True, 4000)
+    >>> collision_probability(g, path, 0.5, sigma_cells=0.0, n_samples=5, seed=0).p   # contact
+    1.0
     """
-    from .generators import as_rng
-
-    robot = _robot(radius)
+    if old:
+        name = next(iter(old))
+        hint = {"sigma": "sigma_cells= (or sigma_m=)", "radius": "robot_or_radius_cells"}.get(name)
+        raise TypeError(f"collision_probability() got an unexpected keyword argument {name!r}"
+                        + (f"; use {hint}" if hint else ""))
+    r = _radius_cells(robot_or_radius_cells, grid)
     p = _check(grid, path)
-    if isinstance(sigma, (bool, np.bool_)) or not isinstance(sigma, numbers.Real) \
-            or not math.isfinite(sigma) or sigma < 0:
-        raise InvalidGridError(f"sigma must be a finite number >= 0, got {sigma!r}")
-    if isinstance(n_samples, (bool, np.bool_)) or not isinstance(n_samples, numbers.Integral) or n_samples < 1:
-        raise InvalidGridError(f"n_samples must be an int >= 1, got {n_samples!r}")
+    if (sigma_cells is None) == (sigma_m is None):
+        raise TypeError("give exactly one of sigma_cells= and sigma_m=")
+    s = _real(sigma_cells, "sigma_cells") if sigma_m is None else _real(sigma_m, "sigma_m") / grid.resolution
+    if isinstance(n_samples, (bool, np.bool_)) or not isinstance(n_samples, numbers.Integral):
+        raise TypeError(f"n_samples must be an int >= 1, got {n_samples!r}")
+    if n_samples < 1:
+        raise InvalidOptionError(f"n_samples must be an int >= 1, got {n_samples!r}")
     gen = as_rng(seed, rng)
-    r = robot.radius_cells(grid)
-    s = robot.to_cells(sigma, grid)
-    clear = noisy_clearances(grid, p, s, n_samples, gen, reach=r, stop=r - EPS)
-    hits = int(np.count_nonzero(clear < r - EPS)) if r > EPS else 0
-    return hits / int(n_samples), wilson_interval(hits, int(n_samples))
+    limit = r + CONTACT_TOL
+    clear = noisy_clearances(grid, p, s, n_samples, gen, reach=limit + CONTACT_TOL, stop=limit)
+    n = int(n_samples)
+    hits = int(np.count_nonzero(clear <= limit))
+    lo, hi = wilson_interval(hits, n)
+    msg = (f"{hits} of {n} noisy runs ({100 * hits / n:.1f}%, 95% CI {100 * lo:.1f}-{100 * hi:.1f}%) "
+           f"of a robot of radius {r:g} cells with lateral noise sigma = {s:g} cells touch or hit "
+           "an obstacle")
+    return CollisionEstimate(hits / n, lo, hi, n, hits, r, s, msg)

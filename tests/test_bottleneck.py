@@ -26,10 +26,27 @@ def _cases(n_maps, shape=(16, 16)):
             yield g, s, t
 
 
+def _k_star(g, s, t, **kw):
+    lim = max_safe_inflation(g, s, t, **kw)
+    assert (lim.closes_at is None) == (lim.layers == math.inf)
+    if lim.layers is None:
+        assert lim.closes_at == 0
+        return -1
+    if lim.closes_at is not None:
+        assert lim.closes_at == lim.layers + 1
+    return lim.layers
+
+
+def _disc(g, r):
+    """The virtual cells of a Euclidean disc inflation of radius ``r`` cells."""
+    d = sn.obstacle_distance(g, metric="euclidean")
+    return g.replace(virtual=(d <= r + 1e-9) & ~g.occupied)
+
+
 def test_rings_agree_with_astar_for_every_k_on_200_maps():
     checked = closed = 0
     for g, s, t in _cases(200):
-        k_star = max_safe_inflation(g, s, t)
+        k_star = _k_star(g, s, t)
         for k in range(0, 7):
             assert _has_path(sn.inflate(g, layers=k), s, t) == (k <= k_star), (g, s, t, k, k_star)
             checked += 1
@@ -39,35 +56,46 @@ def test_rings_agree_with_astar_for_every_k_on_200_maps():
 
 def test_corner_cutting_variant_agrees_too():
     for g, s, t in _cases(60, shape=(12, 12)):
-        k_star = max_safe_inflation(g, s, t, corner_cutting=True)
+        k_star = _k_star(g, s, t, corner_cutting=True)
         for k in range(0, 5):
             assert _has_path(sn.inflate(g, layers=k), s, t, corner_cutting=True) == (k <= k_star)
 
 
 def test_euclidean_radius_is_the_critical_radius():
     for g, s, t in list(_cases(100))[::2]:
-        w = max_safe_radius(g, s, t)
+        lim = max_safe_radius(g, s, t)
+        assert lim.radius_m == lim.radius_cells      # resolution 1
+        w = 0.0 if lim.radius_cells is None else lim.radius_cells
         if w > 0:
-            assert _has_path(sn.inflate(g, radius=w - 1e-6), s, t)
-        assert not _has_path(sn.inflate(g, radius=w), s, t)
+            assert _has_path(_disc(g, w - 1e-6), s, t)
+        assert not _has_path(_disc(g, w), s, t)
         # the Euclidean and Chebyshev fields give the same answer for k rings under their metric
-        k = max_safe_inflation(g, s, t, metric="euclidean")
+        k = _k_star(g, s, t, metric="euclidean")
         assert k == (int(math.ceil(w - 1e-9)) - 1)
 
 
 def test_units_edge_cases_and_values():
     g = sn.Grid.from_codes([[1, 0, 0, 0, 1]], resolution=0.5)
-    assert max_safe_radius(g, (0, 1), (0, 3)) == 0.5
+    lim = max_safe_radius(g, (0, 1), (0, 3))
+    assert (lim.radius_m, lim.radius_cells) == (0.5, 1.0) and "0.5 m" in lim.message
     assert bottleneck_value(g, (0, 2), (0, 2)) == 2.0          # start == goal: its own clearance
-    assert max_safe_inflation(g, (0, 2), (0, 2)) == 1
-    assert max_safe_inflation(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 2)) == -1
-    assert max_safe_inflation(sn.Grid(np.zeros((3, 3), bool)), (0, 0), (2, 2)) == math.inf
+    one = max_safe_inflation(g, (0, 2), (0, 2))
+    assert (one.layers, one.closes_at, one.message) == (1, 2, "a path exists with up to 1 ring; 2 rings close it")
+    none = max_safe_inflation(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 2))
+    assert (none.layers, none.closes_at) == (None, 0) and "even without" in none.message
+    r0 = max_safe_radius(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 2))
+    assert (r0.radius_m, r0.radius_cells) == (None, None)
+    free = max_safe_inflation(sn.Grid(np.zeros((3, 3), bool)), (0, 0), (2, 2))
+    assert (free.layers, free.closes_at) == (math.inf, None)
+    assert max_safe_radius(sn.Grid(np.zeros((3, 3), bool)), (0, 0), (2, 2)).radius_m == math.inf
     # virtual cells in the input are ignored: inflation comes from real obstacles only
     wall = sn.Grid.from_codes([[0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
-    assert max_safe_inflation(sn.inflate(wall, layers=2), (0, 0), (0, 4)) == max_safe_inflation(wall, (0, 0), (0, 4)) == 2
+    assert max_safe_inflation(sn.inflate(wall, layers=2), (0, 0), (0, 4)) == max_safe_inflation(wall, (0, 0), (0, 4))
+    assert max_safe_inflation(wall, (0, 0), (0, 4)).layers == 2
     with pytest.raises(sn.InvalidQueryError):
         max_safe_inflation(wall, (0, 0), (9, 9))
-    with pytest.raises(sn.InvalidGridError):
+    # InvalidGridError until inflation.check_metric (InvalidOptionError) lands
+    with pytest.raises((sn.InvalidGridError, sn.InvalidOptionError), match="metric"):
         max_safe_inflation(wall, (0, 0), (0, 4), metric="manhattan")
-    with pytest.raises(sn.InvalidGridError):
+    with pytest.raises(sn.InvalidOptionError):
         bottleneck_value(wall, (0, 0), (0, 4), distance=np.zeros((2, 2)))

@@ -31,11 +31,19 @@ FROZEN_SEED0 = "c9ab3c7e28c4f470"
 def test_seed_sequence_and_rng_are_accepted():
     ss = np.random.SeedSequence(3, spawn_key=(5,))
     assert random_map(seed=ss) == random_map(rng=np.random.Generator(np.random.PCG64(ss)))
-    with pytest.raises(sn.InvalidGridError, match="not both"):
+    with pytest.raises(sn.InvalidOptionError, match="not both"):
         random_map(seed=1, rng=np.random.default_rng(1))
-    for bad in (-1, 1.5, "1", True):
-        with pytest.raises(sn.InvalidGridError, match="seed"):
+    with pytest.raises(sn.InvalidOptionError, match="seed"):
+        random_map(seed=-1)
+    for bad in (1.5, "1", True):
+        with pytest.raises(TypeError, match="seed"):
             random_map(seed=bad)
+    with pytest.raises(TypeError, match="rng"):
+        random_map(rng=3)
+    # one implementation, importable from both places (robot uses the low-level one)
+    from safenav import generators, rng
+
+    assert generators.as_rng is rng.as_rng
 
 
 @pytest.mark.parametrize("density", [0.0, 0.1, 0.2, 0.35])
@@ -88,7 +96,8 @@ def test_shapes_look_different():
     (dict(max_size=1), "max_size"),
 ])
 def test_random_map_validation(kwargs, match):
-    with pytest.raises(sn.InvalidGridError, match=match):
+    # a bad value is an InvalidOptionError, a wrong type a TypeError
+    with pytest.raises((sn.InvalidOptionError, TypeError), match=match):
         random_map(**{"seed": 0, **kwargs})
 
 
@@ -134,7 +143,7 @@ def test_queries_impossible_and_edge_cases():
         random_queries(sn.Grid.from_codes([[0, 0, 1, 0, 0]]), 1, min_distance=1, min_clearance=3, seed=0)
     for kwargs in (dict(n=-1), dict(n=1.5), dict(min_distance=-1), dict(min_clearance=-1),
                    dict(min_distance=float("inf"))):
-        with pytest.raises(sn.InvalidQueryError):
+        with pytest.raises((sn.InvalidOptionError, TypeError)):
             random_queries(g, **{"n": 1, "min_distance": 1, **kwargs})
     with pytest.raises(TypeError):
         random_queries(np.zeros((3, 3)), 1)

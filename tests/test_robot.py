@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.robot import (EPS, _noisy_clearances, _polyline_clearance, _seg_box_dist,
-                           body_clearance, noisy_clearances, wilson_interval)
+from safenav.robot import (CONTACT_TOL, _noisy_clearances, _polyline_clearance, _seg_box_dist,
+                           body_clearance, noisy_clearances, polyline_body_clearance, wilson_interval)
 
 
 def _box_point_dist(px, py, cx, cy):
@@ -45,10 +45,11 @@ def test_path_exactly_half_a_cell_from_a_wall():
                             [1, 1, 1, 1]])
     path = [(0, 0), (0, 1), (0, 2), (0, 3)]
     assert body_clearance(g, path) == pytest.approx(0.5)
-    assert not sn.collides(g, path, 0.5)            # touching is not a collision
-    assert sn.collides(g, path, 0.5 + 1e-6)
-    assert not sn.collides(g, path, sn.DiscRobot(0.025, units="m")) and \
-        sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(0.026, units="m"))
+    assert sn.collides(g, path, 0.5)                # contact is a collision
+    assert not sn.collides(g, path, 0.5 - 1e-8)     # clear of the tolerance
+    assert sn.collides(g, path, 0.5 - 0.5 * CONTACT_TOL)
+    assert not sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(radius_m=0.024)) and \
+        sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(radius_m=0.025))
 
 
 def test_diagonal_past_a_corner_and_corner_cut():
@@ -60,7 +61,7 @@ def test_diagonal_past_a_corner_and_corner_cut():
     assert sn.collides(g, [(0, 0), (1, 1)], 0.7072)
     h = sn.Grid.from_codes([[0, 1], [1, 0]])        # a corner cut touches both squares
     assert body_clearance(h, [(0, 0), (1, 1)]) == 0.0
-    assert sn.collides(h, [(0, 0), (1, 1)], 0.01)
+    assert sn.collides(h, [(0, 0), (1, 1)], 0.0)    # even a point robot touches
 
 
 def test_body_clearance_is_never_above_centre_clearance_minus_half():
@@ -88,11 +89,23 @@ def test_no_obstacles_and_validation():
         sn.collides(g, np.zeros((0, 2), int), 0.5)
     with pytest.raises(sn.InvalidQueryError):
         sn.collides(g, [(0, 0), (5, 5)], 0.5)
-    for bad in (-1.0, float("nan"), "1", True):
-        with pytest.raises(sn.InvalidGridError):
-            sn.DiscRobot(bad)
-    with pytest.raises(sn.InvalidGridError, match="units"):
-        sn.DiscRobot(1.0, units="ft")
+    for bad in (-1.0, float("nan"), float("inf")):
+        with pytest.raises(sn.InvalidOptionError, match="radius_m"):
+            sn.DiscRobot(radius_m=bad)
+        with pytest.raises(sn.InvalidOptionError, match="radius_cells"):
+            sn.collides(g, [(0, 0)], bad)
+    for bad in ("1", True):
+        with pytest.raises(TypeError):
+            sn.DiscRobot(radius_cells=bad)
+    with pytest.raises(TypeError, match="exactly one"):
+        sn.DiscRobot()
+    with pytest.raises(TypeError, match="exactly one"):
+        sn.DiscRobot(radius_m=0.1, radius_cells=2)
+    from safenav.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
+
+    g5 = g.replace(resolution=0.05)
+    assert TURTLEBOT3_BURGER.in_cells(g5) == pytest.approx(2.1)
+    assert TURTLEBOT3_WAFFLE.in_cells(g5) == pytest.approx(4.4)
 
 
 def test_wilson_interval_known_values():
@@ -107,22 +120,31 @@ def test_wilson_interval_known_values():
 def test_collision_probability_along_a_wall():
     g = sn.Grid.from_codes([[0] * 6, [1] * 6])
     path = [(0, c) for c in range(6)]
-    p, (lo, hi) = sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=4000, seed=0)
-    # 4 interior vertices, each towards the wall with probability 1/2
-    assert lo <= 1 - 0.5 ** 4 <= hi and lo < p < hi
-    assert sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=500, seed=3) == \
-        sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=500, rng=np.random.default_rng(3))
-    assert sn.collision_probability(g, path, 0.5, sigma=0.0, n_samples=10, seed=0)[0] == 0.0
-    assert sn.collision_probability(g, path, 0.6, sigma=0.0, n_samples=10, seed=0)[0] == 1.0
+    est = sn.collision_probability(g, path, 0.4999, sigma_cells=0.3, n_samples=4000, seed=0)
+    # 4 interior vertices, each towards the wall with probability 1/2 (1e-4 is 0.0003 sigma)
+    assert est.lo <= 1 - 0.5 ** 4 <= est.hi and est.lo < est.p < est.hi
+    assert (est.n, est.hits, est.radius_cells, est.sigma_cells) == (4000, round(est.p * 4000), 0.4999, 0.3)
+    assert "4000 noisy runs" in est.message
+    assert sn.collision_probability(g, path, 0.5, sigma_cells=0.3, n_samples=500, seed=3) == \
+        sn.collision_probability(g, path, 0.5, sigma_cells=0.3, n_samples=500, rng=np.random.default_rng(3))
+    assert sn.collision_probability(g, path, 0.45, sigma_cells=0.0, n_samples=10, seed=0).p == 0.0
+    assert sn.collision_probability(g, path, 0.5, sigma_cells=0.0, n_samples=10, seed=0).p == 1.0  # contact
     # far from the wall with small noise: safe; metres and cells agree
     far = sn.Grid.from_codes([[0] * 6] * 4 + [[1] * 6])
-    assert sn.collision_probability(far, path, 0.5, sigma=0.1, n_samples=200, seed=0)[0] == 0.0
+    assert sn.collision_probability(far, path, 0.5, sigma_cells=0.1, n_samples=200, seed=0).p == 0.0
     gm = g.replace(resolution=0.1)
-    assert sn.collision_probability(gm, path, sn.DiscRobot(0.05, units="m"), sigma=0.03, n_samples=300, seed=1) \
-        == sn.collision_probability(g, path, 0.5, sigma=0.3, n_samples=300, seed=1)
-    for kwargs in (dict(sigma=-1), dict(sigma=float("inf")), dict(sigma=0.1, n_samples=0)):
-        with pytest.raises(sn.InvalidGridError):
+    a = sn.collision_probability(gm, path, sn.DiscRobot(radius_m=0.04), sigma_m=0.03, n_samples=300, seed=1)
+    b = sn.collision_probability(g, path, 0.4, sigma_cells=0.3, n_samples=300, seed=1)
+    assert (a.p, a.hits) == (b.p, b.hits) and a.radius_cells == pytest.approx(0.4)
+    for kwargs in (dict(sigma_cells=-1), dict(sigma_cells=float("inf")), dict(sigma_cells=0.1, n_samples=0)):
+        with pytest.raises(sn.InvalidOptionError):
             sn.collision_probability(g, path, 0.5, **{"n_samples": 10, **kwargs})
+    with pytest.raises(TypeError, match="sigma_cells"):
+        sn.collision_probability(g, path, 0.5, sigma=0.2)       # the old keyword
+    with pytest.raises(TypeError, match="exactly one"):
+        sn.collision_probability(g, path, 0.5)
+    with pytest.raises(TypeError):
+        sn.collision_probability(g, path, 0.5, sigma_cells=0.1, n_samples=1.5)
 
 
 def test_noisy_clearances_skip_is_exact():
@@ -150,4 +172,10 @@ def test_noisy_clearances_skip_is_exact():
     # the kernel is importable with explicit arguments too
     out = _noisy_clearances(np.zeros(2), np.arange(2.0), np.full(2, 5.0), np.zeros((3, 0)),
                             np.zeros((3, 3), bool), 1.0, 0.0)
-    assert out.tolist() == [1.0, 1.0, 1.0] and EPS < 1e-6
+    assert out.tolist() == [1.0, 1.0, 1.0] and CONTACT_TOL < 1e-6
+    # the public no-validation helpers agree with the validated functions
+    g = sn.random_map((20, 20), density=0.2, seed=2)
+    s, t = sn.random_queries(g, 1, min_distance=8, seed=2)[0]
+    plan = sn.astar(g, s, t)
+    dv = sn.obstacle_distance(g, metric="euclidean")[plan.path[:, 0], plan.path[:, 1]]
+    assert polyline_body_clearance(g.occupied, plan.path, dv) == body_clearance(g, plan.path)
