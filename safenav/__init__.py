@@ -79,11 +79,14 @@ _EXPORTS = {
     "DiscRobot": "robot",
     "collides": "robot",
     "collision_probability": "robot",
+    "CollisionEstimate": "robot",
     "body_clearance": "robot",
     "wilson_interval": "robot",
     "max_safe_inflation": "bottleneck",
     "max_safe_radius": "bottleneck",
     "bottleneck_value": "bottleneck",
+    "InflationLimit": "bottleneck",
+    "RadiusLimit": "bottleneck",
     # maps and the study
     "random_map": "generators",
     "random_queries": "generators",
@@ -102,7 +105,7 @@ _EXPORTS = {
 #: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
-               "plotting", "figures", "widgets", "paths", "reproduce")
+               "plotting", "figures", "widgets", "paths", "reproduce", "study_stats", "rng")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 

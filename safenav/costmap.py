@@ -46,7 +46,7 @@ import numbers
 
 import numpy as np
 
-from .errors import InvalidGridError
+from .errors import InvalidOptionError
 from .grid import require_grid
 
 __all__ = ["nav2_costs", "soft_costmap", "LETHAL", "INSCRIBED", "MAX_NON_OBSTACLE"]
@@ -59,9 +59,10 @@ MAX_NON_OBSTACLE = 252
 def _nonneg(value, name, *, allow_none=False):
     if value is None and allow_none:
         return None
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real) \
-            or not math.isfinite(value) or value < 0:
-        raise InvalidGridError(f"{name} must be a finite number >= 0, got {value!r}")
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
+        raise TypeError(f"{name} must be a finite number >= 0, got {value!r}")
+    if not math.isfinite(value) or value < 0:
+        raise InvalidOptionError(f"{name} must be a finite number >= 0, got {value!r}")
     return float(value)
 
 
@@ -91,7 +92,7 @@ def nav2_costs(grid, *, inscribed_radius=0.0, cost_scaling_factor=3.0, inflation
     """
     require_grid(grid)
     if units not in ("cells", "m"):
-        raise InvalidGridError(f"units must be 'cells' or 'm', got {units!r}")
+        raise InvalidOptionError(f"units must be 'cells' or 'm', got {units!r}")
     scale = grid.resolution if units == "m" else 1.0
     ins = _nonneg(inscribed_radius, "inscribed_radius") / scale
     csf = _nonneg(cost_scaling_factor, "cost_scaling_factor") * scale
@@ -105,7 +106,7 @@ def nav2_costs(grid, *, inscribed_radius=0.0, cost_scaling_factor=3.0, inflation
 
         distance = obstacle_distance(grid, metric="euclidean")
     elif np.shape(distance) != grid.shape:
-        raise InvalidGridError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
+        raise InvalidOptionError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
     d = np.asarray(distance, dtype=np.float64)
     with np.errstate(over="ignore", invalid="ignore"):
         decay = np.floor(MAX_NON_OBSTACLE * np.exp(-csf * (d - ins)))

@@ -270,6 +270,81 @@ def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
     return out
 
 
+@njit(cache=True, nogil=True)
+def _segment_clearances(xs, ys, occ, cap):
+    """Body clearance of each segment of the polyline, capped at ``cap``."""
+    n = xs.shape[0]
+    out = np.empty(max(n - 1, 0))
+    sx = np.empty(2)
+    sy = np.empty(2)
+    for s in range(n - 1):
+        sx[0] = xs[s]
+        sx[1] = xs[s + 1]
+        sy[0] = ys[s]
+        sy[1] = ys[s + 1]
+        out[s] = _polyline_clearance(sx, sy, occ, cap, 0.0)
+    return out
+
+
+@njit(cache=True, nogil=True)
+def _noisy_sorted(xs, ys, seg, order, offsets, occ, reach, stop):
+    """Body clearance (capped at ``reach``) of each noisy copy of the polyline (>= 2 vertices).
+
+    ``seg[s]`` is the body clearance of base segment ``s`` (capped at
+    ``reach`` plus the largest offset) and ``order`` sorts it.  Every point
+    of noisy segment ``s`` lies within ``max(|o_s|, |o_s+1|)`` of a point of
+    the base segment (it is the base point plus a convex combination of the
+    two offset vectors), so the noisy segment is at least
+    ``seg[s] - max(|o_s|, |o_s+1|)`` from every obstacle: segments whose
+    bound is not below the best distance so far are skipped, and once even
+    ``seg[s] - max_i |o_i|`` is not, all later ones are.  Exact.
+    """
+    m = offsets.shape[0]
+    n = xs.shape[0]
+    out = np.empty(m)
+    nx = np.zeros(n)
+    ny = np.zeros(n)
+    for i in range(1, n - 1):  # unit normal of the central direction
+        ex = xs[i + 1] - xs[i - 1]
+        ey = ys[i + 1] - ys[i - 1]
+        norm = math.hypot(ex, ey)
+        if norm > 0.0:
+            nx[i] = -ey / norm
+            ny[i] = ex / norm
+    px = xs.copy()
+    py = ys.copy()
+    sx = np.empty(2)
+    sy = np.empty(2)
+    ab = np.zeros(n)
+    for k in range(m):
+        maxo = 0.0
+        for i in range(1, n - 1):
+            o = offsets[k, i - 1]
+            px[i] = xs[i] + o * nx[i]
+            py[i] = ys[i] + o * ny[i]
+            ab[i] = abs(o)
+            if ab[i] > maxo:
+                maxo = ab[i]
+        best = reach
+        for q in range(order.shape[0]):
+            s = order[q]
+            if seg[s] - maxo >= best:
+                break
+            if seg[s] - max(ab[s], ab[s + 1]) >= best:
+                continue
+            sx[0] = px[s]
+            sx[1] = px[s + 1]
+            sy[0] = py[s]
+            sy[1] = py[s + 1]
+            d = _polyline_clearance(sx, sy, occ, best, stop)
+            if d < best:
+                best = d
+            if best < stop:
+                break
+        out[k] = best
+    return out
+
+
 # ------------------------------------------------------------- public
 def _check(grid, path):
     require_grid(grid)
@@ -404,23 +479,28 @@ def polyline_body_clearance(occupied, path, centre_distance):
     return float(min(_polyline_clearance(xs, ys, occupied, reach, 0.0), reach))
 
 
-def noisy_polyline_clearances(occupied, path, centre_distance, offsets, reach, stop=0.0):
+def noisy_polyline_clearances(occupied, path, offsets, reach, stop=0.0):
     """Body clearances of noisy copies of ``path``, without validation.
 
     ``offsets`` (shape ``(m, n - 2)``, cells) moves each interior vertex of
-    copy ``i`` sideways by ``offsets[i]``.  A value is exact when it lies in
+    copy ``i`` sideways (perpendicular to the direction from the previous to
+    the next vertex) by ``offsets[i]``.  A value is exact when it lies in
     ``[stop, reach)``; values at or above ``reach`` read ``reach``, values
     below ``stop`` are some value below ``stop``.  See
     :func:`noisy_clearances` for the validated version.
     """
     xs = path[:, 0].astype(np.float64)
     ys = path[:, 1].astype(np.float64)
-    return _noisy_clearances(xs, ys, np.ascontiguousarray(centre_distance, dtype=np.float64),
-                             np.ascontiguousarray(offsets, dtype=np.float64), occupied,
-                             float(reach), float(stop))
+    offsets = np.ascontiguousarray(offsets, dtype=np.float64)
+    if len(xs) < 2:
+        return _noisy_clearances(xs, ys, np.full(len(xs), np.inf), offsets, occupied, float(reach), float(stop))
+    cap = float(reach) + (float(np.abs(offsets).max()) if offsets.size else 0.0)
+    seg = _segment_clearances(xs, ys, occupied, cap)
+    order = np.argsort(seg, kind="stable")
+    return _noisy_sorted(xs, ys, seg, order, offsets, occupied, float(reach), float(stop))
 
 
-def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0, *, distance=None):
+def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0):
     """Body clearances of ``n_samples`` noisy copies of ``path``.
 
     The building block of :func:`collision_probability`, exposed so that a
@@ -429,19 +509,12 @@ def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0, *
     ``(n_samples, len(path) - 2)`` block of ``rng.standard_normal``.  A value
     is exact when it lies in ``[stop, reach)``; values at or above ``reach``
     read ``reach``, values below ``stop`` are some value below ``stop``.
-    ``distance`` is the Euclidean :func:`safenav.obstacle_distance` of
-    ``grid``, if at hand.
     """
     p = _check(grid, path)
     z = rng.standard_normal((int(n_samples), max(len(p) - 2, 0)))
     if not grid.occupied.any():
         return np.full(int(n_samples), float(reach))
-    if distance is None:
-        from .inflation import obstacle_distance
-
-        distance = obstacle_distance(grid, metric="euclidean")
-    return noisy_polyline_clearances(grid.occupied, p, distance[p[:, 0], p[:, 1]],
-                                     z * float(sigma_cells), reach, stop)
+    return noisy_polyline_clearances(grid.occupied, p, z * float(sigma_cells), reach, stop)
 
 
 @dataclass(frozen=True)

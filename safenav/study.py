@@ -1,38 +1,56 @@
 """The random-map study: does inflation buy safety, and at what price?
 
 :func:`sweep` draws random maps (:func:`safenav.random_map`), random queries
-on each, and plans every query with every method:
+on each, and plans every query with every *setting*:
 
 ``classical``
-    A* on the bare map (``k = 0``).
+    A* on the bare map (``k = 0``), the kernel's own tie rule.
+``classical_far`` / ``classical_near``
+    The same shortest length, but among equally short paths the one a
+    clearance-seeking (``far``) or clearance-avoiding (``near``) tie-break
+    picks: per-cell weights ``1 + 1e-6 * f(d)`` with ``f = 1 / d**2`` or
+    ``d / (d + 1)`` (``d`` the centre distance to the nearest obstacle); the
+    perturbation is far below the smallest difference between two path
+    lengths on these maps, and every such path is checked to have the
+    classical length.  They bracket the classical baseline, so that no
+    conclusion hinges on which of several shortest paths A* returns.
 ``rings_<k>``
-    The paper's virtual obstacles: ``k`` Chebyshev rings (``inflate(layers=k)``).
+    The paper's virtual obstacles: ``k`` Chebyshev rings.
+``classical_cc`` / ``rings_<k>_cc``
+    The same with the paper's literal move rule: diagonal steps may cut an
+    obstacle corner (``corner_cutting=True``); their ``length_ratio`` is
+    against ``classical_cc`` (when planned).
 ``radius_<r>``
-    A Euclidean disc of radius ``r`` cells (``inflate(radius=r)``).
+    A Euclidean disc of radius ``r`` cells around every obstacle cell.
 ``soft_<c>``
     Nav2-style soft cost (:func:`safenav.soft_costmap`) with cost scaling
-    factor ``c`` per cell, inscribed radius ``soft_inscribed`` cells (blocked,
+    factor ``c`` per cell, inscribed radius ``soft_inscribed_cells`` (blocked,
     as Nav2 does) and weight ``1 + soft_alpha * cost / 252``.
 
-Queries are *strict*: a method whose rings cover the start or goal has no
-path (``reason="endpoint_in_zone"``), as ``Planner(on_virtual="raise")``
-would say.  By default queries are drawn with both endpoints at least
-``max(layers) + 1`` king moves from any obstacle (``endpoint_clearance``),
-so no tested zone covers them and a failure always means a closed passage;
-a map that admits no such query is redrawn (column ``redraws``), which
-slightly favours maps with open areas.  (``on_virtual="escape"`` is not
-used: it accepts a path made only of virtual cells, so for thick rings it
-degenerates to the classical path.)
+Every found path is followed by disc robots of each radius in
+``robot_radii_cells`` under lateral tracking noise of each ``sigmas_cells``
+(:mod:`safenav.robot`; **contact is a collision**: body gap ``<= 1e-9``
+cells).  Column ``pcoll_s<sigma>_r<r>`` is the fraction of ``n_samples``
+noisy runs that collide; for ``sigma = 0`` it is the deterministic 0/1.  All
+sigmas of one path share one block of standard normal draws (common random
+numbers), so the sweep over sigma is smooth.
 
-Every row is one map x query x method; see :data:`COLUMNS`.  The work is cut
-into chunks of maps, each seeded from ``(seed, map_id)`` alone, so the result
-does not depend on the executor or the chunking; chunks are cached on disk
-so that an interrupted sweep resumes.
+Queries are *strict*: both endpoints are drawn at least
+``max(layers, radii) + 1`` king moves from any obstacle
+(``endpoint_clearance``), so no tested zone covers them and a failure always
+means a closed passage; a map that admits no such query is redrawn (column
+``redraws``).  Each map is seeded from ``(seed, map_id)`` alone, so the rows
+do not depend on the executor or the chunking.
+
+The statistics (paired comparisons, bootstrap intervals, the sensitivity
+table and the verdict) are in :mod:`safenav.study_stats`;
+:func:`reproduce_tables` recomputes every committed study table.
 
 Examples
 --------
 >>> import safenav as sn
->>> df = sn.sweep(2, 2, layers=(0, 1), radii=(), soft=(), progress=False, executor="serial")
+>>> df = sn.sweep(2, 2, layers=(0, 1), radii_cells=(), soft=(), cc_layers=(), tie_breaks=False,
+...               progress=False, executor="serial")
 >>> sorted(df["method"].unique()), len(df)
 (['classical', 'rings_1'], 8)
 """
@@ -40,6 +58,7 @@ Examples
 import hashlib
 import json
 import math
+import numbers
 import os
 import time
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -49,66 +68,108 @@ import numpy as np
 import pandas as pd
 
 from . import __version__
-from .errors import InvalidGridError, InvalidQueryError
+from .errors import InvalidOptionError, InvalidQueryError
 
-__all__ = ["sweep", "summarize", "run_default_study", "study_key", "DEFAULT_STUDY", "COLUMNS",
-           "DEFAULT_STUDY_FILE"]
+__all__ = ["sweep", "summarize", "run_default_study", "reproduce_tables", "robot_study",
+           "study_key", "default_workers", "pcoll_column", "DEFAULT_STUDY", "ROBOT_STUDY",
+           "COLUMNS", "DEFAULT_STUDY_FILE", "TABLES"]
 
 #: Parameters of the default study (:func:`run_default_study`).
 DEFAULT_STUDY = dict(
     n_maps=1000, queries_per_map=5, shape=(50, 50), density=0.2, min_distance=25.0,
-    endpoint_clearance=None, layers=(0, 1, 2, 3, 4, 5), radii=(1.0, 1.5, 2.0, 2.5),
-    soft=(0.5, 1.0, 2.0), soft_alpha=10.0, soft_inscribed=0.5, robot_radii=(0.5, 1.0, 1.5),
-    sigma=0.2, n_samples=64, planner_method="astar", seed=0,
+    endpoint_clearance=None, layers=(0, 1, 2, 3, 4, 5), cc_layers=(0, 1, 2),
+    radii_cells=(1.0, 1.5, 2.0, 2.5), soft=(0.5, 1.0, 2.0), soft_alpha=10.0,
+    soft_inscribed_cells=0.5, robot_radii_cells=(0.3, 0.5, 1.0, 1.5, 2.0),
+    sigmas_cells=(0.0, 0.05, 0.1, 0.2, 0.3, 0.5), n_samples=32, tie_breaks=True,
+    planner_method="astar", seed=0,
 )
 #: The cached result of the default study, in ``safenav.paths.data_dir()``.
 DEFAULT_STUDY_FILE = "study_default.csv.gz"
-_CACHE_FORMAT = 1
+#: Every committed study table, as written by :func:`reproduce_tables`.
+TABLES = ("study_default.csv.gz", "study_default_meta.csv", "study_summary.csv",
+          "study_paired.csv", "study_sensitivity.csv", "study_robots.csv")
+_CACHE_FORMAT = 2
 _STRICT_EPS = 1e-9
+_TIE_EPS = 1e-6
+_OLD = {"radii": "radii_cells", "robot_radii": "robot_radii_cells", "sigma": "sigmas_cells",
+        "soft_inscribed": "soft_inscribed_cells"}
 
-#: Columns of a sweep, before the per-radius ``collision_r<r>`` and ``pcoll_r<r>``.
-COLUMNS = ("map_id", "query_id", "method", "family", "k", "param", "start_r", "start_c",
-           "goal_r", "goal_c", "found", "reason", "length", "length_ratio", "min_clearance",
-           "mean_clearance", "body_clearance", "expanded", "time_s", "max_safe_k",
-           "max_safe_radius", "redraws")
+#: Columns of a sweep, before the ``pcoll_s<sigma>_r<r>`` columns.
+COLUMNS = ("map_id", "query_id", "method", "family", "k", "param", "corner_cutting", "start_r",
+           "start_c", "goal_r", "goal_c", "found", "reason", "length", "length_ratio",
+           "min_clearance", "mean_clearance", "body_clearance", "expanded", "time_s",
+           "max_safe_k", "max_safe_k_cc", "max_safe_radius", "redraws")
 
 
 def _label(x):
     return f"{float(x):g}"
 
 
+def pcoll_column(sigma_cells, radius_cells):
+    """Name of the collision column for noise ``sigma_cells`` and robot radius ``radius_cells``.
+
+    >>> pcoll_column(0.2, 1)
+    'pcoll_s0.2_r1'
+    """
+    return f"pcoll_s{_label(sigma_cells)}_r{_label(radius_cells)}"
+
+
+def _int(v, name, lo=0):
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Integral):
+        raise TypeError(f"{name} must be an int >= {lo}, got {v!r}")
+    if v < lo:
+        raise InvalidOptionError(f"{name} must be an int >= {lo}, got {v!r}")
+    return int(v)
+
+
+def _floats(values, name, *, zero=False):
+    out = []
+    for v in values:
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise TypeError(f"{name} must hold numbers, got {v!r}")
+        if not math.isfinite(v) or v < 0 or (v == 0 and not zero):
+            raise InvalidOptionError(f"{name} must hold finite numbers {'>=' if zero else '>'} 0, got {v!r}")
+        out.append(float(v))
+    return tuple(sorted(set(out)))
+
+
 def _params(n_maps, queries_per_map, **kw):
     p = dict(DEFAULT_STUDY)
     p.update(kw, n_maps=n_maps, queries_per_map=queries_per_map)
     p["shape"] = tuple(int(v) for v in p["shape"])
-    p["layers"] = tuple(sorted({int(k) for k in p["layers"]} | {0}))
-    for name in ("radii", "soft", "robot_radii"):
-        p[name] = tuple(float(v) for v in p[name])
+    for name in ("layers", "cc_layers"):
+        ks = [_int(k, name) for k in p[name]]
+        p[name] = tuple(sorted(set(ks) | ({0} if name == "layers" else set())))
+    for name in ("radii_cells", "soft", "robot_radii_cells"):
+        p[name] = _floats(p[name], name)
+    p["sigmas_cells"] = _floats(p["sigmas_cells"], "sigmas_cells", zero=True)
     if p["endpoint_clearance"] is None:  # endpoints outside every zone tested
-        p["endpoint_clearance"] = int(max(max(p["layers"]), math.ceil(max(p["radii"], default=0.0)),
-                                          math.ceil(p["soft_inscribed"]))) + 1
+        p["endpoint_clearance"] = int(max(max(p["layers"] + p["cc_layers"]),
+                                          math.ceil(max(p["radii_cells"], default=0.0)),
+                                          math.ceil(p["soft_inscribed_cells"]))) + 1
     for name in ("n_maps", "queries_per_map", "endpoint_clearance", "n_samples", "seed"):
-        v = p[name]
-        if isinstance(v, bool) or not isinstance(v, (int, np.integer)) or v < 0:
-            raise InvalidGridError(f"{name} must be a non-negative int, got {v!r}")
-        p[name] = int(v)
-    if any(k < 0 for k in p["layers"]) or any(not (v > 0 and math.isfinite(v))
-                                               for v in p["radii"] + p["soft"] + p["robot_radii"]):
-        raise InvalidGridError("layers must be >= 0 and radii, soft and robot_radii positive and finite")
-    for name in ("density", "min_distance", "soft_alpha", "soft_inscribed", "sigma"):
+        p[name] = _int(p[name], name)
+    for name in ("density", "min_distance", "soft_alpha", "soft_inscribed_cells"):
         p[name] = float(p[name])
+    p["tie_breaks"] = bool(p["tie_breaks"])
+    from .errors import check_choice
     from .search import METHODS
 
-    if p["planner_method"] not in METHODS:
-        raise InvalidGridError(f"planner_method must be one of {METHODS}, got {p['planner_method']!r}")
+    check_choice(p["planner_method"], METHODS, "planner_method")
     return p
 
 
 def _methods(p):
-    out = [("classical", "classical", 0.0, 0.0)]
-    out += [(f"rings_{k}", "rings", float(k), float(k)) for k in p["layers"] if k > 0]
-    out += [(f"radius_{_label(r)}", "radius", math.nan, r) for r in p["radii"]]
-    out += [(f"soft_{_label(c)}", "soft", math.nan, c) for c in p["soft"]]
+    """(name, family, k, param, corner_cutting) of every setting, in row order."""
+    out = [("classical", "classical", 0.0, 0.0, False)]
+    if p["tie_breaks"]:
+        out += [("classical_far", "tie_break", 0.0, 0.0, False),
+                ("classical_near", "tie_break", 0.0, 0.0, False)]
+    out += [(f"rings_{k}", "rings", float(k), float(k), False) for k in p["layers"] if k > 0]
+    out += [("classical_cc" if k == 0 else f"rings_{k}_cc", "corner_cutting", float(k), float(k), True)
+            for k in p["cc_layers"]]
+    out += [(f"radius_{_label(r)}", "radius", math.nan, r, False) for r in p["radii_cells"]]
+    out += [(f"soft_{_label(c)}", "soft", math.nan, c, False) for c in p["soft"]]
     return out
 
 
@@ -120,97 +181,123 @@ def study_key(params):
 
 
 # ------------------------------------------------------------- one map
-def _one_map(p, map_id):
-    """Columns (dict of lists) for every query x method of map ``map_id``."""
-    from .bottleneck import max_safe_inflation, max_safe_radius
-    from .costmap import soft_costmap
+def _draw(p, map_id):
     from .generators import random_map, random_queries
-    from .inflation import obstacle_distance
-    from .robot import EPS, _body_fast, _noisy_fast
-    from .search import Planner
 
     ss_map, ss_query, ss_mc = np.random.SeedSequence(p["seed"], spawn_key=(int(map_id),)).spawn(3)
     map_rng = np.random.Generator(np.random.PCG64(ss_map))
     q_rng = np.random.Generator(np.random.PCG64(ss_query))
-    mc_rng = np.random.Generator(np.random.PCG64(ss_mc))
     for redraws in range(50):  # a map with no fitting query is redrawn (deterministically)
         grid = random_map(p["shape"], density=p["density"], rng=map_rng)
         try:
             queries = random_queries(grid, p["queries_per_map"], min_distance=p["min_distance"],
                                      min_clearance=p["endpoint_clearance"], rng=q_rng)
-            break
+            return grid, queries, redraws, np.random.Generator(np.random.PCG64(ss_mc))
         except InvalidQueryError:
             continue
-    else:  # pragma: no cover
-        raise InvalidQueryError(f"map {map_id}: no map in 50 draws admits the queries asked for")
+    raise InvalidQueryError(f"map {map_id}: no map in 50 draws admits the queries asked for")  # pragma: no cover
+
+
+def _one_map(p, map_id):
+    """Columns (dict of lists) and the pcoll block for every setting x query of map ``map_id``."""
+    from .bottleneck import bottleneck_value
+    from .costmap import soft_costmap
+    from .inflation import obstacle_distance
+    from .robot import CONTACT_TOL, noisy_polyline_clearances, polyline_body_clearance
+    from .search import Planner
+
+    grid, queries, redraws, mc_rng = _draw(p, map_id)
     occ = grid.occupied
     d_euc = obstacle_distance(grid, metric="euclidean")
     d_cheb = obstacle_distance(grid, metric="chebyshev")
-    safe_k = [max_safe_inflation(grid, s, t, distance=d_cheb) for s, t in queries]
-    safe_r = [max_safe_radius(grid, s, t, distance=d_euc) for s, t in queries]
-    radii = p["robot_radii"]
-    reach = max(radii, default=0.0)
-    stop = min(radii, default=0.0) - EPS
+
+    def k_of(w):
+        return int(math.ceil(w - 1e-9)) - 1 if math.isfinite(w) else math.inf
+
+    safe_k = [k_of(bottleneck_value(grid, s, t, distance=d_cheb)) for s, t in queries]
+    safe_kc = [k_of(bottleneck_value(grid, s, t, distance=d_cheb, corner_cutting=True)) for s, t in queries]
+    safe_r = [bottleneck_value(grid, s, t, metric="euclidean", distance=d_euc) for s, t in queries]
+    radii = np.asarray(p["robot_radii_cells"])
+    limits = radii + CONTACT_TOL
+    sigmas = p["sigmas_cells"]
+    noisy = [s for s in sigmas if s > 0]
+    reach = float(limits.max()) + CONTACT_TOL if len(radii) else 0.0
+    stop = float(limits.min()) if len(radii) else 0.0
+    n_pc = len(sigmas) * len(radii)
     cols = {c: [] for c in COLUMNS}
-    cols.update({f"collision_r{_label(r)}": [] for r in radii})
-    do_mc = bool(radii) and p["sigma"] > 0 and p["n_samples"] > 0
-    if do_mc:
-        cols.update({f"pcoll_r{_label(r)}": [] for r in radii})
+    pcoll = []
     base_len = {}
-    for name, family, k, param in _methods(p):
+    free = ~occ
+    with np.errstate(divide="ignore"):
+        tie = {"classical_far": 1.0 + _TIE_EPS / np.maximum(d_euc, 1.0) ** 2,
+               "classical_near": 1.0 + _TIE_EPS * d_euc / (d_euc + 1.0)}
+    nan = math.nan
+    for name, family, k, param, cc in _methods(p):
         weights = None
-        if family in ("classical", "rings"):
-            virtual = (d_cheb <= k) & ~occ
+        if family in ("classical", "rings", "corner_cutting", "tie_break"):
+            virtual = (d_cheb <= k) & free
+            weights = tie.get(name)
         elif family == "radius":
-            virtual = (d_euc <= param + _STRICT_EPS) & ~occ
+            virtual = (d_euc <= param + _STRICT_EPS) & free
         else:
-            virtual = (d_euc <= p["soft_inscribed"] + _STRICT_EPS) & ~occ
-            weights = soft_costmap(grid, inscribed_radius=p["soft_inscribed"], cost_scaling_factor=param,
-                                   alpha=p["soft_alpha"], distance=d_euc)
-        g = grid.replace(virtual=virtual)
-        planner = Planner(g, weights=weights, method=p["planner_method"])
+            virtual = (d_euc <= p["soft_inscribed_cells"] + _STRICT_EPS) & free
+            weights = soft_costmap(grid, inscribed_radius=p["soft_inscribed_cells"],
+                                   cost_scaling_factor=param, alpha=p["soft_alpha"], distance=d_euc)
+        planner = Planner(grid.replace(virtual=virtual), weights=weights, corner_cutting=cc,
+                          method=p["planner_method"] if weights is None and not cc else "astar")
         for qi, (s, t) in enumerate(queries):
-            row = dict(map_id=map_id, query_id=qi, method=name, family=family, k=k, param=param,
-                       start_r=s[0], start_c=s[1], goal_r=t[0], goal_c=t[1],
-                       max_safe_k=safe_k[qi], max_safe_radius=safe_r[qi], redraws=redraws)
             t0 = time.perf_counter()
             plan = None if (virtual[s] or virtual[t]) else planner.plan(s, t)
-            row["time_s"] = time.perf_counter() - t0
+            dt = time.perf_counter() - t0
             found = plan is not None and plan.found
-            row.update(found=found, reason="endpoint_in_zone" if plan is None else plan.reason,
-                       expanded=0 if plan is None else plan.expanded)
-            nan = math.nan
+            row = [map_id, qi, name, family, k, param, cc, s[0], s[1], t[0], t[1], found,
+                   "endpoint_in_zone" if plan is None else plan.reason]
+            pc = np.full(n_pc, nan)
             if found:
                 path = plan.path
                 dv = d_euc[path[:, 0], path[:, 1]]  # = sn.clearance(grid, path).values
-                body = _body_fast(occ, path, dv)
-                if name == "classical":
-                    base_len[qi] = plan.length
-                row.update(length=plan.length, length_ratio=plan.length / base_len[qi] if base_len.get(qi) else nan,
-                           min_clearance=float(dv.min()), mean_clearance=float(dv.mean()),
-                           body_clearance=body)
-                for r in radii:
-                    row[f"collision_r{_label(r)}"] = float(body < r - EPS)
-                if do_mc:
-                    mc = _noisy_fast(occ, path, dv, p["sigma"], p["n_samples"], mc_rng, reach, stop)
-                    for r in radii:
-                        row[f"pcoll_r{_label(r)}"] = np.count_nonzero(mc < r - EPS) / len(mc)
+                body = polyline_body_clearance(occ, path, dv)
+                if name in ("classical", "classical_cc"):  # each move rule against its own baseline
+                    base_len[(cc, qi)] = plan.length
+                elif family == "tie_break" and abs(plan.length - base_len[(False, qi)]) > 1e-9:
+                    raise AssertionError(f"map {map_id} query {qi}: the {name} tie-break changed "
+                                         f"the length ({plan.length} vs {base_len[(False, qi)]})")  # pragma: no cover
+                ref = base_len.get((cc, qi), base_len.get((False, qi)))
+                ratio = plan.length / ref if ref else nan
+                row += [plan.length, ratio, float(dv.min()), float(dv.mean()), body]
+                if len(radii):
+                    pc = np.empty((len(sigmas), len(radii)))
+                    if noisy:  # every sigma in one call, on one block of normals
+                        ns = p["n_samples"]
+                        z = mc_rng.standard_normal((ns, max(len(path) - 2, 0)))
+                        offsets = (np.asarray(noisy)[:, None, None] * z[None]).reshape(len(noisy) * ns, -1)
+                        c = noisy_polyline_clearances(occ, path, offsets, reach, stop).reshape(len(noisy), ns)
+                        hit = (c[:, :, None] <= limits[None, None, :]).mean(axis=1)
+                    j = 0
+                    for i, sig in enumerate(sigmas):
+                        if sig == 0:
+                            pc[i] = body <= limits
+                        else:
+                            pc[i] = hit[j]
+                            j += 1
+                    pc = pc.ravel()
             else:
-                row.update(length=nan, length_ratio=nan, min_clearance=nan, mean_clearance=nan,
-                           body_clearance=nan)
-                for r in radii:
-                    row[f"collision_r{_label(r)}"] = nan
-                    if do_mc:
-                        row[f"pcoll_r{_label(r)}"] = nan
-            for key in cols:
-                cols[key].append(row[key])
+                row += [nan, nan, nan, nan, nan]
+            row += [0 if plan is None else plan.expanded, dt, safe_k[qi], safe_kc[qi], safe_r[qi], redraws]
+            for key, v in zip(COLUMNS, row):
+                cols[key].append(v)
+            pcoll.append(pc)
+    names = [pcoll_column(s, r) for s in sigmas for r in radii]
+    block = np.asarray(pcoll).reshape(len(pcoll), n_pc)
+    for j, c in enumerate(names):
+        cols[c] = block[:, j]
     return cols
 
 
 def _run_chunk(p, lo, hi):
     """Rows of maps ``lo .. hi - 1`` as a dict of numpy arrays (cheap to pickle)."""
     parts = [_one_map(p, m) for m in range(lo, hi)]
-    return {key: np.asarray([v for part in parts for v in part[key]]) for key in parts[0]}
+    return {key: np.concatenate([np.asarray(part[key]) for part in parts]) for key in parts[0]}
 
 
 # ------------------------------------------------------------- cache
@@ -233,15 +320,34 @@ def _load_chunk(path):
         return None
 
 
+def default_workers():
+    """Worker processes a sweep uses by default: the cores that are free, if more than one.
+
+    ``len(os.sched_getaffinity(0))`` cores minus the 1-minute load average,
+    rounded down; 1 (run in this process) when fewer than two are free.
+    """
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        n = os.cpu_count() or 1
+    try:
+        busy = os.getloadavg()[0]
+    except OSError:  # pragma: no cover
+        busy = 0.0
+    free = int(math.floor(n - busy + 1e-9))
+    return max(1, min(n, free)) if free >= 2 else 1
+
+
 # ------------------------------------------------------------- sweep
 def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers=range(0, 6),
-          radii=DEFAULT_STUDY["radii"], soft=DEFAULT_STUDY["soft"],
-          robot_radii=DEFAULT_STUDY["robot_radii"], sigma=DEFAULT_STUDY["sigma"],
-          n_samples=DEFAULT_STUDY["n_samples"], min_distance=DEFAULT_STUDY["min_distance"],
-          endpoint_clearance=None, soft_alpha=DEFAULT_STUDY["soft_alpha"],
-          soft_inscribed=DEFAULT_STUDY["soft_inscribed"], planner_method="astar", seed=0,
-          executor=None, progress=True, cache_dir=None, resume=True, chunk_size=25):
-    """Plan random queries on random maps with every method; one row per map x query x method.
+          cc_layers=DEFAULT_STUDY["cc_layers"], radii_cells=DEFAULT_STUDY["radii_cells"],
+          soft=DEFAULT_STUDY["soft"], robot_radii_cells=DEFAULT_STUDY["robot_radii_cells"],
+          sigmas_cells=DEFAULT_STUDY["sigmas_cells"], n_samples=DEFAULT_STUDY["n_samples"],
+          min_distance=DEFAULT_STUDY["min_distance"], endpoint_clearance=None,
+          soft_alpha=DEFAULT_STUDY["soft_alpha"], soft_inscribed_cells=DEFAULT_STUDY["soft_inscribed_cells"],
+          tie_breaks=True, planner_method="astar", seed=0, executor=None, workers=None,
+          progress=True, cache_dir=None, resume=True, chunk_size=25, **old):
+    """Plan random queries on random maps with every setting; one row per map x query x setting.
 
     Parameters
     ----------
@@ -250,30 +356,37 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
         Passed to :func:`safenav.random_map` (with a border).
     layers : iterable of int
         Ring counts (``0``, the classical planner, is always included).
-    radii : iterable of float
+    cc_layers : iterable of int
+        Ring counts also planned with corner cutting (``0``: ``classical_cc``).
+    radii_cells : iterable of float
         Euclidean inflation radii in cells.
     soft : iterable of float
-        Cost scaling factors (per cell) of the soft-cost methods.
-    robot_radii : iterable of float
-        Radii in cells for the ``collision_r<r>`` (deterministic) and
-        ``pcoll_r<r>`` (Monte Carlo) columns.
-    sigma, n_samples
-        Lateral tracking noise (cells) and samples per path for ``pcoll_r<r>``
-        (:func:`safenav.collision_probability`); ``0`` omits those columns.
+        Cost scaling factors (per cell) of the soft-cost settings.
+    robot_radii_cells, sigmas_cells : iterable of float
+        Robot radii and lateral noise levels, in cells, of the
+        ``pcoll_s<sigma>_r<r>`` columns (``sigma = 0``: deterministic).
+    n_samples : int
+        Noisy runs per path and sigma.
     min_distance, endpoint_clearance
         Passed to :func:`safenav.random_queries` (``min_clearance``); the
         default clearance keeps the endpoints outside every tested zone.
-    soft_alpha, soft_inscribed
-        Weight scale and inscribed radius (cells) of the soft methods.
+    soft_alpha, soft_inscribed_cells
+        Weight scale and inscribed radius (cells) of the soft settings.
+    tie_breaks : bool
+        Add ``classical_far`` and ``classical_near``.
     planner_method : str
-        ``Planner(method=...)``.  ``"astar"`` (default) keeps the paths, and so
-        the clearances, independent of other search engines' tie-breaking.
+        ``Planner(method=...)`` for unweighted settings without corner
+        cutting.  ``"astar"`` (default) keeps the paths, and so the
+        clearances, those of the paper's A*.
     seed : int
         Map ``m`` is drawn from ``SeedSequence(seed, spawn_key=(m,))``.
     executor : concurrent.futures.Executor or "serial" or None
-        Where chunks run.  None: in-process for one or two chunks, else a
-        ``ProcessPoolExecutor`` on all cores.  Any Executor works, e.g. a
-        dask ``client.get_executor()``.
+        Where chunks run.  Any Executor works, e.g. a dask
+        ``client.get_executor()``.  None: a ``ProcessPoolExecutor`` of
+        ``workers`` processes when there are more than two chunks, else this
+        process.
+    workers : int, optional
+        Processes for ``executor=None``; default :func:`default_workers`.
     progress : bool
         Show a tqdm bar over chunks.
     cache_dir : path-like, optional
@@ -287,31 +400,39 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
     Returns
     -------
     pandas.DataFrame
-        Columns :data:`COLUMNS` plus ``collision_r<r>`` and ``pcoll_r<r>``;
-        ``df.attrs`` holds ``params``, ``key``, ``computed_chunks`` and
-        ``cached_chunks``.  Rows are in map, method, query order, whatever the
-        executor; only ``time_s`` varies between runs.
+        Columns :data:`COLUMNS` plus ``pcoll_s<sigma>_r<r>``; ``df.attrs``
+        holds ``params``, ``key``, ``computed_chunks`` and ``cached_chunks``.
+        Rows are in map, setting, query order, whatever the executor; only
+        ``time_s`` varies between runs.
     """
-    p = _params(n_maps, queries_per_map, shape=shape, density=density, layers=layers, radii=radii,
-                soft=soft, robot_radii=robot_radii, sigma=sigma, n_samples=n_samples,
+    if old:
+        name = next(iter(old))
+        hint = _OLD.get(name)
+        raise TypeError(f"sweep() got an unexpected keyword argument {name!r}"
+                        + (f"; use {hint}= (in cells)" if hint else ""))
+    p = _params(n_maps, queries_per_map, shape=shape, density=density, layers=layers,
+                cc_layers=cc_layers, radii_cells=radii_cells, soft=soft,
+                robot_radii_cells=robot_radii_cells, sigmas_cells=sigmas_cells, n_samples=n_samples,
                 min_distance=min_distance, endpoint_clearance=endpoint_clearance,
-                soft_alpha=soft_alpha, soft_inscribed=soft_inscribed, planner_method=planner_method,
-                seed=seed)
-    if isinstance(chunk_size, bool) or not isinstance(chunk_size, (int, np.integer)) or chunk_size < 1:
-        raise InvalidGridError(f"chunk_size must be an int >= 1, got {chunk_size!r}")
-    if not (executor is None or executor == "serial" or isinstance(executor, Executor)
-            or hasattr(executor, "submit")):
-        raise InvalidGridError(f"executor must be None, 'serial' or a concurrent.futures.Executor, got {executor!r}")
+                soft_alpha=soft_alpha, soft_inscribed_cells=soft_inscribed_cells,
+                tie_breaks=tie_breaks, planner_method=planner_method, seed=seed)
+    chunk_size = _int(chunk_size, "chunk_size", 1)
+    if not (executor is None or isinstance(executor, Executor) or hasattr(executor, "submit")):
+        if not (isinstance(executor, str) and executor == "serial"):
+            raise InvalidOptionError(f"executor must be None, 'serial' or a concurrent.futures.Executor, "
+                                     f"got {executor!r}")
+    workers = default_workers() if workers is None else _int(workers, "workers", 1)
     key = study_key(p)
-    chunks = [(lo, min(lo + int(chunk_size), p["n_maps"])) for lo in range(0, p["n_maps"], int(chunk_size))]
+    chunks = [(lo, min(lo + chunk_size, p["n_maps"])) for lo in range(0, p["n_maps"], chunk_size)]
     directory = None
     if cache_dir is not None:
         directory = Path(cache_dir) / f"sweep-{key}"
         directory.mkdir(parents=True, exist_ok=True)
     results, todo = {}, []
     for c in chunks:
-        data = _load_chunk(_chunk_path(directory, *c)) if resume and directory is not None and \
-            _chunk_path(directory, *c).is_file() else None
+        data = None
+        if resume and directory is not None and _chunk_path(directory, *c).is_file():
+            data = _load_chunk(_chunk_path(directory, *c))
         if data is None:
             todo.append(c)
         else:
@@ -327,11 +448,11 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
         results[c] = data
         bar.update(1)
 
+    own = None
     try:
-        own = None
-        if executor is None and len(todo) > 2:
-            executor = own = ProcessPoolExecutor(max_workers=os.cpu_count() or 1)
-        if executor is None or executor == "serial" or not todo:
+        if executor is None and len(todo) > 2 and workers > 1:
+            executor = own = ProcessPoolExecutor(max_workers=workers)
+        if executor is None or isinstance(executor, str) or not todo:
             for c in todo:
                 done(c, _run_chunk(p, *c))
         else:
@@ -351,101 +472,49 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
     df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=list(COLUMNS))
     for col in ("method", "family", "reason"):
         df[col] = df[col].astype(str)
-    df["found"] = df["found"].astype(bool)
+    for col in ("found", "corner_cutting"):
+        df[col] = df[col].astype(bool)
     df.attrs.update(params=p, key=key, computed_chunks=len(todo), cached_chunks=len(chunks) - len(todo))
     return df
 
 
-# ------------------------------------------------------------- summary
-def _radii_of(df, prefix):
-    return [c[len(prefix):] for c in df.columns if c.startswith(prefix)]
+def summarize(df, **kw):
+    """Publication table of a sweep, one row per setting: see :func:`safenav.study_stats.summarize`."""
+    from .study_stats import summarize as _summarize
+
+    return _summarize(df, **kw)
 
 
-def summarize(df, *, n_samples=None):
-    """Publication table of a sweep: one row per method.
-
-    Parameters
-    ----------
-    df : pandas.DataFrame
-        A :func:`sweep` (or :func:`run_default_study`) result.
-    n_samples : int, optional
-        Not needed; kept for callers of older versions.
-
-    Returns
-    -------
-    pandas.DataFrame
-        Per method, in sweep order: ``n`` queries; ``success``,
-        ``endpoint_in_zone`` and ``no_path`` rates (they sum to 1);
-        ``closes``, the fraction of queries whose bottleneck
-        (``max_safe_k`` for rings, ``max_safe_radius`` otherwise) the method
-        exceeds; median and quartiles of ``length_ratio`` and
-        ``min_clearance`` (cells, centre to centre) over found paths; median
-        ``body_clearance``; per robot radius ``r`` the deterministic collision
-        rate ``collision_r<r>`` of found paths with its Wilson 95% interval
-        (``_lo``, ``_hi``), and the mean Monte Carlo collision probability
-        ``pcoll_r<r>`` over found paths with a Wilson 95% interval that
-        counts each path as one trial (conservative: averaging per-path
-        probabilities only lowers the variance, and it never collapses to
-        zero width when no sample collides); median ``expanded``.
-
-    Examples
-    --------
-    >>> import safenav as sn
-    >>> df = sn.sweep(3, 2, layers=(0, 1), radii=(), soft=(), robot_radii=(0.75,), n_samples=8,
-    ...               progress=False, executor="serial")
-    >>> t = sn.summarize(df)
-    >>> t["method"].tolist(), float(t.loc[0, "success"])
-    (['classical', 'rings_1'], 1.0)
-    """
-    from .robot import wilson_interval
-
-    order = list(dict.fromkeys(df["method"]))
-    rows = []
-    for name in order:
-        d = df[df["method"] == name]
-        ok = d[d["found"].astype(bool)]
-        fam = d["family"].iloc[0]
-        k, param = d["k"].iloc[0], d["param"].iloc[0]
-        n = len(d)
-        if fam in ("classical", "rings"):
-            closes = float(np.mean(d["max_safe_k"] < k))
-        elif fam == "radius":
-            closes = float(np.mean(d["max_safe_radius"] <= param + _STRICT_EPS))
-        else:
-            closes = float(np.mean(d["max_safe_radius"] <= df.attrs.get("params", {}).get("soft_inscribed", 0.5)
-                                   + _STRICT_EPS))
-        row = dict(method=name, family=fam, k=k, param=param, n=n,
-                   success=float(np.mean(d["found"].astype(bool))),
-                   endpoint_in_zone=float(np.mean(d["reason"] == "endpoint_in_zone")),
-                   no_path=float(np.mean(d["reason"] == "no_path")), closes=closes)
-        for col in ("length_ratio", "min_clearance"):
-            q = ok[col].quantile([0.25, 0.5, 0.75]) if len(ok) else pd.Series([math.nan] * 3)
-            row.update({f"{col}_q25": float(q.iloc[0]), f"{col}_median": float(q.iloc[1]),
-                        f"{col}_q75": float(q.iloc[2])})
-        row["body_clearance_median"] = float(ok["body_clearance"].median()) if len(ok) else math.nan
-        for r in _radii_of(df, "collision_r"):
-            c = ok[f"collision_r{r}"]
-            hits, m = int(c.sum()), len(c)
-            lo, hi = wilson_interval(hits, m)
-            row.update({f"collision_r{r}": hits / m if m else math.nan, f"collision_r{r}_lo": lo,
-                        f"collision_r{r}_hi": hi})
-        for r in _radii_of(df, "pcoll_r"):
-            c = ok[f"pcoll_r{r}"].to_numpy(dtype=float)
-            m = len(c)
-            mean = float(c.mean()) if m else math.nan
-            lo, hi = wilson_interval(mean * m, m) if m else (math.nan, math.nan)
-            row.update({f"pcoll_r{r}": mean, f"pcoll_r{r}_lo": lo, f"pcoll_r{r}_hi": hi})
-        row["expanded_median"] = float(ok["expanded"].median()) if len(ok) else math.nan
-        rows.append(row)
-    return pd.DataFrame(rows)
+# ------------------------------------------------------------- tables
+def _write_rows(df, path):
+    """Write a sweep as CSV (floats to 4 decimals, no timings) byte-reproducibly; return it re-read."""
+    out = df.drop(columns=[c for c in ("time_s",) if c in df.columns])
+    floats = out.select_dtypes("float").columns
+    out[floats] = out[floats].round(4)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    out.to_csv(tmp, index=False, compression={"method": "gzip", "mtime": 0} if path.suffix == ".gz" else None)
+    os.replace(tmp, path)
+    return pd.read_csv(path)
 
 
-def run_default_study(*, force=False, executor=None, progress=True, path=None, cache_dir=None):
-    """Load, or compute and cache, the default study (:data:`DEFAULT_STUDY`).
+def _write_table(table, path):
+    table = table.copy()
+    floats = table.select_dtypes("float").columns
+    table[floats] = table[floats].round(4)
+    tmp = path.with_name(path.name + ".tmp")
+    table.to_csv(tmp, index=False)
+    os.replace(tmp, path)
+    return path
+
+
+def run_default_study(*, force=False, executor=None, workers=None, progress=True, path=None,
+                      cache_dir=None):
+    """Load, or compute and write, the default study (:data:`DEFAULT_STUDY`).
 
     The result is kept as ``data/study_default.csv.gz`` (floats rounded to 4
-    decimals; the ``time_s`` column is left out so that regenerating the file
-    gives identical bytes) with its parameters and key beside it in
+    decimals, no timing column, so that regenerating the file gives
+    identical bytes) with its parameters and key beside it in
     ``data/study_default_meta.csv``; a file whose key no longer matches the
     code's parameters is recomputed.  The DataFrame returned is always the
     one read back from the file, so a fresh and a cached call agree exactly.
@@ -453,13 +522,14 @@ def run_default_study(*, force=False, executor=None, progress=True, path=None, c
     Parameters
     ----------
     force : bool
-        Recompute everything (the chunk cache too) even when the file is current.
-    executor, progress
+        Recompute (ignoring any chunk cache) even when the file is current.
+        :func:`reproduce_tables` always does.
+    executor, workers, progress
         As for :func:`sweep`.
     path : path-like, optional
         Where to keep the CSV; default ``safenav.paths.data_dir() / DEFAULT_STUDY_FILE``.
     cache_dir : path-like, optional
-        Chunk cache; default ``data_dir() / "study_cache"``.
+        Chunk cache for an interrupted computation (none by default).
 
     Returns
     -------
@@ -469,26 +539,110 @@ def run_default_study(*, force=False, executor=None, progress=True, path=None, c
 
     path = Path(path) if path is not None else data_dir() / DEFAULT_STUDY_FILE
     meta_path = path.with_name(path.name.split(".")[0] + "_meta.csv")
-    params = _params(**{k: v for k, v in DEFAULT_STUDY.items()})
+    params = _params(**dict(DEFAULT_STUDY))
     key = study_key(params)
     current = False
     if path.is_file() and meta_path.is_file() and not force:
         meta = pd.read_csv(meta_path, dtype=str, keep_default_na=False)
         current = dict(zip(meta["name"], meta["value"])).get("key") == key
-    if not current:
+    if current:
+        df = pd.read_csv(path)
+    else:
         kw = {k: v for k, v in params.items() if k not in ("n_maps", "queries_per_map")}
-        df = sweep(params["n_maps"], params["queries_per_map"], executor=executor, progress=progress,
-                   resume=not force,
-                   cache_dir=cache_dir if cache_dir is not None else data_dir() / "study_cache", **kw)
-        out = df.drop(columns="time_s")
-        floats = out.select_dtypes("float").columns
-        out[floats] = out[floats].round(4)
-        path.parent.mkdir(parents=True, exist_ok=True)
-        tmp = path.with_name(path.name + ".tmp")
-        out.to_csv(tmp, index=False, compression={"method": "gzip", "mtime": 0})
-        os.replace(tmp, path)
+        df = sweep(params["n_maps"], params["queries_per_map"], executor=executor, workers=workers,
+                   progress=progress, resume=not force, cache_dir=cache_dir, **kw)
+        df = _write_rows(df, path)
         rows = [("key", key), ("safenav", __version__)] + [(k, json.dumps(v)) for k, v in params.items()]
         pd.DataFrame(rows, columns=["name", "value"]).to_csv(meta_path, index=False)
-    df = pd.read_csv(path)
     df.attrs.update(params=params, key=key)
     return df
+
+
+#: Parameters of the metric robot study (:func:`robot_study`): TurtleBot3 on 0.05 m cells.
+ROBOT_STUDY = dict(n_maps=200, queries_per_map=5, shape=(100, 100), density=0.1, resolution_m=0.05,
+                   margin_m=0.05, sigmas_m=(0.0, 0.02, 0.05), n_samples=32, seed=1)
+
+
+def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=ROBOT_STUDY["queries_per_map"],
+                shape=ROBOT_STUDY["shape"], density=ROBOT_STUDY["density"],
+                resolution_m=ROBOT_STUDY["resolution_m"], margin_m=ROBOT_STUDY["margin_m"],
+                sigmas_m=ROBOT_STUDY["sigmas_m"], n_samples=ROBOT_STUDY["n_samples"],
+                seed=ROBOT_STUDY["seed"], executor=None, workers=None, progress=True):
+    """Real robot sizes in metres: Euclidean inflation by radius plus margin against the paper's rings.
+
+    One sweep on maps of ``resolution_m`` metres per cell plans, for every
+    robot, the classical path, ``k`` rings for ``k = 1 ..
+    ceil((r + margin) / resolution)`` and Euclidean inflation by the radius
+    alone and by the radius plus ``margin_m`` (what a Nav2 costmap's
+    inscribed/inflation radius does), and follows each path with that
+    robot under lateral noise ``sigmas_m``.
+
+    Parameters
+    ----------
+    robots : sequence of DiscRobot, optional
+        Default TurtleBot3 Burger (0.105 m) and Waffle (0.22 m).
+    n_maps, queries_per_map, shape, density, n_samples, seed, executor, workers, progress
+        As for :func:`sweep` (``shape`` in cells).
+    resolution_m, margin_m : float
+        Metres per cell; safety margin added to the radius.
+    sigmas_m : sequence of float
+        Lateral tracking noise in metres.
+
+    Returns
+    -------
+    (pandas.DataFrame, pandas.DataFrame)
+        The sweep rows, and the table of :func:`safenav.study_stats.robot_table`.
+    """
+    from .robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
+    from .study_stats import robot_table
+
+    robots = (TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE) if robots is None else tuple(robots)
+    res = float(_floats([resolution_m], "resolution_m")[0])
+    margin = _floats([margin_m], "margin_m", zero=True)[0]
+    sig = _floats(sigmas_m, "sigmas_m", zero=True)
+    r_cells = [round(rb.radius_m / res, 9) if rb.radius_m is not None else rb.radius_cells for rb in robots]
+    infl = sorted({round(r + margin / res, 9) for r in r_cells} | set(r_cells))
+    top = int(math.ceil(max(infl) - 1e-9))
+    df = sweep(n_maps, queries_per_map, shape=shape, density=density, layers=range(0, top + 1),
+               cc_layers=(), radii_cells=infl, soft=(), robot_radii_cells=r_cells,
+               sigmas_cells=[round(s / res, 9) for s in sig], n_samples=n_samples,
+               min_distance=min(shape) / 2, tie_breaks=True, seed=seed, executor=executor,
+               workers=workers, progress=progress)
+    return df, robot_table(df, robots=robots, resolution_m=res, margin_m=margin, sigmas_m=sig)
+
+
+def reproduce_tables(*, progress=True, directory=None, executor=None, workers=None):
+    """Recompute every committed study table in ``data/``, deterministically.
+
+    Runs the default study from scratch (no cache), then writes its summary,
+    the paired comparison, the sensitivity sweep and the robot study (see
+    :data:`TABLES`).  Two runs write identical bytes.
+
+    Parameters
+    ----------
+    progress : bool
+        Show progress bars.
+    directory : path-like, optional
+        Default ``safenav.paths.data_dir()``.
+    executor, workers
+        As for :func:`sweep`.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, in the order of :data:`TABLES`.
+    """
+    from . import study_stats
+    from .paths import data_dir
+
+    d = Path(directory) if directory is not None else data_dir()
+    d.mkdir(parents=True, exist_ok=True)
+    df = run_default_study(force=True, executor=executor, workers=workers, progress=progress,
+                           path=d / DEFAULT_STUDY_FILE)
+    out = [d / TABLES[0], d / TABLES[1]]
+    out.append(_write_table(study_stats.summarize(df), d / "study_summary.csv"))
+    out.append(_write_table(study_stats.paired_table(df), d / "study_paired.csv"))
+    out.append(_write_table(study_stats.sensitivity_table(df), d / "study_sensitivity.csv"))
+    _, robots = robot_study(executor=executor, workers=workers, progress=progress)
+    out.append(_write_table(robots, d / "study_robots.csv"))
+    return out

@@ -63,7 +63,9 @@ def test_soft_keeps_a_gap_open_that_one_ring_closes():
                                     dict(alpha=-1), dict(inflation_radius=-0.5), dict(units="ft"),
                                     dict(distance=np.zeros((2, 2)))])
 def test_validation(kwargs):
-    with pytest.raises(sn.InvalidGridError):
+    with pytest.raises(sn.InvalidOptionError):
         soft_costmap(sn.Grid.from_codes([[1, 0, 0]]), **kwargs)
+    with pytest.raises(TypeError):
+        soft_costmap(sn.Grid.from_codes([[1, 0, 0]]), inscribed_radius="1")
     with pytest.raises(TypeError):
         soft_costmap(np.zeros((3, 3)))

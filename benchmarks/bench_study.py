@@ -1,0 +1,92 @@
+"""Timings of the random-map study (issue 9, target 5).
+
+Measures, each as the median of ``--repeats`` runs (wall clock, the machine
+as it is; say how loaded it was when quoting):
+
+* the default study (``safenav.study.DEFAULT_STUDY``: 1,000 maps x 5
+  queries x 18 settings x 6 noise levels x 5 robot radii), in this process
+  and with a process pool of ``--workers``;
+* the study of the old default size (13 settings, 3 robot radii, one noise
+  level with 64 samples: what the 23.8 s of issue 9 measured), same two ways;
+* optionally (``--big``) the 10x study (10,000 maps, default settings) with
+  the process pool;
+* optionally (``--dask``) the default settings on 100 maps through a dask
+  ``LocalCluster`` (``executor=client.get_executor()``), checking that the
+  rows equal the in-process rows.
+
+Run::
+
+    python benchmarks/bench_study.py --repeats 3 --workers 2 [--big] [--dask]
+"""
+
+import argparse
+import os
+import statistics
+import time
+
+from safenav import study
+
+OLD_SIZE = dict(layers=(0, 1, 2, 3, 4, 5), cc_layers=(), radii_cells=(1.0, 1.5, 2.0, 2.5),
+                soft=(0.5, 1.0, 2.0), robot_radii_cells=(0.5, 1.0, 1.5), sigmas_cells=(0.0, 0.2),
+                n_samples=64, tie_breaks=False)
+
+
+def _kw(extra=None):
+    p = dict(study.DEFAULT_STUDY)
+    p.pop("n_maps")
+    p.pop("queries_per_map")
+    p.update(extra or {})
+    return p
+
+
+def timed(n_maps, repeats, **kw):
+    times = []
+    for _ in range(repeats):
+        t0 = time.perf_counter()
+        df = study.sweep(n_maps, 5, progress=False, **kw)
+        times.append(time.perf_counter() - t0)
+    return statistics.median(times), times, df
+
+
+def main():
+    ap = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    ap.add_argument("--repeats", type=int, default=3)
+    ap.add_argument("--workers", type=int, default=2)
+    ap.add_argument("--maps", type=int, default=1000)
+    ap.add_argument("--big", action="store_true", help="also the 10,000-map study (once)")
+    ap.add_argument("--dask", action="store_true", help="also a dask LocalCluster run")
+    ap.add_argument("--skip-serial", action="store_true")
+    a = ap.parse_args()
+    print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()}, "
+          f"default_workers() = {study.default_workers()}")
+    study.sweep(2, 5, progress=False, executor="serial", **_kw())  # compile / load the numba cache
+    rows = []
+    for label, extra in (("default study", None), ("old-size study", OLD_SIZE)):
+        if not a.skip_serial:
+            med, times, df = timed(a.maps, a.repeats, executor="serial", **_kw(extra))
+            rows.append((label, "1 process", a.maps, len(df), med, times))
+        med, times, df = timed(a.maps, a.repeats, executor=None, workers=a.workers, **_kw(extra))
+        rows.append((label, f"{a.workers} workers", a.maps, len(df), med, times))
+    if a.big:
+        med, times, df = timed(10 * a.maps, 1, executor=None, workers=a.workers, **_kw())
+        rows.append(("10x study", f"{a.workers} workers", 10 * a.maps, len(df), med, times))
+    if a.dask:
+        import distributed
+
+        ref = study.sweep(100, 5, progress=False, executor="serial", **_kw()).drop(columns="time_s")
+        with distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
+                                      dashboard_address=None) as cluster, distributed.Client(cluster) as client:
+            med, times, df = timed(100, a.repeats, executor=client.get_executor(), chunk_size=10, **_kw())
+        same = df.drop(columns="time_s").equals(ref)
+        rows.append(("dask LocalCluster, 100 maps", f"{a.workers} workers (rows equal: {same})", 100,
+                     len(df), med, times))
+    print(f"load average after: {os.getloadavg()}")
+    print("| study | how | maps | rows | median s | runs (s) | target |")
+    print("|---|---|---|---|---|---|---|")
+    for label, how, n, nrows, med, times in rows:
+        target = {"default study": "<= 10 s on 2 cores", "10x study": "about 60 s"}.get(label, "")
+        print(f"| {label} | {how} | {n} | {nrows} | {med:.1f} | {', '.join(f'{t:.1f}' for t in times)} | {target} |")
+
+
+if __name__ == "__main__":
+    main()
