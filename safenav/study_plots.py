@@ -105,7 +105,7 @@ def plot_tradeoff(data, *, ax=None):
     s = _summary(data)
     fig, ax = _axes(ax)
     cl = s[s["family"] == "classical"]
-    offsets = {"rings": (-4, 4, "right"), "radius": (4, -7, "left"), "soft": (4, 3, "left")}
+    labels = []
     for fam in ("rings", "radius", "soft"):
         rows = _family(s, fam)
         rows = rows[np.isfinite(rows["length_ratio_median"])]
@@ -119,19 +119,47 @@ def plot_tradeoff(data, *, ax=None):
             ax.plot(np.r_[cl["min_clearance_median"].iloc[0], x], np.r_[cl["length_ratio_median"].iloc[0], y],
                     color=color, linestyle="-" if fam == "rings" else ":", linewidth=0.9, zorder=2)
         ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=color, marker=marker, markersize=3.5,
-                    linestyle="none", elinewidth=0.5, capsize=1.5, label=label, zorder=3)
-        dx, dy, ha = offsets[fam]
-        for xi, yi, p in zip(x, y, rows["param"]):
-            ax.annotate(f"{prefix}{p:g}", (xi, yi), xytext=(dx, dy), textcoords="offset points",
-                        fontsize=5.5, color=color, ha=ha)
+                    linestyle="none", elinewidth=0.4, capsize=1.5, label=label, zorder=3, alpha=0.9)
+        labels += [(xi, yi, f"{prefix}{p:g}", color, fam) for xi, yi, p in zip(x, y, rows["param"])]
     if len(cl):
         ax.plot(cl["min_clearance_median"], cl["length_ratio_median"], linestyle="none",
                 marker=_FAMILY["classical"][1], color="black", markersize=4.5, zorder=4,
                 label="classical A* (k = 0)")
-    ax.set_xlabel("minimum centre clearance of the path (cells, median and IQR)")
+    _place_labels(ax, labels)
+    ax.set_xlabel("minimum centre clearance (cells; median, IQR)")
     ax.set_ylabel("length / classical length")
-    ax.legend(frameon=False, loc="upper left")
+    ax.legend(frameon=False, loc="upper center", bbox_to_anchor=(0.5, -0.2), ncol=2, fontsize=5.5)
     return fig
+
+
+def _place_labels(ax, labels):
+    """Annotate each point on the first of eight sides where its text meets no other point or text."""
+    x0, x1 = ax.get_xlim()
+    y0, y1 = ax.get_ylim()
+    sx, sy = (x1 - x0) or 1.0, (y1 - y0) or 1.0
+    pts = np.array([((x - x0) / sx, (y - y0) / sy) for x, y, *_ in labels]).reshape(-1, 2)
+    first = {"rings": 0, "radius": 1, "soft": 2}
+    sides = [(-1, 1), (1, 1), (1, -1), (-1, -1), (0, 1.4), (0, -1.6), (1.4, 0), (-1.6, 0)]
+    placed = []
+    for i, (x, y, text, color, fam) in enumerate(labels):
+        p = pts[i]
+        w = 0.018 * len(text)
+        order = sides[first[fam]:] + sides[:first[fam]]
+        best = order[0]
+        for dx, dy in order:
+            cx, cy = p[0] + dx * (w / 2 + 0.012), p[1] + dy * 0.035
+            others = np.delete(pts, i, axis=0)
+            hit = np.any((np.abs(others[:, 0] - cx) < w / 2 + 0.015) & (np.abs(others[:, 1] - cy) < 0.035)) \
+                if len(others) else False
+            hit = hit or any(abs(cx - qx) < (w + qw) / 2 and abs(cy - qy) < 0.04 for qx, qy, qw in placed)
+            if not hit:
+                best = (dx, dy)
+                break
+        dx, dy = best
+        cx, cy = p[0] + dx * (w / 2 + 0.012), p[1] + dy * 0.035
+        placed.append((cx, cy, w))
+        ax.annotate(text, (x, y), xytext=(x0 + cx * sx, y0 + cy * sy), textcoords="data", fontsize=5.5,
+                    color=color, ha="center", va="center", zorder=5)
 
 
 def plot_success(data, *, ax=None):
@@ -213,10 +241,10 @@ def plot_collisions(sensitivity, *, sigma_cells=0.2, radii_cells=(0.5, 1.0, 1.5)
     bottom.bar(first["k"], first["closed"], width=0.5, color="#999999")
     top.set_ylabel("P(collision | path found)")
     top.set_ylim(-0.03, 1.03)
-    top.legend(frameon=False, loc="center right", title=f"rings, sigma = {sigma_cells:g} cells",
-               title_fontsize=6)
-    top.text(0.02, 0.97, "band: classical path on the same queries\n(best to worst equally short path)",
-             transform=top.transAxes, va="top", fontsize=5.5)
+    top.legend(frameon=False, loc="upper right", title=f"rings, sigma = {sigma_cells:g} cells",
+               title_fontsize=6, fontsize=6)
+    top.set_title("bands, open marks: classical path on the same queries\n"
+                  "(best to worst equally short path; returned path)", fontsize=6)
     bottom.set_ylabel("closed")
     bottom.set_ylim(0, 1)
     bottom.set_xlabel("virtual-obstacle rings k")
@@ -260,10 +288,10 @@ def plot_sensitivity(sensitivity, *, panels=None, target=0.98, width=7.16):
             a.text(j, i, _MARK[row["verdict"]], ha="center", va="center", fontsize=6,
                    color="white" if np.isfinite(z[i, j]) and z[i, j] > 0.6 else "black")
         image = a.imshow(z, origin="lower", cmap="viridis", norm=norm, aspect="auto")
-        a.set_xticks(range(len(sig)), [f"{v:g}" for v in sig], fontsize=5.5)
+        a.set_xticks(range(len(sig)), [f"{v:g}" for v in sig], fontsize=5, rotation=90)
         a.set_yticks(range(len(rad)), [f"{v:g}" for v in rad], fontsize=5.5)
         closed = d["closed"].iloc[0] if len(d) else np.nan
-        a.set_title(f"k = {k}{' (corner cut)' if rule == 'corner cutting' else ''}, "
+        a.set_title(f"k = {k}{', corner cut' if rule == 'corner cutting' else ''}\n"
                     f"{100 * closed:.0f}% closed", fontsize=6)
     for a in axes.ravel()[len(panels):]:
         a.set_visible(False)
@@ -297,15 +325,15 @@ def plot_robots(table, *, sigma_m=0.02, axes=None):
         eu = d[d["setting"].str.startswith("euclid")]
         for a, col in ((top, "p"), (bottom, "success")):
             a.plot(rings["inflation_m"], rings[col], color=c, marker="o", markersize=3, linewidth=0.9,
-                   label=f"{robot}: rings" if a is top else None)
+                   label=f"{robot}: rings" if a is bottom else None)
             a.plot(eu["inflation_m"], eu[col], color=c, marker="s", markersize=4, linestyle="none",
-                   markerfacecolor="white", label=f"{robot}: Euclidean r, r + margin" if a is top else None)
+                   markerfacecolor="white", label=f"{robot}: Euclidean r, r + margin" if a is bottom else None)
         r = d["radius_m"].iloc[0]
         for a in (top, bottom):
             a.axvline(r, color=c, linewidth=0.5, linestyle=":")
     top.set_ylabel("P(collision | path found)")
     top.set_ylim(-0.03, 1.03)
-    top.legend(frameon=False, fontsize=5.5, loc="upper right")
+    bottom.legend(frameon=False, fontsize=5, loc="lower left")
     top.set_title(f"lateral noise sigma = {100 * sigma_m:g} cm; dotted: robot radius", fontsize=6)
     bottom.set_ylabel("queries with a path")
     bottom.set_ylim(-0.03, 1.03)
@@ -371,7 +399,7 @@ def _fig_robots(w, h):
 
 #: ``{file_stem: function(*, width="single", style="safenav") -> Figure}`` from the committed tables.
 STUDY_FIGURES = {
-    "study_tradeoff": _committed(_fig_tradeoff, 2.6),
+    "study_tradeoff": _committed(_fig_tradeoff, 3.0),
     "study_success": _committed(_fig_success, 2.6),
     "study_collisions": _committed(_fig_collisions, 3.2),
     "study_sensitivity": _committed(_fig_sensitivity, 3.0),
