@@ -39,10 +39,18 @@ from numba import njit
 
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
-from .inflation import _check_metric, obstacle_distance  # check_metric once the formats branch lands
+from .inflation import (  # check_metric once the formats branch lands
+    _check_metric,
+    obstacle_distance,
+)
 
-__all__ = ["bottleneck_value", "max_safe_inflation", "max_safe_radius", "InflationLimit",
-           "RadiusLimit"]
+__all__ = [
+    "InflationLimit",
+    "RadiusLimit",
+    "bottleneck_value",
+    "max_safe_inflation",
+    "max_safe_radius",
+]
 
 
 @dataclass(frozen=True)

@@ -49,7 +49,7 @@ import numpy as np
 from .errors import InvalidOptionError
 from .grid import require_grid
 
-__all__ = ["nav2_costs", "soft_costmap", "LETHAL", "INSCRIBED", "MAX_NON_OBSTACLE"]
+__all__ = ["INSCRIBED", "LETHAL", "MAX_NON_OBSTACLE", "nav2_costs", "soft_costmap"]
 
 LETHAL = 254
 INSCRIBED = 253

@@ -33,7 +33,7 @@ from .errors import InvalidOptionError, InvalidQueryError
 from .grid import Grid, check_size, require_grid
 from .rng import as_rng
 
-__all__ = ["SHAPES", "random_map", "random_queries", "free_region", "as_rng"]
+__all__ = ["SHAPES", "as_rng", "free_region", "random_map", "random_queries"]
 
 #: Obstacle shapes :func:`random_map` can draw.
 SHAPES = ("rect", "disc", "L", "diagonal")

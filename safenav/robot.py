@@ -50,9 +50,20 @@ from .grid import require_grid
 from .metrics import as_path
 from .rng import as_rng
 
-__all__ = ["DiscRobot", "CollisionEstimate", "body_clearance", "collides", "collision_probability",
-           "noisy_clearances", "wilson_interval", "CONTACT_TOL", "TURTLEBOT3_BURGER",
-           "TURTLEBOT3_WAFFLE", "polyline_body_clearance", "noisy_polyline_clearances"]
+__all__ = [
+    "CONTACT_TOL",
+    "TURTLEBOT3_BURGER",
+    "TURTLEBOT3_WAFFLE",
+    "CollisionEstimate",
+    "DiscRobot",
+    "body_clearance",
+    "collides",
+    "collision_probability",
+    "noisy_clearances",
+    "noisy_polyline_clearances",
+    "polyline_body_clearance",
+    "wilson_interval",
+]
 
 #: Contact tolerance in cells: a body gap (clearance minus radius) ``<= CONTACT_TOL`` is a collision.
 CONTACT_TOL = 1e-9
@@ -152,14 +163,12 @@ def _seg_box_dist(ax, ay, bx, by, cx, cy):
                 if t > t1:
                     hit = False
                     break
-                if t > t0:
-                    t0 = t
+                t0 = max(t0, t)
             else:
                 if t < t0:
                     hit = False
                     break
-                if t < t1:
-                    t1 = t
+                t1 = min(t1, t)
     if hit:
         return 0.0
     # Disjoint convex sets: the nearest pair has a vertex of one of them.
@@ -207,8 +216,7 @@ def _polyline_clearance(xs, ys, occ, reach, stop):
             for j in range(c0, c1 + 1):
                 if occ[i, j]:
                     d = _seg_box_dist(ax, ay, bx, by, float(i), float(j))
-                    if d < best:
-                        best = d
+                    best = min(best, d)
         if best < stop:
             break
     return best
@@ -262,8 +270,7 @@ def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
             sy[0] = py[s]
             sy[1] = py[t]
             d = _polyline_clearance(sx, sy, occ, best, stop)
-            if d < best:
-                best = d
+            best = min(best, d)
             if best < stop:
                 break
         out[k] = best
@@ -323,8 +330,7 @@ def _noisy_sorted(xs, ys, seg, order, offsets, occ, reach, stop):
             px[i] = xs[i] + o * nx[i]
             py[i] = ys[i] + o * ny[i]
             ab[i] = abs(o)
-            if ab[i] > maxo:
-                maxo = ab[i]
+            maxo = max(maxo, ab[i])
         best = reach
         for q in range(order.shape[0]):
             s = order[q]
@@ -337,8 +343,7 @@ def _noisy_sorted(xs, ys, seg, order, offsets, occ, reach, stop):
             sy[0] = py[s]
             sy[1] = py[s + 1]
             d = _polyline_clearance(sx, sy, occ, best, stop)
-            if d < best:
-                best = d
+            best = min(best, d)
             if best < stop:
                 break
         out[k] = best

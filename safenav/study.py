@@ -70,9 +70,21 @@ import pandas as pd
 from . import __version__
 from .errors import InvalidOptionError, InvalidQueryError
 
-__all__ = ["sweep", "summarize", "run_default_study", "reproduce_tables", "robot_study",
-           "study_key", "default_workers", "pcoll_column", "DEFAULT_STUDY", "ROBOT_STUDY",
-           "COLUMNS", "DEFAULT_STUDY_FILE", "TABLES"]
+__all__ = [
+    "COLUMNS",
+    "DEFAULT_STUDY",
+    "DEFAULT_STUDY_FILE",
+    "ROBOT_STUDY",
+    "TABLES",
+    "default_workers",
+    "pcoll_column",
+    "reproduce_tables",
+    "robot_study",
+    "run_default_study",
+    "study_key",
+    "summarize",
+    "sweep",
+]
 
 #: Parameters of the default study (:func:`run_default_study`).
 DEFAULT_STUDY = dict(
@@ -224,8 +236,7 @@ def _one_map(p, map_id):
     reach = float(limits.max()) + CONTACT_TOL if len(radii) else 0.0
     stop = float(limits.min()) if len(radii) else 0.0
     n_pc = len(sigmas) * len(radii)
-    cols = {c: [] for c in COLUMNS}
-    pcoll = []
+    records, pcoll = [], []
     base_len = {}
     free = ~occ
     with np.errstate(divide="ignore"):
@@ -284,9 +295,9 @@ def _one_map(p, map_id):
             else:
                 row += [nan, nan, nan, nan, nan]
             row += [0 if plan is None else plan.expanded, dt, safe_k[qi], safe_kc[qi], safe_r[qi], redraws]
-            for key, v in zip(COLUMNS, row):
-                cols[key].append(v)
+            records.append(row)
             pcoll.append(pc)
+    cols = {c: list(v) for c, v in zip(COLUMNS, zip(*records))}
     names = [pcoll_column(s, r) for s in sigmas for r in radii]
     block = np.asarray(pcoll).reshape(len(pcoll), n_pc)
     for j, c in enumerate(names):
@@ -339,7 +350,7 @@ def default_workers():
 
 
 # ------------------------------------------------------------- sweep
-def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers=range(0, 6),
+def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers=range(6),
           cc_layers=DEFAULT_STUDY["cc_layers"], radii_cells=DEFAULT_STUDY["radii_cells"],
           soft=DEFAULT_STUDY["soft"], robot_radii_cells=DEFAULT_STUDY["robot_radii_cells"],
           sigmas_cells=DEFAULT_STUDY["sigmas_cells"], n_samples=DEFAULT_STUDY["n_samples"],
@@ -603,7 +614,7 @@ def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=RO
     r_cells = [round(rb.radius_m / res, 9) if rb.radius_m is not None else rb.radius_cells for rb in robots]
     infl = sorted({round(r + margin / res, 9) for r in r_cells} | set(r_cells))
     top = int(math.ceil(max(infl) - 1e-9))
-    df = sweep(n_maps, queries_per_map, shape=shape, density=density, layers=range(0, top + 1),
+    df = sweep(n_maps, queries_per_map, shape=shape, density=density, layers=range(top + 1),
                cc_layers=(), radii_cells=infl, soft=(), robot_radii_cells=r_cells,
                sigmas_cells=[round(s / res, 9) for s in sig], n_samples=n_samples,
                min_distance=min(shape) / 2, tie_breaks=True, seed=seed, executor=executor,

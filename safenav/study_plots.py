@@ -31,8 +31,15 @@ import numpy as np
 
 from .robot import wilson_interval
 
-__all__ = ["plot_tradeoff", "plot_success", "plot_collisions", "plot_sensitivity", "plot_robots",
-           "STUDY_FIGURES", "figure_width"]
+__all__ = [
+    "STUDY_FIGURES",
+    "figure_width",
+    "plot_collisions",
+    "plot_robots",
+    "plot_sensitivity",
+    "plot_success",
+    "plot_tradeoff",
+]
 
 _FAMILY = {  # colour, marker, label, prefix of a point's label
     "rings": ("#0072B2", "o", "rings (k layers)", "k="),

@@ -23,8 +23,8 @@ Examples
 >>> df = sn.sweep(4, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), n_samples=8,
 ...               robot_radii_cells=(0.5,), sigmas_cells=(0.0, 0.2), progress=False, executor="serial")
 >>> t = study_stats.sensitivity_table(df, n_boot=50)
->>> sorted(t["verdict"].unique()) <= ["fails", "holds", "no collisions to reduce", "undecided"]
-True
+>>> set(t["verdict"]) <= {"fails", "holds", "no collisions to reduce", "undecided"}, len(t)
+(True, 2)
 """
 
 import math
@@ -35,8 +35,16 @@ import pandas as pd
 from .robot import wilson_interval
 from .study import pcoll_column
 
-__all__ = ["summarize", "paired_table", "sensitivity_table", "robot_table", "reduction",
-           "verdict_sentence", "PAIRED_METHODS", "TARGET"]
+__all__ = [
+    "PAIRED_METHODS",
+    "TARGET",
+    "paired_table",
+    "reduction",
+    "robot_table",
+    "sensitivity_table",
+    "summarize",
+    "verdict_sentence",
+]
 
 #: The paper's claim: collisions reduced by 98%.
 TARGET = 0.98

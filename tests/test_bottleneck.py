@@ -47,7 +47,7 @@ def test_rings_agree_with_astar_for_every_k_on_200_maps():
     checked = closed = 0
     for g, s, t in _cases(200):
         k_star = _k_star(g, s, t)
-        for k in range(0, 7):
+        for k in range(7):
             assert _has_path(sn.inflate(g, layers=k), s, t) == (k <= k_star), (g, s, t, k, k_star)
             checked += 1
         closed += k_star < 6
@@ -57,7 +57,7 @@ def test_rings_agree_with_astar_for_every_k_on_200_maps():
 def test_corner_cutting_variant_agrees_too():
     for g, s, t in _cases(60, shape=(12, 12)):
         k_star = _k_star(g, s, t, corner_cutting=True)
-        for k in range(0, 5):
+        for k in range(5):
             assert _has_path(sn.inflate(g, layers=k), s, t, corner_cutting=True) == (k <= k_star)
 
 

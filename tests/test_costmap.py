@@ -6,7 +6,13 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.costmap import INSCRIBED, LETHAL, MAX_NON_OBSTACLE, nav2_costs, soft_costmap
+from safenav.costmap import (
+    INSCRIBED,
+    LETHAL,
+    MAX_NON_OBSTACLE,
+    nav2_costs,
+    soft_costmap,
+)
 
 
 def test_nav2_cost_formula_by_hand():

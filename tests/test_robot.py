@@ -6,8 +6,16 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.robot import (CONTACT_TOL, _noisy_clearances, _polyline_clearance, _seg_box_dist,
-                           body_clearance, noisy_clearances, polyline_body_clearance, wilson_interval)
+from safenav.robot import (
+    CONTACT_TOL,
+    _noisy_clearances,
+    _polyline_clearance,
+    _seg_box_dist,
+    body_clearance,
+    noisy_clearances,
+    polyline_body_clearance,
+    wilson_interval,
+)
 
 
 def _box_point_dist(px, py, cx, cy):
