@@ -332,10 +332,11 @@ def _load_chunk(path):
 
 
 def default_workers():
-    """Worker processes a sweep uses by default: the cores that are free, if more than one.
+    """Worker processes a sweep uses by default: several when more than one core is free.
 
-    ``len(os.sched_getaffinity(0))`` cores minus the 1-minute load average,
-    rounded down; 1 (run in this process) when fewer than two are free.
+    Free cores are ``len(os.sched_getaffinity(0))`` minus the 1-minute load
+    average.  More than one free: that many processes rounded (at least 2,
+    at most the cores); otherwise 1 (the sweep runs in this process).
     """
     try:
         n = len(os.sched_getaffinity(0))
@@ -345,8 +346,8 @@ def default_workers():
         busy = os.getloadavg()[0]
     except OSError:  # pragma: no cover
         busy = 0.0
-    free = int(math.floor(n - busy + 1e-9))
-    return max(1, min(n, free)) if free >= 2 else 1
+    free = n - busy
+    return min(n, max(2, round(free))) if free > 1 and n > 1 else 1
 
 
 # ------------------------------------------------------------- sweep

@@ -323,6 +323,13 @@ def test_without_monte_carlo():
     assert "collision_r1" in t.columns and not [c for c in t.columns if c.startswith("pcoll")]
 
 
-def test_default_workers_is_sane():
-    n = study.default_workers()
-    assert isinstance(n, int) and n >= 1
+def test_default_workers_follow_the_free_cores(monkeypatch):
+    import os
+
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: {0, 1}, raising=False)
+    for load, expected in ((0.0, 2), (0.58, 2), (0.99, 2), (1.0, 1), (5.3, 1)):
+        monkeypatch.setattr(os, "getloadavg", lambda load=load: (load, load, load))
+        assert study.default_workers() == expected, load
+    monkeypatch.setattr(os, "sched_getaffinity", lambda pid: set(range(8)), raising=False)
+    monkeypatch.setattr(os, "getloadavg", lambda: (2.4, 0, 0))
+    assert study.default_workers() == 6
