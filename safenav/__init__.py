@@ -82,11 +82,14 @@ _EXPORTS = {
     "DiscRobot": "robot",
     "collides": "robot",
     "collision_probability": "robot",
+    "CollisionEstimate": "robot",
     "body_clearance": "robot",
     "wilson_interval": "robot",
     "max_safe_inflation": "bottleneck",
     "max_safe_radius": "bottleneck",
     "bottleneck_value": "bottleneck",
+    "InflationLimit": "bottleneck",
+    "RadiusLimit": "bottleneck",
     # maps and the study
     "random_map": "generators",
     "random_queries": "generators",
@@ -110,7 +113,7 @@ _EXPORTS = {
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
                "plotting", "figures", "widgets", "explorer_view", "paths", "reproduce", "cli",
-               "teaching", "animation")
+               "teaching", "animation", "study_stats", "rng")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 
