@@ -8,7 +8,7 @@ built on them.
 
 The layout of the package follows the flow of data, low to high::
 
-    errors, grid              the grid, its codes, the exceptions
+    errors, rng, grid         the exceptions, seeded generators, the grid and its codes
     formats                   map files in and out (Moving AI, ROS, images, text)
     inflation, costmap        virtual obstacles (hard rings) and soft costs
     search                    astar / shortest_path / Planner
@@ -18,10 +18,11 @@ The layout of the package follows the flow of data, low to high::
     metrics, robot            path length, clearance, collisions
     bottleneck                the largest inflation that still leaves a path
     generators, paper         random maps; the paper's environment and tables
-    study, study_plots        the random-map study and its plots
+    study, study_stats        the random-map study; paired statistics and the verdict
+    study_plots               the study's figures
     plotting, figures         plot functions; the paper's figures and their writer
     widgets, explorer_view    ipywidgets front-ends; the explorer's model and figure
-    paths, reproduce          where files live; the main job (notebooks, figures)
+    paths, reproduce, cli     where files live; the main job; the command line
 
 Names are imported lazily, so ``import safenav`` compiles nothing and does not
 import matplotlib.  The submodules named above (``sn.paper``, ``sn.paths``,

@@ -40,7 +40,7 @@ from numba import njit
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 from .inflation import (  # check_metric once the formats branch lands
-    _check_metric,
+    check_metric,
     obstacle_distance,
 )
 
@@ -156,7 +156,7 @@ def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=Fa
         obstacle.
     """
     require_grid(grid)
-    _check_metric(metric)
+    check_metric(metric)
     start = grid.cell(start, "start")
     goal = grid.cell(goal, "goal")
     if start is None or goal is None:

@@ -63,11 +63,6 @@ def check_metric(metric):
     return metric
 
 
-# Transitional alias: bottleneck.py still imports the old private name.  Remove it once
-# bottleneck.py reads ``from .inflation import check_metric, obstacle_distance``.
-_check_metric = check_metric
-
-
 def _check_amount(value, name, *, integer):
     """``value`` as a finite number >= 0 (an int for ``integer``), never overflowing."""
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
