@@ -267,17 +267,12 @@ def safe_layers(grid, start, goal):
     """The largest ring count ``k`` that still leaves a path (``sn.max_safe_inflation``).
 
     Returns an int, ``None`` when even ``k = 0`` leaves no path, or
-    ``math.inf`` on a map without obstacles.  Accepts both forms of
-    ``max_safe_inflation``: an int (``-1`` for none) or an ``InflationLimit``
-    whose ``.layers`` is the int or ``None``.
+    ``math.inf`` on a map without obstacles (:class:`safenav.InflationLimit`'s
+    ``layers``).
     """
     import safenav as sn
 
-    limit = sn.max_safe_inflation(grid, start, goal)
-    layers = getattr(limit, "layers", limit)
-    if layers is None or (layers != math.inf and layers < 0):
-        return None
-    return layers
+    return sn.max_safe_inflation(grid, start, goal).layers
 
 
 def write_figures(directory=None, **options):
@@ -371,8 +366,8 @@ def _no_path_text(a, grid, start, goal, inflated):
     if not inflated.virtual.any():
         return "no path: the real obstacles separate start and goal (no virtual obstacles were added)"
     if a.radius_m is not None:
-        crit = sn.max_safe_radius(grid, start, goal)
-        if crit <= 0:
+        crit = sn.max_safe_radius(grid, start, goal).radius_m
+        if crit is None or crit <= 0:
             return "no path, even without virtual obstacles: the real obstacles separate start and goal"
         return (f"no path: the Euclidean inflation of {a.radius_m:g} m closes every way from start to "
                 f"goal; any --radius-m below {crit:.4g} leaves one (--layers 0: none)")

@@ -80,9 +80,8 @@ def inflation_limit(grid, start, goal, *, distance=None):
     ``layers`` is the largest number of rings still leaving a path (None
     when even ``k = 0`` has none, ``inf`` when rings never close it);
     ``closes_at`` the smallest number without a path (None when never).
-    This is the one place that reads the result of
-    :func:`safenav.max_safe_inflation` (an int, or a result object with
-    ``.layers`` and ``.closes_at``).
+    This is the one place that reads the :class:`safenav.InflationLimit`
+    returned by :func:`safenav.max_safe_inflation`.
 
     Examples
     --------
@@ -95,13 +94,12 @@ def inflation_limit(grid, start, goal, *, distance=None):
     from .bottleneck import max_safe_inflation
 
     res = max_safe_inflation(grid, start, goal, distance=distance)
-    if hasattr(res, "closes_at"):
-        return res.layers, res.closes_at
-    if math.isinf(res):
-        return math.inf, None
-    if res < 0:
-        return None, 0
-    return int(res), int(res) + 1
+    return res.layers, res.closes_at
+
+
+def _radius_m(limit):
+    """A :class:`safenav.RadiusLimit` as metres (0 when no path exists at all)."""
+    return 0.0 if limit.radius_m is None else float(limit.radius_m)
 
 
 def axes_rect(shape, figsize=FIGSIZE):
@@ -307,8 +305,9 @@ class ExplorerModel:
             else:
                 self._limits[key] = (
                     inflation_limit(self.grid, start, goal),
-                    max_safe_radius(self.grid, start, goal, corner_cutting=self.corner_cutting,
-                                    distance=self.distance))
+                    _radius_m(max_safe_radius(self.grid, start, goal,
+                                              corner_cutting=self.corner_cutting,
+                                              distance=self.distance)))
         return self._limits[key]
 
     def soft_weights(self, robot_radius_m, inflation_radius_m):
@@ -399,7 +398,7 @@ class ExplorerModel:
         body, hit = math.nan, None
         if plan is not None and plan.found:
             body = body_clearance(g, plan.path, distance=self.distance)
-            hit = collides(g, plan.path, DiscRobot(radius, units="m"))
+            hit = collides(g, plan.path, DiscRobot(radius_m=radius))
         limit, radius_limit = self.limits(start, goal)
         return Snapshot(inflated, shape, amount, label, plan, self.classical(start, goal), note,
                         numbers, body, hit, radius, weights, limit, radius_limit)

@@ -496,7 +496,9 @@ def check_max_layers(k, grid=None, start=None, goal=None):
     goal = grid.goal if goal is None else goal
     if isinstance(k, (bool, np.bool_)) or not isinstance(k, (int, np.integer)):
         raise FeedbackError(f"give k as a whole number of rings, not {k!r}")
-    best = max_safe_inflation(grid, start, goal)
+    best = max_safe_inflation(grid, start, goal).layers
+    if best is None:
+        raise FeedbackError(f"there is no path from {start} to {goal} even without rings", cell=k)
     if k == best:
         return
     if k > best:

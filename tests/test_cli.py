@@ -208,30 +208,26 @@ def test_no_path_without_rings_blames_the_walls(capsys, tmp_path):
 def test_no_path_with_a_radius_names_the_critical_radius(capsys, tmp_path):
     path = wall_map(tmp_path, door={2, 3, 4})
     grid = sn.load_map(path, resolution=0.1)
-    crit = sn.max_safe_radius(grid, grid.start, grid.goal)
+    crit = sn.max_safe_radius(grid, grid.start, grid.goal).radius_m
     code, out, _ = run(capsys, "plan", path, "--resolution", 0.1, "--radius-m", 0.25, "--no-figure")
     assert code == 1 and f"any --radius-m below {crit:.4g} leaves one" in out
     code, out, _ = run(capsys, "plan", path, "--resolution", 0.1, "--radius-m", 0.9 * crit, "--no-figure")
     assert code == 0 and "path of" in out
 
 
-def test_safe_layers_reads_both_forms_of_max_safe_inflation(monkeypatch):
-    grid = sn.Grid.from_codes([[0, 1, 0]])
-
-    class Limit:                       # the InflationLimit dataclass of the study branch
-        def __init__(self, layers):
-            self.layers = layers
-
-    for value, want in [(3, 3), (-1, None), (math.inf, math.inf), (Limit(2), 2), (Limit(None), None)]:
-        monkeypatch.setattr(sn, "max_safe_inflation", lambda *a, value=value, **k: value)
-        assert cli.safe_layers(grid, (0, 0), (0, 2)) == want
+def test_safe_layers_is_the_library_limit():
+    corridor = sn.Grid.from_codes([[1, 1, 1, 1, 1], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0],
+                                   [0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
+    assert cli.safe_layers(corridor, (2, 0), (2, 4)) == 1       # two rings close the 3-row corridor
+    walled = sn.Grid.from_codes([[0, 1, 0]])
+    assert cli.safe_layers(walled, (0, 0), (0, 2)) is None       # no path even without rings
+    assert cli.safe_layers(sn.Grid.from_codes([[0, 0, 0]]), (0, 0), (0, 2)) == math.inf
 
 
 def test_inflate_radius_m_matches_the_library(monkeypatch):
     grid = sn.load_map(PAPER)
     ours = cli.inflate_radius_m(grid, 0.25)
-    key = "radius_m" if "radius_m" in __import__("inspect").signature(sn.inflate).parameters else "radius"
-    assert ours == sn.inflate(grid, **{key: 0.25}, metric="euclidean")
+    assert ours == sn.inflate(grid, radius_m=0.25, metric="euclidean")
     assert ours.virtual.sum() > sn.inflate(grid, layers=1).virtual.sum()
 
 

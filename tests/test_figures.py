@@ -524,31 +524,3 @@ def test_execute_notebook(tmp_path):
     with pytest.raises(NotebookFailed, match="00_t.ipynb: a cell raised ZeroDivisionError"):
         execute_notebook(path, timeout=120)
     assert path.read_bytes() == before                             # a failed run writes nothing
-
-
-def test_cli_plan(tmp_path, capsys):
-    from safenav.__main__ import main
-
-    out = tmp_path / "k2.png"
-    assert main(["plan", str(data_dir() / "paper_env.txt"), "--layers", "2",
-                 "--out", str(out)]) == 0
-    assert out.is_file()
-    text = capsys.readouterr().out
-    assert "length 53.18 cells" in text and "clearance: min 3 cells" in text
-    assert main(["plan", str(data_dir() / "paper_env.txt"), "--layers", "4",
-                 "--out", str(tmp_path / "k4")]) == 1
-    assert (tmp_path / "k4.pdf").is_file() and (tmp_path / "k4.png").is_file()
-    assert main(["plan", str(data_dir() / "paper_env.txt"), "--layers", "5",
-                 "--out", str(tmp_path / "k5.png")]) == 2
-    assert "virtual obstacle" in capsys.readouterr().err
-    assert main(["plan", str(tmp_path / "missing.txt")]) == 2
-
-
-def test_cli_parser():
-    from safenav.__main__ import build_parser
-
-    p = build_parser()
-    assert p.parse_args(["reproduce"]).timeout == 600
-    assert p.parse_args(["plan", "m.txt", "--start", "1,2"]).start == (1, 2)
-    with pytest.raises(SystemExit):
-        p.parse_args(["plan", "m.txt", "--start", "1"])

@@ -56,7 +56,7 @@ def test_model_limits_and_closing(paper):
     snap = m.compute(shape="rings", amount=4)
     assert not snap.found and snap.plan.reason == "no_path"
     assert snap.limit == (3, 4)
-    assert snap.radius_limit_m == pytest.approx(sn.bottleneck.max_safe_radius(paper, paper.start, paper.goal))
+    assert snap.radius_limit_m == pytest.approx(sn.bottleneck.max_safe_radius(paper, paper.start, paper.goal).radius_m)
     text = snap.text()
     assert "no path (no_path)" in text and "k = 3 rings (k = 4 closes the way)" in text
     inside = m.compute(shape="rings", amount=5)
