@@ -30,7 +30,8 @@ def random_noise(shape, density, seed):
 
 def random_clutter(size, density=0.25, seed=0):
     """A ``size x size`` map of random rectangles (2..40 cells a side) and discs
-    (radius 2..15) placed until ``density`` of the cells are blocked."""
+    (radius 2..15) placed until ``density`` of the cells are blocked.
+    """
     rng = np.random.default_rng(seed)
     occ = np.zeros((size, size), bool)
     target = density * size * size
@@ -45,7 +46,7 @@ def random_clutter(size, density=0.25, seed=0):
         hs = rng.integers(2, 41, batch)
         ws = rng.integers(2, 41, batch)
         rads = rng.integers(2, 16, batch)
-        for k, r, c, h, w, rad in zip(kinds, rows, cols, hs, ws, rads):
+        for k, r, c, h, w, rad in zip(kinds, rows, cols, hs, ws, rads, strict=False):
             if k:
                 occ[r:r + h, c:c + w] = True
             else:
@@ -108,12 +109,12 @@ def building(size, seed=0, *, wall=2, door=4, corridor=8):
     ycuts = [0] + [b for _, b, _ in ybands] + [size]
     xcuts = [0] + [b for _, b, _ in xbands] + [size]
     for a, b, is_corr in ybands:  # horizontal walls: doors along x
-        for x0, x1 in zip(xcuts[:-1], xcuts[1:]):
+        for x0, x1 in zip(xcuts[:-1], xcuts[1:], strict=False):
             if x1 - x0 > door + 4 and (is_corr or rng.random() < 0.8):
                 d = int(rng.integers(x0 + 2, x1 - door - 1))
                 occ[a:b, d:d + door] = False
     for a, b, is_corr in xbands:  # vertical walls: doors along y
-        for y0, y1 in zip(ycuts[:-1], ycuts[1:]):
+        for y0, y1 in zip(ycuts[:-1], ycuts[1:], strict=False):
             if y1 - y0 > door + 4 and (is_corr or rng.random() < 0.8):
                 d = int(rng.integers(y0 + 2, y1 - door - 1))
                 occ[d:d + door, a:b] = False
@@ -123,7 +124,7 @@ def building(size, seed=0, *, wall=2, door=4, corridor=8):
     cc = rng.integers(0, size - 4, n)
     hh = rng.integers(1, 5, n)
     ww = rng.integers(1, 5, n)
-    for r, c, h, w in zip(rr, cc, hh, ww):
+    for r, c, h, w in zip(rr, cc, hh, ww, strict=False):
         occ[r:r + h, c:c + w] = True
     # the outer wall
     occ[:wall, :] = occ[-wall:, :] = True
@@ -164,7 +165,8 @@ def corner_query(occ):
 
 def grid_csr(occ):
     """Sparse graph of the grid under safenav's rules (8-connected, sqrt 2 diagonals,
-    no corner cutting), for ``scipy.sparse.csgraph``; node ``r * cols + c``."""
+    no corner cutting), for ``scipy.sparse.csgraph``; node ``r * cols + c``.
+    """
     rows, cols = occ.shape
     free = ~occ
     idx = np.arange(rows * cols).reshape(rows, cols)

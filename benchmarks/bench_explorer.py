@@ -81,7 +81,7 @@ def bench(name, grid, repeats, amounts):
     ex.controls["plot"] = _NoOutput()
     rows["widget"] = _median_ms(widget, repeats)
 
-    free = list(zip(*grid.free.nonzero()))
+    free = list(zip(*grid.free.nonzero(), strict=False))
     step = max(1, len(free) // (repeats + 1))
     cells = [tuple(int(v) for v in free[j * step]) for j in range(repeats)]
     slider.value = 0

@@ -94,7 +94,8 @@ def _tables():
     """``SUCC[pd, mask]``: successor directions of a jump point reached by
     direction ``pd`` (8: the start), before the legality mask is applied;
     ``JUMP_POINT[d, mask]``: 1 if a straight scan in direction ``d`` stops
-    at a cell with this mask because the cell has a forced neighbour."""
+    at a cell with this mask because the cell has a forced neighbour.
+    """
     rules = _side_rules()
     succ = np.zeros((9, 256), dtype=np.uint8)
     jp = np.zeros((4, 256), dtype=np.uint8)
@@ -120,7 +121,8 @@ SUCC, JUMP_POINT = _tables()
 
 def _stop_table():
     """``STOP[mask]``: bit 0 east, 1 west, 2 south, 3 north -- a straight scan in that
-    direction stops at a cell with this move mask (it cannot go on, or it is forced)."""
+    direction stops at a cell with this move mask (it cannot go on, or it is forced).
+    """
     out = np.zeros(256, dtype=np.uint8)
     for m in range(256):
         for bit, d in enumerate((1, 3, 2, 0)):

@@ -268,7 +268,7 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
     colours[OPEN] = to_rgba(OPEN_COLOR, 0.85)
     colours[CLOSED] = to_rgba(CLOSED_COLOR, 0.75)
     artists = []
-    for ax, g, hist, title in zip(axes, grids, hists, titles):
+    for ax, g, hist, title in zip(axes, grids, hists, titles, strict=False):
         plot_grid(g, ax=ax, legend=False, title=title)
         rows, cols = g.shape
         overlay = ax.imshow(colours[hist.state(0)], extent=(-0.5, cols - 0.5, rows - 0.5, -0.5),
@@ -286,7 +286,7 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
 
     def draw(i):
         t = picks[i]
-        for (ax, overlay, current, line, title), hist in zip(artists, hists):
+        for (ax, overlay, current, line, title), hist in zip(artists, hists, strict=False):
             k = min(t, hist.n)
             overlay.set_data(colours[hist.state(k)])
             if 0 < k and t <= hist.n:

@@ -81,7 +81,6 @@ def _box(x, y, w, h, text, kind="process", **kw):
 
 def classical_astar_chart():
     """The boxes and arrows of Fig. 1 (classical A*): ``(nodes, edges, regions)``."""
-
     n = {
         "start": _box(1.3, 3.70, 0.8, 0.22, "Start", "terminal"),
         "init": _box(1.3, 3.25, 2.0, 0.36, "Open = {S},  Closed = { }\n$G(S) = 0$,  $F(S) = H(S)$"),
@@ -155,7 +154,6 @@ def safe_astar_chart():
     Nodes are ``name -> dict`` and edges ``{"src", "dst", ...}`` as
     :func:`safenav.plotting.plot_flowchart` takes them.
     """
-
     n = {
         "s12": _box(1.75, 6.42, 3.3, 0.34, "1-2  map: walkable 0, obstacles 1; virtual obstacles 2"
                     "\naround every obstacle (the modification)", highlight=True),
@@ -250,7 +248,7 @@ def _map_figure(panels, *, width, style, clearance=None, size=(3.5, 3.95), mark_
     w, f = _scale(width)
     with style_context(style):
         fig, axes = plotting.new_figure(w, size[1] * f, ncols=len(panels), squeeze=False)
-        for ax, (g, plans, labels, styles, title) in zip(axes[0], panels):
+        for ax, (g, plans, labels, styles, title) in zip(axes[0], panels, strict=False):
             plotting.plot_grid(g, plans, labels=labels, styles=styles, ax=ax, title=title,
                                legend=False, clearance=clearance, units="m", mark_min=mark_min)
         if len(panels) > 1:

@@ -384,7 +384,7 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     ring_halo = [patheffects.withStroke(linewidth=2.0, foreground="white")]
     missing = []
     closest = []
-    for p, label, st in zip(paths, labels, styles):
+    for p, label, st in zip(paths, labels, styles, strict=False):
         xy = _as_path(p)
         if len(xy) == 0:
             missing.append(label)
@@ -507,7 +507,7 @@ def figure_legend(fig, axes=None, *, ncol=3):
 
     handles, labels = [], []
     for ax in axes if axes is not None else fig.axes:
-        for h, lab in zip(*ax.get_legend_handles_labels()):
+        for h, lab in zip(*ax.get_legend_handles_labels(), strict=False):
             if lab not in labels:
                 handles.append(h)
                 labels.append(lab)

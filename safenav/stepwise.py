@@ -316,6 +316,7 @@ class PaperSearch:
 
     @property
     def done(self):
+        """Whether the search has ended (goal picked or open list empty)."""
         return self._end is not None
 
     def _h(self, cell):

@@ -1,4 +1,4 @@
-"""The random-map study: does inflation buy safety, and at what price?
+"""The random-map study: does inflation buy safety, and at what price.
 
 :func:`sweep` draws random maps (:func:`safenav.random_map`), random queries
 on each, and plans every query with every *setting*:
@@ -297,7 +297,7 @@ def _one_map(p, map_id):
             row += [0 if plan is None else plan.expanded, dt, safe_k[qi], safe_kc[qi], safe_r[qi], redraws]
             records.append(row)
             pcoll.append(pc)
-    cols = {c: list(v) for c, v in zip(COLUMNS, zip(*records))}
+    cols = {c: list(v) for c, v in zip(COLUMNS, zip(*records, strict=False), strict=False)}
     names = [pcoll_column(s, r) for s in sigmas for r in radii]
     block = np.asarray(pcoll).reshape(len(pcoll), n_pc)
     for j, c in enumerate(names):
@@ -556,7 +556,7 @@ def run_default_study(*, force=False, executor=None, workers=None, progress=True
     current = False
     if path.is_file() and meta_path.is_file() and not force:
         meta = pd.read_csv(meta_path, dtype=str, keep_default_na=False)
-        current = dict(zip(meta["name"], meta["value"])).get("key") == key
+        current = dict(zip(meta["name"], meta["value"], strict=False)).get("key") == key
     if current:
         df = pd.read_csv(path)
     else:

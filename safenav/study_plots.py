@@ -127,7 +127,7 @@ def plot_tradeoff(data, *, ax=None):
                     color=color, linestyle="-" if fam == "rings" else ":", linewidth=0.9, zorder=2)
         ax.errorbar(x, y, xerr=xerr, yerr=yerr, color=color, marker=marker, markersize=3.5,
                     linestyle="none", elinewidth=0.4, capsize=1.5, label=label, zorder=3, alpha=0.9)
-        labels += [(xi, yi, f"{prefix}{p:g}", color, fam) for xi, yi, p in zip(x, y, rows["param"])]
+        labels += [(xi, yi, f"{prefix}{p:g}", color, fam) for xi, yi, p in zip(x, y, rows["param"], strict=False)]
     if len(cl):
         ax.plot(cl["min_clearance_median"], cl["length_ratio_median"], linestyle="none",
                 marker=_FAMILY["classical"][1], color="black", markersize=4.5, zorder=4,
@@ -284,7 +284,7 @@ def plot_sensitivity(sensitivity, *, panels=None, target=0.98, width=7.16):
                       squeeze=False)
     norm = Normalize(0.0, 1.0)
     image = None
-    for a, (rule, k) in zip(axes.ravel(), panels):
+    for a, (rule, k) in zip(axes.ravel(), panels, strict=False):
         d = sensitivity[(sensitivity["rule"] == rule) & (sensitivity["k"] == k)]
         sig = sorted(d["sigma_cells"].unique())
         rad = sorted(d["radius_cells"].unique())

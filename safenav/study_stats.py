@@ -277,7 +277,7 @@ def paired_table(df, *, methods=PAIRED_METHODS, sigma_cells=0.2, n_boot=2000, se
 
 
 def sensitivity_table(df, *, n_boot=1000, seed=0, target=TARGET):
-    """The sigma x r x k sweep: where does a >= 98% reduction hold?
+    """The sigma x r x k sweep: where a >= 98% reduction holds and where it fails.
 
     For each move rule (without and with corner cutting), ring count ``k``,
     noise ``sigma`` and robot radius ``r``: the queries ``k`` rings still

@@ -519,7 +519,7 @@ def _pattern(blocked, move):
 
 
 def check_corner_rule(fn):
-    """Check ``fn(blocked, cell, move)``: may the robot step from ``cell`` by ``move``?
+    """Check ``fn(blocked, cell, move)``, which says whether the robot may step from ``cell`` by ``move``.
 
     ``blocked`` is a boolean array, ``cell`` ``(row, col)``, ``move``
     ``(d_row, d_col)`` with entries -1, 0, 1.  The rule of
@@ -626,7 +626,7 @@ def check_tradeoff(numbers, grid=None, *, tol=0.01):
         row = numbers[k]
         if not isinstance(row, (tuple, list)) or len(row) != 3:
             raise FeedbackError(f"k = {k}: give (length, clearance, body_gap), not {row!r}", cell=k)
-        for what, got in zip(("length", "clearance", "body_gap"), row):
+        for what, got in zip(("length", "clearance", "body_gap"), row, strict=False):
             want = float(table.loc[k, what])
             g = _number(got, f"k = {k}: {what}")
             if abs(g - want) > tol:

@@ -43,7 +43,7 @@ def test_side_by_side_on_one_frame_clock():
     k = anim.frame_picks[1]
     titles = [ax.get_title() for ax in fig.axes]
     assert titles[0].startswith("classical A*") and titles[1].startswith("safe A*, k = 1")
-    assert all(f"pick {min(k, h.n)} of {h.n}" in t or "path" in t for t, h in zip(titles, anim.histories))
+    assert all(f"pick {min(k, h.n)} of {h.n}" in t or "path" in t for t, h in zip(titles, anim.histories, strict=False))
     anim.frame(-1)
     assert all("path" in ax.get_title() for ax in fig.axes)
     html = anim._repr_html_()

@@ -428,14 +428,14 @@ def measure_greyscale(tmp_path):
     free = [c for c in np.argwhere(~g1.blocked & (dist > 4)) if far_path(c)][:20]
     obstacle = [(45, 24), (30, 24), (8, 38)]                    # inside three blocks
     d1 = dist[p1.path[:, 0], p1.path[:, 1]]
-    line = [c for c, d in zip(p1.path[3:-3], d1[3:-3]) if d > d1.min()]
+    line = [c for c, d in zip(p1.path[3:-3], d1[3:-3], strict=False) if d > d1.min()]
     m = {"free": np.median([_sample(L, pixel(ax, g, c)) for c in free]),
          "virtual": np.median([_sample(L, pixel(ax, g, c)) for c in virtual]),
          "obstacle": np.median([_sample(L, pixel(ax, g, c)) for c in obstacle]),
          "safe path": np.median([_sample(L, pixel(ax, g, c)) for c in line]),
          "start": float(_sample(L, pixel(ax, g, g.start))[0, 0]),
          "goal": float(_sample(L, pixel(ax, g, g.goal))[0, 0])}
-    ring = [c for c, d in zip(p1.path, d1) if d == d1.min()]
+    ring = [c for c, d in zip(p1.path, d1, strict=False) if d == d1.min()]
     m["closest ring"] = np.median([_sample(L, pixel(ax, g, c), 9).min() for c in ring])
     fig, _ = figures.fig7()
     L, pixel = _png_lightness(fig, tmp_path, "fig7")

@@ -78,7 +78,10 @@ def test_shapes_look_different():
     # a cell with a diagonal neighbour but no orthogonal one exists for diagonal walls
     d = diag.astype(int)
     orth = np.zeros_like(d)
-    orth[1:] += d[:-1]; orth[:-1] += d[1:]; orth[:, 1:] += d[:, :-1]; orth[:, :-1] += d[:, 1:]
+    orth[1:] += d[:-1]
+    orth[:-1] += d[1:]
+    orth[:, 1:] += d[:, :-1]
+    orth[:, :-1] += d[:, 1:]
     assert (diag & (orth == 0)).any() or (diag & (orth == 1)).sum() > 10
     rect = random_map((40, 40), density=0.2, seed=3, shapes=("rect",), border=False).occupied
     assert not np.array_equal(rect, diag)

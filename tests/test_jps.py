@@ -41,7 +41,7 @@ def assert_valid_path(grid, plan):
     d = np.diff(p, axis=0)
     assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
     diag = np.abs(d).sum(axis=1) == 2
-    for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag]):
+    for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag], strict=False):
         assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc], "corner cut"
     steps = np.where(diag, SQ2, 1.0)
     assert abs(plan.length - steps.sum()) < 1e-9
@@ -218,7 +218,7 @@ def test_jps_with_each_heuristic_and_reused_planner():
     ref = [sn.astar(g, s, t).length for s, t in pairs]
     for h in ("euclidean", "octile", "zero"):
         planner = sn.Planner(g, method="jps", heuristic=h)
-        for (s, t), want, plan in zip(pairs, ref, planner.plan_many(pairs)):
+        for (s, t), want, plan in zip(pairs, ref, planner.plan_many(pairs), strict=False):
             assert plan.length == pytest.approx(want, abs=1e-6) if math.isfinite(want) else not plan.found
             assert_valid_path(g, plan)
 

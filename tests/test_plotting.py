@@ -135,7 +135,7 @@ def test_every_closest_cell_is_ringed_in_the_legend_colour():
     ties = plan.path[d == d.min()]
     assert len(ties) == len(plan.path) == 6              # the whole path runs along the wall
     assert np.array_equal(np.sort(ring.get_xydata(), axis=0), np.sort(ties[:, ::-1], axis=0))
-    (handle,) = [h for h, t in zip(fig.legends[0].legend_handles, fig.legends[0].get_texts())
+    (handle,) = [h for h, t in zip(fig.legends[0].legend_handles, fig.legends[0].get_texts(), strict=False)
                  if t.get_text() == "closest to an obstacle"]
     assert handle.get_markeredgecolor() == ring.get_markeredgecolor()
     assert handle.get_marker() == ring.get_marker() == "o"
@@ -229,7 +229,7 @@ def test_save_figure_is_byte_reproducible(tmp_path):
     files_a = plotting.save_figure(fig, "tiny", directory=a, formats=three)
     files_b = plotting.save_figure(_figure(), "tiny", directory=b, formats=three)
     assert [p.name for p in files_a] == ["tiny.pdf", "tiny.png", "tiny.svg"]
-    for pa, pb in zip(files_a, files_b):
+    for pa, pb in zip(files_a, files_b, strict=False):
         assert pa.read_bytes() == pb.read_bytes(), pa.name
     for directory in (c, d):   # two fresh processes
         subprocess.run([sys.executable, "-c", textwrap.dedent(_SAVE), str(directory)], check=True)

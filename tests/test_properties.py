@@ -35,7 +35,7 @@ def assert_valid(grid, plan, corner_cutting=False):
     assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
     diag = np.abs(d).sum(axis=1) == 2
     if not corner_cutting:
-        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag]):
+        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag], strict=False):
             assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
     steps = np.where(diag, SQ2, 1.0)
     assert abs(plan.length - steps.sum()) < 1e-9

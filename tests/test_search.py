@@ -240,7 +240,7 @@ def test_planner_reuses_work_arrays_across_queries():
     planner = sn.Planner(g, method="astar")
     pairs = [((0, 0), (39, 39)), ((0, 39), (39, 39)), ((0, 0), (0, 39))] * 3
     batch = planner.plan_many(pairs)
-    for (s, t), p in zip(pairs, batch):
+    for (s, t), p in zip(pairs, batch, strict=False):
         q = sn.astar(g, start=s, goal=t)
         assert q.found == p.found and q.length == p.length
         assert np.array_equal(q.path, p.path)
@@ -283,7 +283,7 @@ def check_path(grid, plan, *, connectivity=8, corner_cutting=False):
         assert (np.abs(d).sum(axis=1) == 1).all()
     diag = np.abs(d).sum(axis=1) == 2
     if not corner_cutting:
-        for (r, c), (dr, dc) in zip(path[:-1][diag], d[diag]):
+        for (r, c), (dr, dc) in zip(path[:-1][diag], d[diag], strict=False):
             assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
     assert plan.length == pytest.approx(np.where(diag, SQ2, 1.0).sum(), abs=1e-12)
 

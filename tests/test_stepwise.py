@@ -252,7 +252,7 @@ def test_first_picks_on_the_fig2_grid_by_hand():
             ((4, 0), R2 + S26, R2, S26)]
     got = [(e.node, e.F, e.G, e.H) for e in s1.open]
     assert [w[0] for w in want] == [g[0] for g in got]
-    for w, g in zip(want, got):
+    for w, g in zip(want, got, strict=False):
         assert g[1:] == pytest.approx(w[1:], abs=1e-9), g
     assert all(e.parent == (3, 1) for e in s1.open)
     table = s1.open_table()
