@@ -53,18 +53,14 @@ import numpy as np
 from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
-from ._kernel import _ctz
+from ._moves import DC, DR, HORZ, VERT, ctz
+from ._openlist import open_init, open_pop, open_push
 
 __all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
-# Directions as in safenav._kernel: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
-_DR = (-1, 0, 1, 0, -1, 1, 1, -1)
-_DC = (0, 1, 0, -1, 1, 1, -1, -1)
-DR = np.array(_DR, dtype=np.int64)
-DC = np.array(_DC, dtype=np.int64)
-#: Straight components (vertical, horizontal) of each diagonal 4..7.
-_VERT = np.array([0, 0, 0, 0, 0, 2, 2, 0], dtype=np.int64)
-_HORZ = np.array([0, 0, 0, 0, 1, 1, 3, 3], dtype=np.int64)
+# Directions as in safenav._moves: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
+_DR = tuple(int(x) for x in DR)
+_DC = tuple(int(x) for x in DC)
 
 
 def _side_rules():
@@ -110,7 +106,7 @@ def _tables():
                     jp[d, m] = 1
             succ[d, m] = s
         for d in range(4, 8):
-            succ[d, m] = (1 << d) | (1 << int(_VERT[d])) | (1 << int(_HORZ[d]))
+            succ[d, m] = (1 << d) | (1 << int(VERT[d])) | (1 << int(HORZ[d]))
         succ[8, m] = 0xFF
     return succ, jp
 
@@ -249,7 +245,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         while word == 0:
             w += 1
             word = bits[U(w)]
-        return ((w - base) << 6) + _ctz(word)
+        return ((w - base) << 6) + ctz(word)
 
     def straight(d, r, c):
         """Jump from (r, c) in straight direction d: (jump point, distance)."""
@@ -297,63 +293,12 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         size = 1
         ssize = 0
         expanded = 0
-    big = np.int64(9223372036854775807)
-    for j in range(size, size + 4):
-        hf[U(j)] = big
+    open_init(hf, size, np.int64(9223372036854775807))
     status = 0
-    while True:
+    while size + ssize > 0:
         if size > cap or ssize > scap:
-            return 2, size, ssize, expanded, np.empty(0, np.int64)
-        if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
-                          or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
-            ssize -= 1
-            pk = sn[U(ssize)]
-            gu = sg[U(ssize)]
-            fu = sf[U(ssize)]
-        elif size > 0:
-            pk = hn[0]
-            gu = hg[0]
-            fu = hf[0]
-            size -= 1
-            lf = hf[U(size)]
-            lg = hg[U(size)]
-            ln = hn[U(size)]
-            hf[U(size)] = big  # keep four sentinels after the last entry
-            if size > 0:
-                i = 0
-                c0 = 1
-                while c0 < size:  # the best of four children
-                    f0 = hf[U(c0)]
-                    f1 = hf[U(c0 + 1)]
-                    f2 = hf[U(c0 + 2)]
-                    f3 = hf[U(c0 + 3)]
-                    g0 = hg[U(c0)]
-                    g1 = hg[U(c0 + 1)]
-                    g2 = hg[U(c0 + 2)]
-                    g3 = hg[U(c0 + 3)]
-                    # comparisons turned into index arithmetic: no unpredictable branches
-                    ia = c0 + np.int64((f1 < f0) | ((f1 == f0) & (g1 > g0)))
-                    ib = c0 + 2 + np.int64((f3 < f2) | ((f3 == f2) & (g3 > g2)))
-                    fa = hf[U(ia)]
-                    ga = hg[U(ia)]
-                    fb = hf[U(ib)]
-                    gb = hg[U(ib)]
-                    best = ia + (ib - ia) * np.int64((fb < fa) | ((fb == fa) & (gb > ga)))
-                    bf = hf[U(best)]
-                    bg = hg[U(best)]
-                    if bf < lf or (bf == lf and bg > lg):
-                        hf[U(i)] = bf
-                        hg[U(i)] = bg
-                        hn[U(i)] = hn[U(best)]
-                        i = best
-                        c0 = 4 * i + 1
-                    else:
-                        break
-                hf[U(i)] = lf
-                hg[U(i)] = lg
-                hn[U(i)] = ln
-        else:
-            break
+            return 2, size, ssize, expanded, np.empty((0, 2), np.int64), 0
+        pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
         pd = (pk >> 60) & 15  # the entry carries the direction of arrival and the cell's row, col
         ur = (pk >> 30) & 0x3FFFFFFF
         uc = pk & 0x3FFFFFFF
@@ -370,7 +315,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         nb = 0
         dirs = np.int64(SUCC[pd, m] & m)
         while dirs:
-            d = _ctz(dirs)
+            d = ctz(dirs)
             dirs &= dirs - 1
             if d < 4:
                 v, k = straight(d, ur, uc)
@@ -385,8 +330,8 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                 continue
             dr = DR[d]
             dc = DC[d]
-            a = _VERT[d]
-            b = _HORZ[d]
+            a = VERT[d]
+            b = HORZ[d]
             step = dr * cols_p + dc
             w = u
             r = ur
@@ -434,44 +379,17 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             g[U(v)] = gv
             parent[U(v)] = u
             state[U(v)] = stamp
-            f = buf[U(j + 2)]
-            # at least as good as the best open entry (the stack's top and the heap's
-            # root; the root is a sentinel when the heap is empty): onto the LIFO stack
-            if ssize > 0:
-                tf = sf[U(ssize - 1)]
-                top = f < tf or (f == tf and gv >= sg[U(ssize - 1)])
-            else:
-                top = True
-            if top and (f < hf[0] or (f == hf[0] and gv >= hg[0])):
-                sf[U(ssize)] = f
-                sg[U(ssize)] = gv
-                sn[U(ssize)] = pk
-                ssize += 1
-                continue
-            i = size
-            size += 1
-            hf[U(size + 3)] = big
-            while i > 0:
-                q = (i - 1) >> 2
-                qf = hf[U(q)]
-                if f < qf or (f == qf and gv > hg[U(q)]):
-                    hf[U(i)] = qf
-                    hg[U(i)] = hg[U(q)]
-                    hn[U(i)] = hn[U(q)]
-                    i = q
-                else:
-                    break
-            hf[U(i)] = f
-            hg[U(i)] = gv
-            hn[U(i)] = pk
+            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, buf[U(j + 2)], gv, pk)
     if status == 0:
-        return 0, size, ssize, expanded, np.empty(0, np.int64)
-    return 1, size, ssize, expanded, _expand_path(parent, start, goal, cols_p)
+        return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
+    path, diagonals = _expand_path(parent, start, goal, cols_p)
+    return 1, size, ssize, expanded, path, diagonals
 
 
 @njit(cache=True, nogil=True)
 def _expand_path(parent, start, goal, cols_p):
-    """Every cell of the path from ``start`` to ``goal`` through the jump points.
+    """``(path, diagonals)``: every cell from ``start`` to ``goal`` through the jump
+    points, as ``(n, 2)`` cells of the unpadded grid, and its number of diagonal steps.
 
     A segment from a jump point ``p`` to its successor ``v`` is a diagonal run
     of ``min(|dr|, |dc|)`` steps followed by a straight run of the rest (one
@@ -485,31 +403,39 @@ def _expand_path(parent, start, goal, cols_p):
         pr = p // cols_p
         n += max(abs(vr - pr), abs((v - vr * cols_p) - (p - pr * cols_p)))
         v = p
-    path = np.empty(n, np.int64)
+    path = np.empty((n, 2), np.int64)
     i = n - 1
     v = goal
-    path[i] = v
+    r = v // cols_p
+    c = v - r * cols_p
+    path[i, 0] = r - 1
+    path[i, 1] = c - 1
+    diagonals = 0
     while v != start:
         p = parent[U(v)]
-        vr = v // cols_p
         pr = p // cols_p
-        dr = vr - pr
-        dc = (v - vr * cols_p) - (p - pr * cols_p)
+        dr = r - pr
+        dc = c - (p - pr * cols_p)
         sr = (dr > 0) - (dr < 0)
         sc = (dc > 0) - (dc < 0)
         kd = min(abs(dr), abs(dc))
         ks = max(abs(dr), abs(dc)) - kd
         if abs(dr) > abs(dc):
-            straight_step = sr * cols_p
+            tr, tc = sr, 0
         else:
-            straight_step = sc
+            tr, tc = 0, sc
         for j in range(ks):  # walking back: the straight run first
             i -= 1
-            v -= straight_step
-            path[i] = v
-        diag_step = sr * cols_p + sc
+            r -= tr
+            c -= tc
+            path[i, 0] = r - 1
+            path[i, 1] = c - 1
         for j in range(kd):
             i -= 1
-            v -= diag_step
-            path[i] = v
-    return path
+            r -= sr
+            c -= sc
+            path[i, 0] = r - 1
+            path[i, 1] = c - 1
+        diagonals += kd
+        v = p
+    return path, diagonals

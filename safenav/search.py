@@ -34,17 +34,24 @@ Three front doors, named for what they run:
 ``Plan.method`` always says which algorithm ran.
 
 The kernels are compiled by numba on first use (cached on disk afterwards);
-``import safenav`` imports neither them nor numba.  A :class:`Planner`
+``import safenav`` and ``import safenav.search`` import neither them nor
+numba, and a call compiles only the kernel it runs.  A :class:`Planner`
 prepares a map once (legal-move masks, JPS bitsets, work arrays) and answers
-many queries on it; :func:`astar` is the one-query shortcut.
+many queries on it.  :func:`astar` and :func:`shortest_path` prepare a map
+only on their first call with it: the legal-move masks and bitsets are kept
+with the grid's (immutable) arrays, and the work arrays with them per set of
+options, and are dropped when the grid is, so calling them in a loop on one
+grid costs about what a reused :class:`Planner` does.
 """
 
+import threading
+import weakref
 from dataclasses import dataclass, field
 
 import numpy as np
 
 from .errors import InvalidOptionError, InvalidQueryError, check_choice
-from .grid import check_size, require_grid
+from .grid import Grid, check_size, require_grid
 
 __all__ = ["Plan", "Planner", "astar", "shortest_path", "HEURISTICS", "METHODS", "PAPER_COST_SCALE"]
 
@@ -131,6 +138,337 @@ def _check_weights(weights, shape):
     return w
 
 
+# ------------------------------------------------------------ per-map memo
+class _MapTables:
+    """What a search needs of one map and is the same for every query: the
+    legal-move masks per ``(connectivity, corner_cutting)``, the JPS bitsets,
+    the escape search's classes and distances, and the one-call searches per
+    set of options.  Holds no reference to the grid or its arrays (it is kept
+    alive by them, see :func:`_tables_of`)."""
+
+    def __init__(self, occ, virt):
+        self.occ = weakref.ref(occ)
+        self.virt = weakref.ref(virt)
+        rows, cols = occ.shape
+        self.rows_p, self.cols_p = rows + 2, cols + 2
+        self.any_virtual = bool(virt.any())
+        self.masks = {}
+        self.bits = None
+        self.escape = None  # (cls, dist) for the escape search
+        self.rings = None
+        self.searches = {}  # option key -> _Search, for astar() and shortest_path()
+        self.lock = threading.Lock()
+
+    def mask(self, grid, connectivity, corner_cutting):
+        key = (connectivity, corner_cutting)
+        m = self.masks.get(key)
+        if m is None:
+            from . import _kernel
+
+            m = self.masks.setdefault(key, _kernel.layer_masks(
+                grid.occupied, grid.virtual, connectivity=connectivity,
+                corner_cutting=corner_cutting))
+        return m
+
+    def jps_bits(self, grid):
+        if self.bits is None:
+            from . import _jps
+
+            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p)
+        return self.bits
+
+
+_MAPS = {}
+_MAPS_LOCK = threading.RLock()
+
+
+def _forget(key, tables):
+    with _MAPS_LOCK:
+        if _MAPS.get(key) is tables:
+            del _MAPS[key]
+
+
+def _tables_of(grid):
+    """The :class:`_MapTables` of ``grid``, made on first use.
+
+    Kept in a module dictionary keyed by the identity of the grid's two
+    read-only layers (``occupied`` and ``virtual``; a :class:`Grid` never
+    shares them with another grid, and cannot carry attributes or weak
+    references itself), and dropped by a weakref finalizer when either layer
+    is garbage-collected, so the memory goes with the grid.
+    """
+    occ, virt = grid.occupied, grid.virtual
+    key = (id(occ), id(virt))
+    t = _MAPS.get(key)
+    if t is not None and t.occ() is occ and t.virt() is virt:
+        return t
+    with _MAPS_LOCK:
+        t = _MAPS.get(key)
+        if t is None or t.occ() is not occ or t.virt() is not virt:
+            t = _MAPS[key] = _MapTables(occ, virt)
+            for layer in (occ, virt):
+                weakref.finalize(layer, _forget, key, t).atexit = False
+    return t
+
+
+# ------------------------------------------------------------------ search
+class _Search:
+    """A prepared search: options, map tables and work arrays, without the grid.
+
+    :class:`Planner` wraps one; :func:`astar` and :func:`shortest_path`
+    keep one per set of options with the map's tables.  Not for two threads
+    at once (``lock`` guards the one-call searches).
+    """
+
+    def __init__(self, grid, tables, connectivity, corner_cutting, heuristic, weights,
+                 on_virtual, method):
+        self.tables = tables
+        self.connectivity = connectivity
+        self.corner_cutting = corner_cutting
+        self.heuristic = heuristic
+        self.on_virtual = on_virtual
+        self.weights = weights
+        self.method = method
+        self.lock = threading.Lock()
+        rows_p, cols_p = tables.rows_p, tables.cols_p
+        self.rows_p, self.cols_p = rows_p, cols_p
+        from . import _kernel
+
+        self.kernel = _kernel
+        hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
+              "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
+        # JPS searches with the octile heuristic (the exact obstacle-free distance: the same
+        # optimal length, far fewer expansions) unless asked for none at all
+        if method == "jps":
+            self.hkind = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
+        else:
+            self.hkind = hk[heuristic]
+        self.mask = tables.mask(grid, connectivity, corner_cutting)
+        n = rows_p * cols_p
+        if weights is None:
+            self.w = _ONE
+            self.unit, self.diag = _kernel.fixed_point_units(n, rows_p + cols_p)
+            key = np.int64
+        else:
+            wp = np.ones((rows_p, cols_p))
+            wp[1:-1, 1:-1] = weights
+            self.w = wp.ravel()
+            self.unit, self.diag = 1.0, _SQRT2
+            key = np.float64
+        self.g = np.empty(n, key)
+        self.parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
+        self.state = np.zeros(n, np.int32)  # calloc: pages appear when a query touches them
+        self.stamp = 0
+        margin = 16  # free entries the kernel keeps for one expansion's pushes
+        self.bits = self.buf = None
+        if method == "jps":
+            from . import _jps
+
+            self.jps = _jps
+            self.bits = tables.jps_bits(grid)
+            margin = _jps.jps_margin(rows_p, cols_p)
+            self.buf = np.empty(3 * margin, np.int64)
+        cap = max(1024, 4 * (rows_p + cols_p)) + margin
+        self.heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
+        self.stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
+                      np.empty(256 + margin, np.int64)]
+
+    def work_bytes(self):
+        arrays = [self.mask, self.g, self.parent, self.state, *self.heap, *self.stack]
+        if self.bits is not None:
+            arrays += [self.bits, self.buf]
+        return int(sum(a.nbytes for a in arrays))
+
+    def end(self, grid, cell, what):
+        """``(cell, flat index)`` of a start or goal; raises for a bad one."""
+        if type(cell) is tuple and len(cell) == 2:
+            r, c = cell
+            if (type(r) is int and type(c) is int and 0 <= r < self.rows_p - 2
+                    and 0 <= c < self.cols_p - 2):
+                flat = (r + 1) * self.cols_p + c + 1
+                if self.mask[flat]:  # a legal move: free and not virtual
+                    return cell, flat
+        if cell is None:
+            cell = grid.start if what == "start" else grid.goal
+        cell = grid.check_endpoint(cell, what)
+        if grid.virtual[cell] and self.on_virtual == "raise":
+            ring = self.ring_of(grid, cell)
+            where = f" (ring {ring}: {ring} cell{'s' if ring != 1 else ''} from the nearest real obstacle)" if ring else ""
+            lies = "the robot starts" if what == "start" else "the goal lies"
+            raise InvalidQueryError(
+                f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
+                "inflation zone. Use fewer layers, a smaller radius, or on_virtual='escape'."
+            )
+        return cell, (cell[0] + 1) * self.cols_p + cell[1] + 1
+
+    def ring_of(self, grid, cell):
+        t = self.tables
+        if t.rings is None:
+            from .inflation import obstacle_distance
+
+            t.rings = obstacle_distance(grid, metric="chebyshev")
+        d = t.rings[cell]
+        return int(d) if np.isfinite(d) else None
+
+    def plan(self, grid, start, goal):
+        start, s = self.end(grid, start, "start")
+        goal, t = self.end(grid, goal, "goal")
+        if s == t:
+            path = np.array([start], dtype=np.int64)
+            return self.result(grid, True, 0, path, 0, start, goal, self.method, "start_is_goal")
+        mask = self.mask
+        if not (mask[s] and mask[t]):
+            if self.on_virtual == "escape" and (grid.virtual[start] or grid.virtual[goal]):
+                return self.escape(grid, s, t, start, goal)
+            # an end with no legal move
+            return self.result(grid, False, 0, None, 0, start, goal, self.method)
+        self.stamp += 2
+        if self.stamp >= 2**31 - 4:
+            self.state[:] = 0
+            self.stamp = 2
+        resume = (-1, 0, 0)
+        while True:
+            hf, hg, hn = self.heap
+            sf, sg, sn = self.stack
+            if self.method == "jps":
+                status, size, ssize, expanded, path, diagonals = self.jps.jps_kernel(
+                    mask, self.bits, self.rows_p, self.cols_p, s, t, self.hkind, self.unit,
+                    self.diag, self.g, self.parent, self.state, self.stamp,
+                    hf, hg, hn, sf, sg, sn, self.buf, resume)
+            else:
+                status, size, ssize, expanded, path, diagonals = self.kernel.astar_kernel(
+                    mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,
+                    self.unit, self.diag, self.g, self.parent, self.state, self.stamp,
+                    hf, hg, hn, sf, sg, sn, resume)
+            if status != 2:
+                break
+            # the open list is full: enlarge it, keep its entries, carry on
+            self.heap = _grown(self.heap, size)
+            self.stack = _grown(self.stack, ssize)
+            resume = (size, ssize, expanded)
+        return self.result(grid, status == 1, expanded, path, diagonals, start, goal, self.method)
+
+    def escape(self, grid, s, t, start, goal):
+        tables = self.tables
+        if tables.escape is None:
+            from .inflation import obstacle_distance
+
+            rows_p, cols_p = self.rows_p, self.cols_p
+            cls = np.zeros((rows_p, cols_p), np.uint8)
+            cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
+            dist = np.zeros((rows_p, cols_p))
+            dist[1:-1, 1:-1] = obstacle_distance(grid, metric="euclidean")
+            tables.escape = (cls.ravel(), dist.ravel())
+        from ._escape import escape_kernel
+
+        cls, dist = tables.escape
+        found, expanded, flat = escape_kernel(
+            cls, dist, self.w, self.weights is not None, self.cols_p, self.connectivity,
+            self.corner_cutting, s, t, self.heuristic != "zero")
+        path = diagonals = None
+        if found:
+            rr, cc = np.divmod(flat, self.cols_p)
+            path = np.stack([rr - 1, cc - 1], axis=1).astype(np.int64)
+            diagonals = int(((rr[1:] != rr[:-1]) & (cc[1:] != cc[:-1])).sum())
+        return self.result(grid, found, expanded, path, diagonals, start, goal, "astar")
+
+    def result(self, grid, found, expanded, path, diagonals, start, goal, method, reason="found"):
+        if not found:
+            what = "jump point" if method == "jps" else "cell"
+            n = int(expanded)
+            blockers = "real and virtual obstacles" if self.tables.any_virtual else "obstacles"
+            msg = (f"no path exists from {start} to {goal}: the search used up every cell "
+                   f"reachable from the start ({n} {what}{'' if n == 1 else 's'} expanded) "
+                   f"without reaching the goal; {blockers} close off every route")
+            return Plan(False, _EMPTY_PATH, _INF, _INF, _INF, n, "no_path", msg, start, goal,
+                        method, 0)
+        res = grid.resolution
+        cells = len(path)
+        length = (cells - 1 - diagonals) + diagonals * _SQRT2
+        if self.weights is None:
+            cost = length
+        else:
+            d = np.abs(np.diff(path, axis=0))
+            steps = np.where(d[:, 0] & d[:, 1], _SQRT2, 1.0)
+            cost = float(np.sum(steps * self.weights[path[1:, 0], path[1:, 1]]))
+        escaped = 0
+        if self.on_virtual == "escape":
+            escaped = int(grid.virtual[path[:, 0], path[:, 1]].sum())
+        expanded = int(expanded)
+        unit = "jump points" if method == "jps" else "cells"
+        if expanded == 1:
+            unit = unit[:-1]
+        msg = (f"path of {cells} cell{'' if cells == 1 else 's'}, length {length:.4g} cells "
+               f"({length * res:.4g} m), {expanded} {unit} expanded")
+        if escaped:
+            msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
+        path.setflags(write=False)
+        return Plan(True, path, length, length * res, PAPER_COST_SCALE * cost, expanded,
+                    reason, msg, start, goal, method, escaped)
+
+
+def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
+    """Validated options: ``(connectivity, corner_cutting, weights, method)``, the method resolved."""
+    require_grid(grid)
+    if connectivity not in (4, 8) or isinstance(connectivity, bool):
+        raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
+    check_choice(heuristic, HEURISTICS, "heuristic")
+    if heuristic == "manhattan" and connectivity == 8:
+        raise InvalidOptionError("the manhattan heuristic overestimates on an 8-connected grid; "
+                                 "use connectivity=4 or the euclidean/octile heuristic")
+    check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
+    check_choice(method, METHODS, "method")
+    weights = _check_weights(weights, grid.shape)
+    why = []
+    if connectivity != 8:
+        why.append("connectivity=4 (JPS needs the 8-connected grid)")
+    if corner_cutting:
+        why.append("corner_cutting=True (this JPS's pruning rules assume a diagonal needs "
+                   "both orthogonal neighbours free)")
+    if weights is not None:
+        why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
+    if method == "jps" and why:
+        raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
+                                 + ". Use method='astar' or method='auto'.")
+    resolved = "astar" if method == "astar" or why else "jps"
+    rows, cols = grid.shape
+    check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=18)
+    return int(connectivity), bool(corner_cutting), weights, resolved
+
+
+def _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
+    conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic, weights,
+                                     on_virtual, method)
+    return _Search(grid, _tables_of(grid), conn, cc, heuristic, w, on_virtual, resolved)
+
+
+def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights, on_virtual,
+              method):
+    """One query through the search kept with ``grid`` for these options (made on first use)."""
+    if weights is not None or not isinstance(grid, Grid):
+        return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
+                           method).plan(grid, start, goal)
+    tables = _tables_of(grid)
+    key = (connectivity, corner_cutting, heuristic, on_virtual, method)
+    try:
+        search = tables.searches.get(key)
+    except TypeError:  # an unhashable option value: let the validation name it
+        search = None
+        key = None
+    if search is None:
+        search = _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
+                             method)
+        if key is not None and type(connectivity) is int and type(corner_cutting) is bool:
+            search = tables.searches.setdefault(key, search)
+    if not search.lock.acquire(blocking=False):  # in use by another thread: a private one
+        return _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
+                           method).plan(grid, start, goal)
+    try:
+        return search.plan(grid, start, goal)
+    finally:
+        search.lock.release()
+
+
 class Planner:
     """A prepared map that answers shortest-path queries.
 
@@ -188,7 +526,10 @@ class Planner:
     Work arrays are allocated once per planner and reused by every query:
     17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
     1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
-    when a query needs more and is kept (:attr:`work_bytes`).
+    when a query needs more and is kept (:attr:`work_bytes`).  The move
+    masks and bitsets are computed once per grid and shared by every planner
+    of that grid.  A planner answers one query at a time: give each thread
+    its own.
 
     Examples
     --------
@@ -207,119 +548,22 @@ class Planner:
 
     def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
                  weights=None, on_virtual="raise", method="auto"):
-        require_grid(grid)
-        if connectivity not in (4, 8) or isinstance(connectivity, bool):
-            raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
-        check_choice(heuristic, HEURISTICS, "heuristic")
-        if heuristic == "manhattan" and connectivity == 8:
-            raise InvalidOptionError("the manhattan heuristic overestimates on an 8-connected grid; "
-                                   "use connectivity=4 or the euclidean/octile heuristic")
-        check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
-        check_choice(method, METHODS, "method")
+        conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic,
+                                         weights, on_virtual, method)
         self.grid = grid
-        self.connectivity = int(connectivity)
-        self.corner_cutting = bool(corner_cutting)
+        self.connectivity = conn
+        self.corner_cutting = cc
         self.heuristic = heuristic
         self.on_virtual = on_virtual
-        self.weights = _check_weights(weights, grid.shape)
-        self.method = self._resolve_method(method)
-        rows, cols = grid.shape
-        rows_p, cols_p = rows + 2, cols + 2
-        check_size((rows_p, cols_p), what=grid.name or "grid", bytes_per_cell=18)
-        self._rows_p = rows_p
-        self._cols_p = cols_p
-        from . import _kernel
-
-        self._kernel = _kernel
-        hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
-              "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
-        self._hkind = hk[heuristic]
-        # JPS searches with the octile heuristic (the exact obstacle-free distance: the same
-        # optimal length, far fewer expansions) unless asked for none at all
-        self._hkind_jps = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
-        self._virtual = grid.virtual
-        self._mask = _kernel.move_masks(~grid.blocked, connectivity=self.connectivity,
-                                        corner_cutting=self.corner_cutting)
-        n = self._mask.shape[0]
-        if self.weights is None:
-            self._w = None
-        else:
-            wp = np.ones((rows_p, cols_p))
-            wp[1:-1, 1:-1] = self.weights
-            self._w = wp.ravel()
-        self._fixed = self.weights is None  # exact fixed-point costs (float64 with weights)
-        if self._fixed:
-            self._unit, self._diag = _kernel.fixed_point_units(n, rows_p + cols_p)
-            key = np.int64
-        else:
-            key = np.float64
-        self._g = np.empty(n, key)
-        self._parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
-        self._state = np.zeros(n, np.int32)
-        self._stamp = 0
-        margin = 16  # free entries the kernel keeps for one expansion's pushes
-        self._bits = self._buf = None
-        if self.method == "jps":
-            from . import _jps
-
-            self._jps = _jps
-            self._bits = _jps.jps_tables(self._mask, rows_p, cols_p)
-            margin = _jps.jps_margin(rows_p, cols_p)
-            self._buf = np.empty(3 * margin, np.int64)
-        cap = max(1024, 4 * (rows_p + cols_p)) + margin
-        self._heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
-        self._stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
-                       np.empty(256 + margin, np.int64)]
-        self._cls = None
-        self._rings = None
-
-    def _resolve_method(self, method):
-        why = []
-        if self.connectivity != 8:
-            why.append("connectivity=4 (JPS needs the 8-connected grid)")
-        if self.corner_cutting:
-            why.append("corner_cutting=True (this JPS's pruning rules assume a diagonal needs "
-                       "both orthogonal neighbours free)")
-        if self.weights is not None:
-            why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
-        if method == "jps" and why:
-            raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
-                                   + ". Use method='astar' or method='auto'.")
-        if method == "astar" or why:
-            return "astar"
-        return "jps"
+        self.weights = w
+        self.method = resolved
+        self._search = _Search(grid, _tables_of(grid), conn, cc, heuristic, w, on_virtual,
+                               resolved)
 
     @property
     def work_bytes(self):
         """Bytes held by this planner's work arrays (mask, g, parent, state, open list, bitsets)."""
-        arrays = [self._mask, self._g, self._parent, self._state, *self._heap, *self._stack]
-        if self._bits is not None:
-            arrays += [self._bits, self._buf]
-        return int(sum(a.nbytes for a in arrays))
-
-    # ----------------------------------------------------------- queries
-    def _flat(self, cell):
-        return (cell[0] + 1) * self._cols_p + cell[1] + 1
-
-    def _ring_of(self, cell):
-        if self._rings is None:
-            from .inflation import obstacle_distance
-
-            self._rings = obstacle_distance(self.grid, metric="chebyshev")
-        d = self._rings[cell]
-        return int(d) if np.isfinite(d) else None
-
-    def _check_end(self, cell, what):
-        cell = self.grid.check_endpoint(cell, what)
-        if self._virtual[cell] and self.on_virtual == "raise":
-            ring = self._ring_of(cell)
-            where = f" (ring {ring}: {ring} cell{'s' if ring != 1 else ''} from the nearest real obstacle)" if ring else ""
-            lies = "the robot starts" if what == "start" else "the goal lies"
-            raise InvalidQueryError(
-                f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
-                "inflation zone. Use fewer layers, a smaller radius, or on_virtual='escape'."
-            )
-        return cell
+        return self._search.work_bytes()
 
     def plan(self, start=None, goal=None):
         """Search one path.
@@ -340,111 +584,12 @@ class Planner:
             For a start or goal that is missing, outside the grid, on a real
             obstacle, or on a virtual cell with ``on_virtual="raise"``.
         """
-        grid = self.grid
-        start = self._check_end(grid.start if start is None else start, "start")
-        goal = self._check_end(grid.goal if goal is None else goal, "goal")
-        cols_p = self._cols_p
-        s = (start[0] + 1) * cols_p + start[1] + 1
-        t = (goal[0] + 1) * cols_p + goal[1] + 1
-        if start == goal:
-            return self._result(True, 0, np.array([s]), start, goal, self.method,
-                                reason="start_is_goal")
-        if self.on_virtual == "escape" and (self._virtual[start] or self._virtual[goal]):
-            return self._escape(s, t, start, goal)
-        mask = self._mask
-        if not (mask[s] and mask[t]):  # an end with no legal move
-            return self._result(False, 0, None, start, goal, self.method)
-        self._stamp += 2
-        if self._stamp >= 2**31 - 4:
-            self._state[:] = 0
-            self._stamp = 2
-        k = self._kernel
-        resume = (-1, 0, 0)
-        while True:
-            hf, hg, hn = self._heap
-            sf, sg, sn = self._stack
-            if self.method == "jps":
-                status, size, ssize, expanded, flat = self._jps.jps_kernel(
-                    mask, self._bits, self._rows_p, cols_p, s, t, self._hkind_jps, self._unit,
-                    self._diag, self._g, self._parent, self._state, self._stamp,
-                    hf, hg, hn, sf, sg, sn, self._buf, resume)
-            elif self._fixed:
-                status, size, ssize, expanded, flat = k.astar_fixed_kernel(
-                    mask, cols_p, s, t, self._hkind, self._unit, self._diag,
-                    self._g, self._parent, self._state, self._stamp,
-                    hf, hg, hn, sf, sg, sn, resume)
-            else:
-                status, size, ssize, expanded, flat = k.astar_kernel(
-                    mask, self._w, True, cols_p, s, t, self._hkind,
-                    self._g, self._parent, self._state, self._stamp,
-                    hf, hg, hn, sf, sg, sn, resume)
-            if status != 2:
-                break
-            # the open list is full: enlarge it, keep its entries, carry on
-            self._heap = _grown(self._heap, size)
-            self._stack = _grown(self._stack, ssize)
-            resume = (size, ssize, expanded)
-        return self._result(status == 1, expanded, flat, start, goal, self.method)
-
-    def _escape(self, s, t, start, goal):
-        grid = self.grid
-        if self._cls is None:
-            from .inflation import obstacle_distance
-
-            cls = np.zeros((self._rows_p, self._cols_p), np.uint8)
-            cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
-            self._cls = cls.ravel()
-            dist = np.zeros((self._rows_p, self._cols_p))
-            dist[1:-1, 1:-1] = obstacle_distance(grid, metric="euclidean")
-            self._dist = dist.ravel()
-        from ._escape import escape_kernel
-
-        found, expanded, flat = escape_kernel(
-            self._cls, self._dist, self._w if self._w is not None else _ONE, self._w is not None,
-            self._cols_p, self.connectivity, self.corner_cutting, s, t, self.heuristic != "zero")
-        return self._result(found, expanded, flat if found else None, start, goal, "astar")
+        return self._search.plan(self.grid, start, goal)
 
     def plan_many(self, pairs):
         """Answer many ``(start, goal)`` queries on this map, reusing its work arrays."""
-        return [self.plan(s, g) for s, g in pairs]
-
-    def _result(self, found, expanded, flat, start, goal, method, reason=None):
-        if not found:
-            what = "jump point" if method == "jps" else "cell"
-            n = int(expanded)
-            blockers = ("real and virtual obstacles" if self._virtual.any() else "obstacles")
-            msg = (f"no path exists from {start} to {goal}: the search used up every cell "
-                   f"reachable from the start ({n} {what}{'' if n == 1 else 's'} expanded) "
-                   f"without reaching the goal; {blockers} close off every route")
-            return Plan(False, _EMPTY_PATH, _INF, _INF, _INF, int(expanded),
-                        "no_path", msg, start, goal, method, 0)
-        res = self.grid.resolution
-        rr, cc = np.divmod(flat, self._cols_p)
-        path = np.empty((len(flat), 2), np.int64)
-        path[:, 0] = rr
-        path[:, 1] = cc
-        path -= 1
-        d = np.abs(np.diff(path, axis=0))
-        steps = np.where(d[:, 0] & d[:, 1], _SQRT2, 1.0)
-        length = float(steps.sum())
-        if self.weights is None:
-            cost = length
-        else:
-            cost = float(np.sum(steps * self.weights[path[1:, 0], path[1:, 1]]))
-        escaped = 0
-        if self.on_virtual == "escape":
-            escaped = int(self._virtual[path[:, 0], path[:, 1]].sum())
-        reason = reason or "found"
-        unit = "jump points" if method == "jps" else "cells"
-        if expanded == 1:
-            unit = unit[:-1]
-        msg = (f"path of {len(path)} cell{'' if len(path) == 1 else 's'}, length {length:.4g} cells "
-               f"({length * res:.4g} m), {expanded} {unit} expanded")
-        if escaped:
-            msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
-        path.setflags(write=False)
-        return Plan(True, path, length, length * res, PAPER_COST_SCALE * cost, int(expanded),
-                    reason, msg, start, goal, method, escaped)
+        search, grid = self._search, self.grid
+        return [search.plan(grid, s, g) for s, g in pairs]
 
 
 _INF = float("inf")
@@ -522,9 +667,8 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
         raise InvalidOptionError(
             f"sn.astar always runs A* and takes no method (got method={method!r}); "
             f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
-    return Planner(grid, connectivity=connectivity, corner_cutting=corner_cutting,
-                   heuristic=heuristic, weights=weights, on_virtual=on_virtual,
-                   method="astar").plan(start, goal)
+    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+                     on_virtual, "astar")
 
 
 def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
@@ -564,6 +708,5 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     >>> sn.shortest_path(grid, corner_cutting=True).method
     'astar'
     """
-    return Planner(grid, connectivity=connectivity, corner_cutting=corner_cutting,
-                   heuristic=heuristic, weights=weights, on_virtual=on_virtual,
-                   method=method).plan(start, goal)
+    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+                     on_virtual, method)

@@ -50,28 +50,11 @@ def assert_valid_path(grid, plan):
 
 
 def _load_map(path):
-    """The formats package's loader, or a minimal parser while it is not available."""
-    try:
-        return sn.load_map(path)
-    except (AttributeError, ImportError):
-        lines = Path(path).read_bytes().split(b"\n")
-        lines = [ln.rstrip(b"\r") for ln in lines]
-        h = int(lines[1].split()[1])
-        w = int(lines[2].split()[1])
-        chars = np.frombuffer(b"".join(lines[4:4 + h]), dtype=np.uint8).reshape(h, w)
-        return sn.Grid(~np.isin(chars, np.frombuffer(b".GS", dtype=np.uint8)))
+    return sn.load_map(path)
 
 
 def _load_rows(path):
-    try:
-        return [(tuple(s.start), tuple(s.goal), s.optimal_length) for s in sn.load_scenarios(path)]
-    except (AttributeError, ImportError):
-        out = []
-        for line in Path(path).read_text().splitlines()[1:]:
-            f = line.split("\t")
-            if len(f) == 9:
-                out.append(((int(f[5]), int(f[4])), (int(f[7]), int(f[6])), float(f[8])))
-        return out
+    return [(tuple(s.start), tuple(s.goal), s.optimal_length) for s in sn.load_scenarios(path)]
 
 
 @pytest.fixture(scope="module")
@@ -370,11 +353,12 @@ def test_open_list_growth_resumes_the_search(method):
     s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
     want = sn.shortest_path(g, s, t, method=method)
     planner = sn.Planner(g, method=method)
-    margin = len(planner._stack[0]) - 256
-    planner._heap = [a[: margin + 20].copy() for a in planner._heap]
-    planner._stack = [a[: margin + 2].copy() for a in planner._stack]
+    search = planner._search
+    margin = len(search.stack[0]) - 256
+    search.heap = [a[: margin + 20].copy() for a in search.heap]
+    search.stack = [a[: margin + 2].copy() for a in search.stack]
     got = planner.plan(s, t)
-    assert len(planner._heap[0]) > margin + 20
+    assert len(search.heap[0]) > margin + 20
     assert got.found == want.found and got.length == want.length
     assert np.array_equal(got.path, want.path) and got.expanded == want.expanded
 
@@ -384,7 +368,7 @@ def test_work_arrays_are_about_17_bytes_per_cell():
     cells = 402 * 502
     jps = sn.Planner(g)
     astar = sn.Planner(g, method="astar")
-    assert jps._parent.dtype == np.int32
+    assert jps._search.parent.dtype == np.int32
     # g 8 + parent 4 + state 4 + mask 1 (+ 0.5 bitsets), plus the open list
     assert astar.work_bytes / cells < 17.5
     assert jps.work_bytes / cells < 20
