@@ -5,19 +5,23 @@ Usage::
 
     python benchmarks/bench_planners.py [--quick] [--out benchmarks/RESULTS.md]
 
+``--quick`` runs a small subsample of everything (about a minute): use it
+while changing code; the full run takes 10-15 minutes on two cores.
+
 Parts:
 
 1. **Moving AI** -- every one of the 18,820 scenario rows in
    ``../shared/movingai`` (``$SAFENAV_SHARED_DIR/movingai``; skipped with a
    message when absent), and random 50x50 and 512x512 maps (25 % of the
    cells blocked, seeded, start and goal in the same component).
-   safenav JPS, safenav A* (the paper's, Euclidean heuristic), safenav A*
-   with the octile heuristic and pyastar2d run on every query; the one-shot
-   ``sn.astar`` call, pathfinding (pure Python) and networkx only on an
-   evenly spread subsample of each map's rows, which the table says.
-   safenav planners are built once per map (``Planner``) and answer every
-   query with ``plan``; compile time is excluded (every engine is warmed up
-   on the map first).  Engines take turns on chunks of 50 queries, so a
+   safenav runs in two modes on every query: a ``Planner`` built once per
+   map and asked with ``plan`` ("reused planner"), and the plain calls
+   ``sn.shortest_path(grid, start=..., goal=...)`` and ``sn.astar(grid,
+   start=..., goal=...)`` once per query ("one call"), as a user calls
+   pyastar2d, which also runs on every query; pathfinding (pure Python) and
+   networkx run only on an evenly spread subsample of each map's rows, which
+   the table says.  Compile time is excluded (every engine is warmed up on
+   the map first).  Engines take turns on chunks of 50 queries, so a
    noisy machine slows all of them alike.  A path counts as optimal when it
    is valid under safenav's rules (8-connected, no blocked cell, no corner
    cut) and its length is the optimum to 1e-4 (the scenario's length, or an
@@ -27,10 +31,10 @@ Parts:
    build time, work-array bytes per cell and the peak memory of a fresh
    process that builds the planner and plans.
 3. **Inflation** -- ``sn.inflate`` of the 4096x4096 clutter map.
-4. **Start-up** -- fresh-process ``import safenav``, the first plan with a
-   warm numba cache, and the first plan with an empty (cold) cache.
+4. **Start-up** -- fresh processes planning on the paper's map: ``import
+   safenav``, then the first plan, with a warm numba cache and with an empty
+   (cold) one, for each method.
 
-``--quick`` runs a small subsample of everything (< 1 minute) for CI.
 Every number written to the results file comes from the run that wrote it.
 """
 
@@ -59,9 +63,17 @@ import safenav as sn  # noqa: E402
 
 SQ2 = math.sqrt(2.0)
 CHUNK = 50
-EVERY = ["safenav JPS", "safenav A* (euclidean)", "safenav A* (octile)", "pyastar2d"]
-SAMPLED = ["safenav one-shot sn.astar", "pathfinding", "networkx"]
-BASE = "safenav JPS"
+JPS = "safenav JPS, reused planner"
+A_EUC = "safenav A* (euclidean), reused planner"
+A_OCT = "safenav A* (octile), reused planner"
+ONE_SP = "safenav sn.shortest_path, one call"
+ONE_A = "safenav sn.astar (euclidean), one call"
+ONE_OCT = "safenav sn.astar (octile), one call"
+EVERY = [JPS, ONE_SP, A_EUC, ONE_A, A_OCT, ONE_OCT, "pyastar2d"]
+SAMPLED = ["pathfinding", "networkx"]
+BASE = "pyastar2d"
+#: (one-call engine, the reused planner it should match)
+PAIRS = [(ONE_SP, JPS), (ONE_A, A_EUC), (ONE_OCT, A_OCT)]
 
 
 # ------------------------------------------------------------------ helpers
@@ -112,16 +124,20 @@ class Engines:
 
     @staticmethod
     def _make(name, grid, occ):
-        if name == "safenav JPS":
+        if name == JPS:
             planner = sn.Planner(grid)  # method="auto": JPS for these options
             assert planner.method == "jps"
             return planner.plan
-        if name == "safenav A* (euclidean)":
+        if name == A_EUC:
             return sn.Planner(grid, method="astar").plan
-        if name == "safenav A* (octile)":
+        if name == A_OCT:
             return sn.Planner(grid, method="astar", heuristic="octile").plan
-        if name == "safenav one-shot sn.astar":
-            return lambda s, t: sn.astar(grid, s, t)
+        if name == ONE_SP:
+            return lambda s, t: sn.shortest_path(grid, start=s, goal=t)
+        if name == ONE_A:
+            return lambda s, t: sn.astar(grid, start=s, goal=t)
+        if name == ONE_OCT:
+            return lambda s, t: sn.astar(grid, start=s, goal=t, heuristic="octile")
         if name == "pyastar2d":
             import pyastar2d
 
@@ -246,12 +262,10 @@ def part_queries(args):
             if args.quick:
                 every = spread(n, 20)
                 sets = {e: every for e in EVERY}
-                sets["safenav one-shot sn.astar"] = spread(n, 8)
                 sets["pathfinding"] = spread(n, 2)
                 sets["networkx"] = spread(n, 1) if cat == "dao" else []
             else:
                 sets = {e: list(range(n)) for e in EVERY}
-                sets["safenav one-shot sn.astar"] = spread(n, 40)
                 sets["pathfinding"] = spread(n, 40)
                 sets["networkx"] = spread(n, 20)
             t = time.perf_counter()
@@ -272,7 +286,6 @@ def part_queries(args):
             optima = dijkstra_optima(occ, queries)
             idx = list(range(len(queries)))
             sets = {e: idx for e in EVERY}
-            sets["safenav one-shot sn.astar"] = idx if size == 50 else idx[:10]
             if size == 50:
                 sets["pathfinding"] = idx[:5] if args.quick else idx
                 sets["networkx"] = idx[:2] if args.quick else idx[:10]
@@ -288,8 +301,8 @@ def part_queries(args):
 
 
 def table(results):
-    """Markdown rows: engine x map type, with ratios to safenav JPS on the same queries."""
-    lines = ["| map type | engine | queries | median ms/query | total s | ratio to safenav JPS "
+    """Markdown rows: engine x map type, with ratios to pyastar2d on the same queries."""
+    lines = ["| map type | engine | queries | median ms/query | total s | total / pyastar2d's "
              "(same queries) | optimal / run |",
              "|---|---|---:|---:|---:|---:|---:|"]
     summary = {}
@@ -310,38 +323,50 @@ def table(results):
     return lines, summary
 
 
-def targets(results):
-    """The issue-5 targets on the Moving AI rows: totals against pyastar2d's."""
-    kinds = [k for k in results if k.startswith("movingai")]
-    if not kinds:
-        return ["(no Moving AI rows: targets not evaluated)"], {}
-    lines = ["| engine | Moving AI rows | optimal | total s | total / pyastar2d's "
-             "| worst map type (ratio) | expanded (sum) |", "|---|---:|---:|---:|---:|---|---:|"]
+def by_map_type(results):
+    """Per engine: total / pyastar2d's total on every map type, all Moving AI rows, optimal rows."""
+    kinds = list(results)
+    head = "| engine | " + " | ".join(kinds) + " | all Moving AI rows | optimal (Moving AI) |"
+    lines = [head, "|---|" + "---:|" * (len(kinds) + 2)]
     values = {}
-    for e in ["safenav JPS", "safenav A* (octile)", "safenav A* (euclidean)", "pyastar2d"]:
-        tot = ptot = 0.0
-        n = ok = exp = 0
-        worst = (None, -1.0)
+    for e in EVERY:
+        cells, tot, ptot, n, ok = [], 0.0, 0.0, 0, 0
         per = {}
         for k in kinds:
             rows = results[k].get(e, [])
-            py = {i: s for i, s, *_ in results[k].get("pyastar2d", [])}
+            py = {i: s for i, s, *_ in results[k].get(BASE, [])}
             et = sum(r[1] for r in rows)
             pt = sum(py[r[0]] for r in rows if r[0] in py)
-            tot += et
-            ptot += pt
-            n += len(rows)
-            ok += sum(r[2] for r in rows)
-            exp += sum(max(r[3], 0) for r in rows)
-            r = et / pt if pt else float("nan")
-            per[k.split()[-1]] = r
-            if r > worst[1]:
-                worst = (k.split()[-1], r)
-        ratio = tot / ptot if ptot else float("nan")
-        values[e] = (n, ok, tot, ratio, worst, exp, per)
-        lines.append(f"| {e} | {n} | {ok} | {tot:.2f} | {ratio:.3f} | {worst[0]} ({worst[1]:.2f}) | "
-                     + (f"{exp}" if e != "pyastar2d" else "-") + " |")
+            per[k] = et / pt if pt else float("nan")
+            cells.append(f"{per[k]:.2f}")
+            if k.startswith("movingai"):
+                tot += et
+                ptot += pt
+                n += len(rows)
+                ok += sum(r[2] for r in rows)
+        allr = tot / ptot if ptot else float("nan")
+        values[e] = {"per": per, "all": allr, "n": n, "ok": ok, "total": tot}
+        lines.append(f"| {e} | " + " | ".join(cells) + f" | {allr:.3f} | {ok} / {n} |")
     return lines, values
+
+
+def one_call_vs_planner(results):
+    """Per map type: one-call total / reused-planner total on the same queries."""
+    kinds = list(results)
+    lines = ["| one call / reused planner | " + " | ".join(kinds) + " |",
+             "|---|" + "---:|" * len(kinds)]
+    worst = {}
+    for one, reused in PAIRS:
+        cells = []
+        for k in kinds:
+            a = {i: s for i, s, *_ in results[k].get(one, [])}
+            b = {i: s for i, s, *_ in results[k].get(reused, [])}
+            common = a.keys() & b.keys()
+            r = sum(a[i] for i in common) / sum(b[i] for i in common) if common else float("nan")
+            cells.append(f"{r:.2f}")
+            worst[one] = max(worst.get(one, 0.0), r)
+        lines.append(f"| {one} / {reused.split(',')[0]} | " + " | ".join(cells) + " |")
+    return lines, worst
 
 
 # ---------------------------------------------------------------- part 2
@@ -381,6 +406,7 @@ def part_big(args):
         rows = []
         for name, kw in (("safenav JPS", {}), ("safenav A* (euclidean)", {"method": "astar"}),
                          ("safenav A* (octile)", {"method": "astar", "heuristic": "octile"})):
+            grid = sn.Grid(occ)  # a fresh grid: the build includes the per-map tables
             t1 = time.perf_counter()
             planner = sn.Planner(grid, **kw)
             build = time.perf_counter() - t1
@@ -416,11 +442,14 @@ def part_big(args):
 def part_inflate(args, occ):
     from scipy import ndimage
 
+    import inspect
+
     grid = sn.Grid(occ)
     rows = []
+    key = "radius_m" if "radius_m" in inspect.signature(sn.inflate).parameters else "radius"
     for label, kw in (("layers=3 (Chebyshev rings)", {"layers": 3}),
-                      ("radius=3 (Euclidean disc, 3 cells)", {"radius": 3.0}),
-                      ("radius=10 (Euclidean disc, 10 cells)", {"radius": 10.0})):
+                      (f"{key}=3 (Euclidean disc, 3 cells)", {key: 3.0}),
+                      (f"{key}=10 (Euclidean disc, 10 cells)", {key: 10.0})):
         times = []
         for _ in range(3):
             t1 = time.perf_counter()
@@ -445,46 +474,44 @@ STARTUP = textwrap.dedent("""
     import safenav as sn
     t1 = time.perf_counter()
     numba_loaded = "numba" in sys.modules
-    import numpy as np
-    g = sn.Grid(np.random.default_rng(0).random((64, 64)) < 0.2)
-    free = np.argwhere(g.free)
-    s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
+    grid = sn.paper.paper_grid()
     t2 = time.perf_counter()
-    p = sn.shortest_path(g, s, t, method=sys.argv[1])
+    if sys.argv[1] == "astar":
+        p = sn.astar(grid)
+    else:
+        p = sn.shortest_path(grid)
     t3 = time.perf_counter()
-    print(t1 - t0, t3 - t2, t3 - t0, int(numba_loaded), p.method)
+    assert p.found
+    print(t1 - t0, t2 - t1, t3 - t2, t3 - t0, int(numba_loaded), p.method)
 """)
 
 
 def part_startup(args):
+    """Fresh processes on the paper's map: warm numba cache, then an empty one, per method."""
     def run(method, env=None):
         out = subprocess.run([sys.executable, "-c", STARTUP, method], capture_output=True,
                              text=True, check=True, env=env).stdout.split()
-        return float(out[0]), float(out[1]), float(out[2]), int(out[3]), out[4]
+        return (*(float(x) for x in out[:4]), int(out[4]), out[5])
 
     rows = []
     n = 3 if args.quick else 5
-    run("auto")  # make sure the cache is warm
-    run("astar")
     for method in ("auto", "astar"):
+        run(method)  # make sure the cache is warm
         res = [run(method) for _ in range(n)]
-        rows.append((f"warm cache, method={method!r}", statistics.median(r[0] for r in res),
-                     statistics.median(r[1] for r in res), statistics.median(r[2] for r in res),
-                     res[0][3], res[0][4]))
+        rows.append((f"warm cache, `sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`",
+                     *(statistics.median(r[i] for r in res) for i in range(4)), res[0][4],
+                     res[0][5]))
+    for method in ("auto", "astar"):
+        with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
+            env = dict(os.environ, NUMBA_CACHE_DIR=d)
+            r = run(method, env)
+        rows.append((f"cold cache (empty NUMBA_CACHE_DIR), "
+                     f"`sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`", *r))
     numba_alone = statistics.median(float(subprocess.run(
         [sys.executable, "-c", "import time; t = time.perf_counter(); import numba; "
          "print(time.perf_counter() - t)"], capture_output=True, text=True, check=True).stdout)
         for _ in range(n))
-    rows.append(("`import numba` alone (for comparison)", float("nan"), float("nan"), numba_alone,
-                 0, "-"))
-    if not args.quick:
-        for method in ("auto", "astar"):
-            with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
-                env = dict(os.environ, NUMBA_CACHE_DIR=d)
-                r = run(method, env)
-            rows.append((f"cold cache (empty NUMBA_CACHE_DIR), method={method!r}", r[0], r[1],
-                         r[2], r[3], r[4]))
-    return rows
+    return rows, numba_alone
 
 
 # ------------------------------------------------------------------- report
@@ -510,9 +537,14 @@ def cpu_model():
     return platform.processor() or "unknown"
 
 
+def _verdict(ok):
+    return "met" if ok else "**not met**"
+
+
 def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    ap.add_argument("--quick", action="store_true", help="small subsample (< 1 minute), for CI")
+    ap.add_argument("--quick", action="store_true",
+                    help="small subsample (about a minute), for trying changes and for CI")
     ap.add_argument("--out", type=Path, default=None,
                     help="write the results (markdown) here, e.g. benchmarks/RESULTS.md")
     args = ap.parse_args(argv)
@@ -523,16 +555,18 @@ def main(argv=None):
         f"load {load0[0]:.2f}")
     log("part 1: queries")
     results, notes, builds = part_queries(args)
-    lines, _ = table(results)
-    tlines, tvals = targets(results)
+    lines, summary = table(results)
+    mlines, mvals = by_map_type(results)
+    olines, oworst = one_call_vs_planner(results)
     log("\n".join(lines))
-    log("\n".join(tlines))
+    log("\n".join(mlines))
+    log("\n".join(olines))
     log("part 2: big maps")
     big, size = part_big(args)
     log("part 3: inflation")
     infl = part_inflate(args, big[0][1])
     log("part 4: start-up")
-    start = part_startup(args)
+    start, numba_alone = part_startup(args)
     load1 = os.getloadavg()
     elapsed = time.perf_counter() - t_all
 
@@ -547,18 +581,24 @@ def main(argv=None):
               f"times across runs)  \nVersions: " + ", ".join(f"{k} {v}" for k, v in versions().items())
               + f"  \nRun time: {elapsed / 60:.1f} min" + (" (quick mode: a subsample)" if args.quick else "")
               + "\n")
+    md.append("Run `python benchmarks/bench_planners.py --quick` for a one-minute version of the "
+              "same tables while trying a change; `benchmarks/bench_openlist.py` measures what the "
+              "shared open list costs against the same A* written inline.\n")
     md.append(textwrap.dedent("""
         ## How it was measured
 
         * Every engine is warmed up on each map before timing: numba compile time is **excluded**
           (start-up and compile costs are measured separately below).
-        * safenav builds one `Planner` per map and calls `plan` per query (work arrays reused);
-          "safenav one-shot sn.astar" is `sn.astar(grid, start, goal)` per query, which builds a
-          planner (move masks, JPS bitsets, arrays) every time.  "safenav JPS" is the default
-          `method="auto"`; the A* rows are `method="astar"` (the paper's planner) with the
-          Euclidean (default) and the octile heuristic.
+        * safenav runs in two modes.  **Reused planner**: one `sn.Planner(grid, ...)` per map,
+          `planner.plan(start, goal)` per query.  **One call**: `sn.shortest_path(grid, start=s,
+          goal=t)` or `sn.astar(grid, start=s, goal=t)` per query, the way pyastar2d is called.
+          The one-call functions prepare a map on their first call with a grid (move masks, JPS
+          bitsets, work arrays) and keep that with the grid, so later calls on the same grid
+          skip it; the first call per map is the warm-up.  `sn.shortest_path` runs jump point
+          search (JPS) here; `sn.astar` always runs A*, the paper's planner (Euclidean heuristic
+          by default; the octile rows pass `heuristic="octile"`).
         * Engines take turns on chunks of 50 queries; times are wall-clock per call
-          (`time.perf_counter`), Python wrapper included for every engine.
+          (`time.perf_counter`), Python wrapper and result object included for every engine.
         * **pyastar2d solves an easier problem**: diagonal steps cost 1 (not sqrt 2) and it cuts
           corners.  Its paths are scored under safenav's rules, and "optimal" counts the rows where
           its path happens to be valid and optimal under them.
@@ -566,38 +606,43 @@ def main(argv=None):
           `grid.cleanup()` counted per query) and networkx (`astar_path` on a grid graph with sqrt 2
           diagonals and no corner cutting, octile heuristic; graph built once per map, not timed)
           run only on an evenly spread subsample of each map's rows (the "queries" column).
-        * Ratios are an engine's total time over safenav JPS's total time *on the same queries*.
+        * Ratios are an engine's total time over pyastar2d's total time *on the same queries*
+          (below 1: faster than pyastar2d).
         """))
     for n in notes:
         md.append(f"\n**Note:** {n}\n")
-    md.append("\n## Queries\n")
+    md.append("\n## Summary: total time against pyastar2d, per map type\n")
+    md += mlines
+    md.append("")
+    if mvals.get(ONE_SP, {}).get("n"):
+        sp, ae, ao = mvals[ONE_SP], mvals[ONE_A], mvals[ONE_OCT]
+        worst_sp = max(v for v in sp["per"].values())
+        md.append(f"* `sn.shortest_path`, one call per query: {sp['all']:.3f} of pyastar2d's total "
+                  f"time on the Moving AI rows (goal <= 0.35: {_verdict(sp['all'] <= 0.35)}), "
+                  f"at most {worst_sp:.2f} on a map type (goal <= 0.8: "
+                  f"{_verdict(worst_sp <= 0.8)}); optimal on {sp['ok']} of {sp['n']} rows.")
+        md.append(f"* `sn.astar`, the paper's A*, one call per query: {ae['all']:.3f} of "
+                  f"pyastar2d's total (goal <= 0.75: {_verdict(ae['all'] <= 0.75)}); with "
+                  f"`heuristic=\"octile\"` {ao['all']:.3f} (goal <= 0.5: "
+                  f"{_verdict(ao['all'] <= 0.5)}); optimal on {ae['ok']} / {ae['n']} and "
+                  f"{ao['ok']} / {ao['n']} rows.")
+    if ("random 50x50", ONE_SP) in summary:
+        py50 = summary[("random 50x50", BASE)][1]
+        a50 = summary[("random 50x50", ONE_A)][1]
+        s50 = summary[("random 50x50", ONE_SP)][1]
+        md.append(f"* 50 x 50 maps (the paper's size), median per query: `sn.shortest_path` "
+                  f"{s50:.4f} ms, `sn.astar` {a50:.4f} ms, pyastar2d {py50:.4f} ms: "
+                  f"{s50 / py50:.2f}x and {a50 / py50:.2f}x (goal <= 1.0: "
+                  f"{_verdict(max(s50, a50) <= py50)}).")
+    md.append("\n## One call against a reused planner (same queries)\n")
+    md += olines
+    md.append("")
+    if oworst:
+        w = max(oworst.values())
+        md.append(f"* The slowest one-call mode costs at most {w:.2f}x its reused planner on any "
+                  f"map type (goal <= 1.10: {_verdict(w <= 1.10)}).")
+    md.append("\n## Every engine, every map type\n")
     md += lines
-    md.append("\n## Issue 5 targets (Moving AI rows)\n")
-    md += tlines
-    if tvals:
-        j, a, ae = tvals["safenav JPS"], tvals["safenav A* (octile)"], tvals["safenav A* (euclidean)"]
-        md.append("")
-        md.append(f"* Optimal on every row: JPS {j[1]} / {j[0]}, A* octile {a[1]} / {a[0]}, "
-                  f"A* euclidean {ae[1]} / {ae[0]}; pyastar2d {tvals['pyastar2d'][1]} / "
-                  f"{tvals['pyastar2d'][0]}.")
-        md.append(f"* JPS total / pyastar2d total = {j[3]:.3f} (target <= 0.5: "
-                  f"{'met' if j[3] <= 0.5 else 'NOT met'}); worst map type {j[4][0]} at "
-                  f"{j[4][1]:.2f} (target <= 1.0 on every map type: "
-                  f"{'met' if j[4][1] <= 1.0 else 'NOT met'}).")
-        md.append(f"* A* total / pyastar2d total = {a[3]:.3f} with the octile heuristic, "
-                  f"{ae[3]:.3f} with the paper's Euclidean one (target <= 1.0: "
-                  f"{'met' if a[3] <= 1.0 else 'NOT met'} for octile, "
-                  f"{'met' if ae[3] <= 1.0 else 'NOT met'} for Euclidean).")
-        md.append("* A* per map type against pyastar2d: " + "; ".join(
-            f"{k} {a[6][k]:.2f} (octile) / {ae[6][k]:.2f} (Euclidean)" for k in a[6]) + ".")
-        md.append(f"* Where A* is slower than pyastar2d, the two do not solve the same problem: "
-                  f"pyastar2d prices a diagonal at 1 and cuts corners (its answers are valid and "
-                  f"optimal under safenav's rules on {tvals['pyastar2d'][1]} of "
-                  f"{tvals['pyastar2d'][0]} rows), so it searches a different graph.  safenav A* "
-                  f"expanded {a[5]} cells with the octile heuristic and {ae[5]} "
-                  f"({ae[5] / max(a[5], 1):.2f}x) with the paper's Euclidean heuristic, which "
-                  f"underestimates the 8-connected distance; JPS took {j[5]} jump points off its "
-                  f"open list.")
     md.append(f"\n## Big maps ({size} x {size}, corner to corner)\n")
     md.append("| map | engine | planner build s | query s (median) | length | expanded | "
               "work arrays B/cell | peak RSS of a fresh process B/cell |")
@@ -610,58 +655,49 @@ def main(argv=None):
                       + f" | {exp if exp >= 0 else '-'} | "
                       + ("-" if math.isnan(wb) else f"{wb:.2f}") + " | "
                       + ("-" if math.isnan(peak) else f"{peak:.2f}") + " |")
-    md.append("\n\"work arrays\" is `Planner.work_bytes` (move mask 1, g 8, parent 4 (int32), "
-              "state 4 bytes per cell, the open list as grown by the query, JPS's stop bitsets "
-              "0.5) per padded cell; the peak is the growth of VmHWM in a fresh process while it "
-              "builds the planner and answers the query (temporaries included), per padded cell; "
-              "it can be below the work arrays because pages a query never touches are never "
-              "resident.  expanded counts cells for A*, jump points for JPS.\n")
+    md.append("\n\"planner build\" is `sn.Planner(grid)` on a grid seen for the first time (move "
+              "masks, JPS bitsets, work arrays); \"work arrays\" is `Planner.work_bytes` (move "
+              "mask 1, g 8, parent 4 (int32), state 4 bytes per cell, the open list as grown by the "
+              "query, JPS's stop bitsets 0.5) per padded cell; the peak is the growth of VmHWM in a "
+              "fresh process while it builds the planner and answers the query (temporaries "
+              "included), per padded cell; it can be below the work arrays because pages a query "
+              "never touches are never resident.  expanded counts cells for A*, jump points for "
+              "JPS.\n")
     for label, occ, s, t, rows in big:
         q = {r[0]: r[2] for r in rows}
         wb = max(r[5] for r in rows if not math.isnan(r[5]))
-        md.append(f"* {label}: JPS {q['safenav JPS']:.3f} s (target well under 1 s: "
-                  f"{'met' if q['safenav JPS'] < 0.5 else 'NOT met'}); A* "
-                  f"{q['safenav A* (octile)']:.3f} s (octile) / {q['safenav A* (euclidean)']:.3f} s "
-                  f"(Euclidean): " + ("under 1 s" if max(q['safenav A* (octile)'],
-                                                        q['safenav A* (euclidean)']) < 1 else
-                                      "A* is not under a second on this map: it expands every cell "
-                                      "of F below the optimum (the expanded column), JPS only "
-                                      "jump points")
-                  + f"; work arrays at most {wb:.2f} B/cell (target < 20: "
-                  f"{'met' if wb < 20 else 'NOT met'}).")
+        worst_a = max(q["safenav A* (octile)"], q["safenav A* (euclidean)"])
+        md.append(f"* {label}: JPS {q['safenav JPS']:.3f} s (goal <= 0.05 s: "
+                  f"{_verdict(q['safenav JPS'] <= 0.05)}); A* {q['safenav A* (octile)']:.3f} s "
+                  f"(octile) / {q['safenav A* (euclidean)']:.3f} s (Euclidean, the paper's) "
+                  f"(goal under 1 s: {_verdict(worst_a < 1)}); work arrays at most {wb:.2f} "
+                  f"B/cell (goal < 20: {_verdict(wb < 20)}).")
     md.append(f"\n## Inflation ({size} x {size} random-clutter map)\n")
     md.append("| operation | s (median of 3) |")
     md.append("|---|---:|")
     for label, s in infl:
         md.append(f"| {label} | {s:.3f} |")
     worst = max(v for k, v in infl if k.startswith("sn.inflate"))
-    md.append(f"\n* slowest `sn.inflate` {worst:.3f} s (target < 0.5 s: "
-              f"{'met' if worst < 0.5 else 'NOT met'}).  Rings and discs are dilations of the "
-              "obstacles on rows packed 64 cells to a uint64 word (a disc is one centred run of "
-              "cells per row offset); discs wider than 64 cells fall back to the distance "
-              "transform.")
-    md.append("\n## Start-up (fresh processes, 64 x 64 map)\n")
-    md.append("| case | `import safenav` s | first plan s | process start to first plan s | "
-              "numba imported by `import safenav` | method that ran |")
-    md.append("|---|---:|---:|---:|---|---|")
-    for label, imp, first, total, nb, meth in start:
-        if math.isnan(imp):
-            md.append(f"| {label} | - | - | {total:.3f} | - | - |")
-            continue
-        md.append(f"| {label} | {imp:.3f} | {first:.3f} | {total:.3f} | "
+    md.append(f"\n* slowest `sn.inflate` {worst:.3f} s (goal < 0.5 s: {_verdict(worst < 0.5)}).  "
+              "Rings and discs are dilations of the obstacles on rows packed 64 cells to a uint64 "
+              "word (a disc is one centred run of cells per row offset); discs wider than 64 cells "
+              "fall back to the distance transform.")
+    md.append("\n## Start-up (fresh processes, the paper's 50 x 50 map)\n")
+    md.append("| case | `import safenav` s | load the map s | first plan s | "
+              "`import safenav` to first plan s | numba imported by `import safenav` | method |")
+    md.append("|---|---:|---:|---:|---:|---|---|")
+    for label, imp, load, first, total, nb, meth in start:
+        md.append(f"| {label} | {imp:.3f} | {load:.3f} | {first:.3f} | {total:.3f} | "
                   f"{'yes' if nb else 'no'} | {meth} |")
-    warm = [r for r in start if r[0].startswith("warm")]
-    numba_alone = [r for r in start if r[0].startswith("`import numba`")][0][3]
-    slow = max(r[3] for r in warm)
-    md.append(f"\n* `import safenav` imports no numba; with a warm numba cache the slowest "
-              f"process start to first plan is {slow:.3f} s (target < 1 s: "
-              f"{'met' if slow < 1 else 'NOT met'}), of which importing numba alone takes "
-              f"{numba_alone:.3f} s; the rest is the first call itself: numba loading the cached "
-              "kernels (and setting itself up), building the planner and searching.  The "
-              "first-ever call (cold cache) compiles the kernels it needs and writes them to the "
-              "cache.")
-    if args.quick:
-        md.append("\n(quick mode: the cold-cache start-up was not measured)\n")
+    warm = max(r[4] for r in start if r[0].startswith("warm"))
+    cold = max(r[4] for r in start if r[0].startswith("cold"))
+    md.append(f"\n* Warm numba cache: at most {warm:.3f} s from `import safenav` to the first "
+              f"plan (goal <= 0.5 s: {_verdict(warm <= 0.5)}); `import numba` alone takes "
+              f"{numba_alone:.3f} s in a fresh process, and `import safenav` does not import it: "
+              "the first plan does (and loads the kernels it needs from the cache).")
+    md.append(f"* Empty cache (a fresh environment): at most {cold:.3f} s to the first plan "
+              f"(goal <= 3 s: {_verdict(cold <= 3)}); the call compiles only the kernels it runs "
+              "and writes them to the cache.")
     text = "\n".join(md) + "\n"
     log(text)
     if args.out:

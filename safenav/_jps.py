@@ -54,7 +54,7 @@ from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
 from ._moves import DC, DR, HORZ, VERT, ctz
-from ._openlist import open_init, open_pop, open_push
+from ._openlist import FAST, open_init, open_pop, open_push
 
 __all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
@@ -190,6 +190,31 @@ def jps_margin(rows_p, cols_p):
     return 8 * min(rows_p, cols_p) + 16
 
 
+@njit(**FAST)
+def _heur(r, c, gr, gc, hkind, unit, dunit, unit_f):
+    """The heuristic of cell (r, c) in fixed-point units: octile (2), Euclidean (1) or zero."""
+    dr = abs(r - gr)
+    dc = abs(c - gc)
+    if hkind == 2:
+        if dr < dc:
+            return unit * dc + dunit * dr
+        return unit * dr + dunit * dc
+    if hkind == 1:
+        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
+    return np.int64(0)
+
+
+@njit(**FAST)
+def _scan(bits, base, pos):
+    """First set bit at position >= pos of the bit row that starts at word ``base``."""
+    w = base + (pos >> 6)
+    word = bits[U(w)] & (np.int64(-1) << (pos & 63))
+    while word == 0:
+        w += 1
+        word = bits[U(w)]
+    return ((w - base) << 6) + ctz(word)
+
+
 @njit(cache=True, nogil=True)
 def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                g, parent, state, stamp, hf, hg, hn, sf, sg, sn, buf, resume):
@@ -200,7 +225,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
     diagonal step), ``g`` is ``int64``.  ``buf`` is scratch space for
     ``3 * jps_margin(rows_p, cols_p)`` int64.  Heap, stack, ``resume`` and
-    the result are as for :func:`safenav._kernel.astar_fixed_kernel`, except
+    the result are as for :func:`safenav._kernel.astar_kernel`, except
     that the heap and the stack keep ``jps_margin`` free entries; the path
     holds every cell, the jump points and the cells between them.
 
@@ -216,69 +241,38 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     margin = 8 * min(rows_p, cols_p) + 16
     cap = hf.shape[0] - margin
     scap = sf.shape[0] - margin
-    we = (cols_p + 63) >> 6
-    ws = (rows_p + 63) >> 6
-    base_w = rows_p * we
-    base_s = 2 * base_w
-    base_n = base_s + cols_p * ws
     gr = goal // cols_p
     gc = goal - gr * cols_p
     closed = stamp + 1
     unit_f = float(unit)
     dunit = diag - unit
-
-    def heur(r, c):
-        dr = abs(r - gr)
-        dc = abs(c - gc)
-        if hkind == 2:
-            if dr < dc:
-                return unit * dc + dunit * dr
-            return unit * dr + dunit * dc
-        if hkind == 1:
-            return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
-        return np.int64(0)
-
-    def scan(base, pos):
-        """First set bit at position >= pos of the bit row at word ``base``."""
-        w = base + (pos >> 6)
-        word = bits[U(w)] & (np.int64(-1) << (pos & 63))
-        while word == 0:
-            w += 1
-            word = bits[U(w)]
-        return ((w - base) << 6) + ctz(word)
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    base_w = rows_p * we
+    base_s = 2 * base_w
+    base_n = base_s + cols_p * ws
 
     def straight(d, r, c):
-        """Jump from (r, c) in straight direction d: (jump point, distance)."""
-        if d == 1:
-            q = scan(r * we, c + 1)
-            if gr == r and c < gc <= q:
-                return goal, gc - c
-            v = r * cols_p + q
-            if JUMP_POINT[1, mask[U(v)]]:
-                return v, q - c
-            return -1, 0
-        if d == 3:
-            q = cols_p - 1 - scan(base_w + r * we, cols_p - c)
-            if gr == r and q <= gc < c:
-                return goal, c - gc
-            v = r * cols_p + q
-            if JUMP_POINT[3, mask[U(v)]]:
-                return v, c - q
-            return -1, 0
-        if d == 2:
-            q = scan(base_s + c * ws, r + 1)
-            if gc == c and r < gr <= q:
-                return goal, gr - r
-            v = q * cols_p + c
-            if JUMP_POINT[2, mask[U(v)]]:
-                return v, q - r
-            return -1, 0
-        q = rows_p - 1 - scan(base_n + c * ws, rows_p - r)
-        if gc == c and q <= gr < r:
-            return goal, r - gr
-        v = q * cols_p + c
-        if JUMP_POINT[0, mask[U(v)]]:
-            return v, r - q
+        """Jump from (r, c) in straight direction d: (jump point or -1, distance)."""
+        if d == 1 or d == 3:  # along the row: line r, position c
+            line, x, gline, gx, n, step = r, c, gr, gc, cols_p, 1
+            base = r * we if d == 1 else base_w + r * we
+        else:  # along the column: line c, position r
+            line, x, gline, gx, n, step = c, r, gc, gr, rows_p, cols_p
+            base = base_s + c * ws if d == 2 else base_n + c * ws
+        if d == 1 or d == 2:  # bits in order: the next stop at or after x + 1
+            q = _scan(bits, base, x + 1)
+            k = q - x
+            reached = gline == line and x < gx <= q
+        else:  # mirrored bits: position n - 1 - x, the next stop at or after n - x
+            q = n - 1 - _scan(bits, base, n - x)
+            k = x - q
+            reached = gline == line and q <= gx < x
+        if reached:
+            return goal, abs(gx - x)
+        v = line * cols_p + q if step == 1 else q * cols_p + line  # position q of the line
+        if JUMP_POINT[d, mask[U(v)]]:
+            return v, k
         return -1, 0
 
     size, ssize, expanded = resume
@@ -287,7 +281,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         parent[U(start)] = -1
         state[U(start)] = stamp
         sr = start // cols_p
-        hf[0] = heur(sr, start - sr * cols_p)
+        hf[0] = _heur(sr, start - sr * cols_p, gr, gc, hkind, unit, dunit, unit_f)
         hg[0] = 0
         hn[0] = (np.int64(8) << 60) | (sr << 30) | (start - sr * cols_p)  # (direction, row, col)
         size = 1
@@ -325,7 +319,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     vc = uc + DC[d] * k
                     buf[U(nb)] = (d << 60) | (vr << 30) | vc
                     buf[U(nb + 1)] = gv
-                    buf[U(nb + 2)] = gv + heur(vr, vc)
+                    buf[U(nb + 2)] = gv + _heur(vr, vc, gr, gc, hkind, unit, dunit, unit_f)
                     nb += 3
                 continue
             dr = DR[d]
@@ -356,7 +350,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         vr = r + DR[a] * k
                         buf[U(nb)] = (a << 60) | (vr << 30) | c
                         buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + heur(vr, c)
+                        buf[U(nb + 2)] = gv + _heur(vr, c, gr, gc, hkind, unit, dunit, unit_f)
                         nb += 3
                 if (mw >> b) & 1:
                     v, k = straight(b, r, c)
@@ -365,7 +359,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         vc = c + DC[b] * k
                         buf[U(nb)] = (b << 60) | (r << 30) | vc
                         buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + heur(r, vc)
+                        buf[U(nb + 2)] = gv + _heur(r, vc, gr, gc, hkind, unit, dunit, unit_f)
                         nb += 3
         for j in range(0, nb, 3):
             pk = buf[U(j)]
