@@ -35,7 +35,7 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from numba.extending import overload
 
 from ._moves import DC, DR, ctz
-from ._openlist import FAST, open_init, open_pop, open_push
+from ._openlist import open_init, open_pop, open_push
 
 __all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
            "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path"]
@@ -182,7 +182,7 @@ def _heuristic(kind, dr, dc, unit, diag, unit_f):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_heuristic)
+@overload(_heuristic, inline="always")
 def _heuristic_impl(kind, dr, dc, unit, diag, unit_f):
     if isinstance(unit, types.Integer):  # fixed-point units (fixed_point_units)
         def fixed(kind, dr, dc, unit, diag, unit_f):
@@ -213,7 +213,7 @@ def _scaled(step, weight):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_scaled)
+@overload(_scaled, inline="always")
 def _scaled_impl(step, weight):
     if isinstance(step, types.Integer):
         return lambda step, weight: step
@@ -225,7 +225,7 @@ def _largest(unit):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_largest)
+@overload(_largest, inline="always")
 def _largest_impl(unit):
     if isinstance(unit, types.Integer):
         return lambda unit: np.int64(9223372036854775807)
@@ -324,21 +324,15 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
     return 1, size, ssize, expanded, path, diagonals
 
 
-@njit(**FAST)
-def _path_cells(parent, start, goal):
+@njit(cache=True, nogil=True)
+def trace_path(parent, start, goal, cols_p):
+    """``(path, diagonals)``: the ``(n, 2)`` unpadded cells from ``start`` to ``goal``
+    following ``parent`` (flat padded indices), and the number of diagonal steps."""
     n = 1
     v = goal
     while v != start:
         v = parent[U(v)]
         n += 1
-    return n
-
-
-@njit(cache=True, nogil=True)
-def trace_path(parent, start, goal, cols_p):
-    """``(path, diagonals)``: the ``(n, 2)`` unpadded cells from ``start`` to ``goal``
-    following ``parent`` (flat padded indices), and the number of diagonal steps."""
-    n = _path_cells(parent, start, goal)
     path = np.empty((n, 2), np.int64)
     v = goal
     diagonals = 0

@@ -280,14 +280,14 @@ class _Search:
         return int(sum(a.nbytes for a in arrays))
 
     def end(self, grid, cell, what):
-        """``(cell, flat index)`` of a start or goal; raises for a bad one."""
+        """``(cell, flat index, has a legal move)`` of a start or goal; raises for a bad one."""
         if type(cell) is tuple and len(cell) == 2:
             r, c = cell
             if (type(r) is int and type(c) is int and 0 <= r < self.rows_p - 2
                     and 0 <= c < self.cols_p - 2):
                 flat = (r + 1) * self.cols_p + c + 1
                 if self.mask[flat]:  # a legal move: free and not virtual
-                    return cell, flat
+                    return cell, flat, True
         if cell is None:
             cell = grid.start if what == "start" else grid.goal
         cell = grid.check_endpoint(cell, what)
@@ -299,7 +299,8 @@ class _Search:
                 f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
                 "inflation zone. Use fewer layers, a smaller radius, or on_virtual='escape'."
             )
-        return cell, (cell[0] + 1) * self.cols_p + cell[1] + 1
+        flat = (cell[0] + 1) * self.cols_p + cell[1] + 1
+        return cell, flat, bool(self.mask[flat])
 
     def ring_of(self, grid, cell):
         t = self.tables
@@ -311,13 +312,13 @@ class _Search:
         return int(d) if np.isfinite(d) else None
 
     def plan(self, grid, start, goal):
-        start, s = self.end(grid, start, "start")
-        goal, t = self.end(grid, goal, "goal")
+        start, s, s_moves = self.end(grid, start, "start")
+        goal, t, t_moves = self.end(grid, goal, "goal")
         if s == t:
             path = np.array([start], dtype=np.int64)
             return self.result(grid, True, 0, path, 0, start, goal, self.method, "start_is_goal")
         mask = self.mask
-        if not (mask[s] and mask[t]):
+        if not (s_moves and t_moves):
             if self.on_virtual == "escape" and (grid.virtual[start] or grid.virtual[goal]):
                 return self.escape(grid, s, t, start, goal)
             # an end with no legal move
@@ -403,8 +404,8 @@ class _Search:
         if escaped:
             msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
         path.setflags(write=False)
-        return Plan(True, path, length, length * res, PAPER_COST_SCALE * cost, expanded,
-                    reason, msg, start, goal, method, escaped)
+        return _plan(True, path, length, length * res, PAPER_COST_SCALE * cost, expanded,
+                     reason, msg, start, goal, method, escaped)
 
 
 def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
@@ -595,6 +596,19 @@ class Planner:
 _INF = float("inf")
 _SQRT2 = float(np.sqrt(2.0))
 _ONE = np.ones(1)
+_new = object.__new__
+
+
+def _plan(found, path, length, length_m, cost, expanded, reason, message, start, goal, method,
+          escaped):
+    """``Plan(...)`` for values known to be right, at half the cost of the frozen ``__init__``
+    (which goes through ``object.__setattr__`` once per field): one query's result on a small
+    map costs about as much as the search itself."""
+    p = _new(Plan)
+    p.__dict__.update(found=found, path=path, length=length, length_m=length_m, cost=cost,
+                      expanded=expanded, reason=reason, message=message, start=start, goal=goal,
+                      method=method, escaped=escaped)
+    return p
 
 
 def _grown(arrays, keep):

@@ -104,20 +104,14 @@ def test_jps_is_optimal_on_every_row(suite):
 
     A* uses the octile heuristic (any consistent heuristic gives the same optimal
     length; this one is the fastest); tests/test_movingai.py checks the paper's A* on
-    every row.  The rows are split over two worker processes.
+    every row.  The rows run in slices, in this process.
     """
-    import multiprocessing as mp
-    from concurrent.futures import ProcessPoolExecutor
-
     tasks = []
     for name in MAPS:
         n = ROWS[name]
         step = 3100
         tasks += [(name, lo, min(n, lo + step), ASTAR_EVERY) for lo in range(0, n, step)]
-    tasks.sort(key=lambda t: -(t[2] - t[1]))
-    ctx = mp.get_context("fork") if "fork" in mp.get_all_start_methods() else None
-    with ProcessPoolExecutor(max_workers=2, mp_context=ctx) as pool:
-        results = list(pool.map(_check_rows, tasks))
+    results = [_check_rows(task) for task in tasks]
     done = {}
     bad = []
     for name, n, compared, b in results:

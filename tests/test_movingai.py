@@ -32,8 +32,25 @@ def test_every_scenario_row_is_optimal(movingai_dir, name):
     assert not bad, f"{len(bad)} rows not optimal, first: {bad[:3]}"
 
 
-def test_all_18820_rows_are_counted(movingai_dir):
-    assert sum(ROWS.values()) == 18820
+def test_all_18820_rows_are_loaded(movingai_dir):
+    """Every scenario file loads with the number of rows the suite is known to have."""
+    counts = {name: len(sn.load_scenarios(movingai_dir / (name + ".scen"))) for name in MAPS}
+    assert counts == ROWS
+    assert sum(counts.values()) == 18820
+
+
+@pytest.mark.parametrize("name", MAPS)
+def test_one_call_astar_matches_the_planner_and_the_optimum(movingai_dir, name):
+    """``sn.astar(grid, start=, goal=)`` (the memoized one-call path) on every 25th row:
+    the optimum, and exactly the path and expansion count of a fresh ``Planner``."""
+    grid = sn.load_map(movingai_dir / name)
+    rows = sn.load_scenarios(movingai_dir / (name + ".scen"))[::25]
+    planner = sn.Planner(grid, method="astar")
+    for row in rows:
+        plan = sn.astar(grid, start=row.start, goal=row.goal)
+        ref = planner.plan(row.start, row.goal)
+        assert plan.found and abs(plan.length - row.optimal_length) <= 1e-4
+        assert np.array_equal(plan.path, ref.path) and plan.expanded == ref.expanded
 
 
 @pytest.mark.parametrize("name", ["dao/arena2.map", "room/8room_000.map"])
