@@ -128,6 +128,24 @@ def _stop_table():
 STOP = _stop_table()
 
 
+@njit(**FAST)
+def _transpose64(a):
+    """Transpose the 64 x 64 bit matrix ``a`` (uint64 words, bit ``j`` of word ``i`` is
+    entry ``(i, j)``) in place."""
+    j = 32
+    m = np.uint64(0x00000000FFFFFFFF)
+    while j != 0:
+        sj = np.uint64(j)
+        k = 0
+        while k < 64:
+            t = ((a[k] >> sj) ^ a[k | j]) & m
+            a[k | j] ^= t
+            a[k] ^= t << sj
+            k = ((k | j) + 1) & ~j
+        j >>= 1
+        m ^= m << np.uint64(j)
+
+
 @njit(cache=True, nogil=True)
 def jps_tables(mask, rows_p, cols_p):
     """Per-direction stop bitsets of a padded move mask.
@@ -138,51 +156,94 @@ def jps_tables(mask, rows_p, cols_p):
     64)`` words for south (bit ``r``) and north (bit ``rows_p - 1 - r``).  A
     bit is set where a straight scan in that direction must stop: the cell
     cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
-    One pass over the mask, row by row; the column words are gathered 64 rows
-    at a time.
+
+    Computed 64 cells at a time: the cells with a legal move are packed into
+    one bit row per grid row (a cell without one stops every scan, as a
+    blocked cell does), the four stop rules are word operations on a row and
+    its two neighbours (east, for instance, stops where the cell cannot step
+    east, or where a side neighbour is open while the cell diagonally behind
+    it is not), and the south and north rows are turned into columns by
+    64 x 64 bit transposes.
     """
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     base_w = rows_p * we
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
-    bits = np.zeros(base_n + cols_p * ws, np.int64)
-    acc_s = np.zeros(cols_p, np.int64)
-    acc_n = np.zeros(cols_p, np.int64)
-    one = np.int64(1)
+    out = np.zeros(base_n + cols_p * ws, np.uint64)
+    # bit rows of "has a legal move", with an empty row above and below
+    P = np.zeros((rows_p + 2) * we, np.uint64)
     for r in range(rows_p):
         row = r * cols_p
-        re_ = r * we
-        rw = base_w + r * we
-        ks = r & 63
-        q = rows_p - 1 - r
-        kn = q & 63
-        acc_e = np.int64(0)
-        acc_w = np.int64(0)
-        for c in range(cols_p):
-            st = np.int64(STOP[mask[U(row + c)]])
-            acc_e |= (st & 1) << (c & 63)
-            if (c & 63) == 63 or c == cols_p - 1:
-                bits[U(re_ + (c >> 6))] = acc_e
-                acc_e = 0
-            cw = cols_p - 1 - c
-            acc_w |= ((st >> 1) & 1) << (cw & 63)
-            if (cw & 63) == 0:
-                bits[U(rw + (cw >> 6))] = acc_w
-                acc_w = 0
-            acc_s[U(c)] |= ((st >> 2) & 1) << ks
-            acc_n[U(c)] |= ((st >> 3) & 1) << kn
-        if ks == 63 or r == rows_p - 1:
-            blk = r >> 6
-            for c in range(cols_p):
-                bits[U(base_s + c * ws + blk)] = acc_s[U(c)]
-                acc_s[U(c)] = 0
-        if kn == 0:
-            blk = q >> 6
-            for c in range(cols_p):
-                bits[U(base_n + c * ws + blk)] = acc_n[U(c)]
-                acc_n[U(c)] = 0
-    return bits
+        base = (r + 1) * we
+        for w in range(we):
+            acc = np.uint64(0)
+            c0 = w << 6
+            for j in range(min(64, cols_p - c0)):
+                acc |= np.uint64(mask[U(row + c0 + j)] != 0) << np.uint64(j)
+            P[U(base + w)] = acc
+    S_rows = np.empty(rows_p * we, np.uint64)
+    N_rows = np.empty(rows_p * we, np.uint64)
+    W_rows = np.empty(we, np.uint64)
+    s63 = np.uint64(63)
+    s1 = np.uint64(1)
+    tail = np.uint64(we * 64 - cols_p)  # unused bits at the end of a row
+    for r in range(rows_p):
+        up = r * we
+        mid = up + we
+        dn = mid + we
+        for w in range(we):
+            p = P[U(mid + w)]
+            pn = P[U(up + w)]
+            ps = P[U(dn + w)]
+            # neighbours east (bit c holds c + 1) and west (bit c holds c - 1)
+            nxt = w + 1 < we
+            prv = w > 0
+            pe = (p >> s1) | ((P[U(mid + w + 1)] << s63) if nxt else np.uint64(0))
+            pw = (p << s1) | ((P[U(mid + w - 1)] >> s63) if prv else np.uint64(0))
+            pne = (pn >> s1) | ((P[U(up + w + 1)] << s63) if nxt else np.uint64(0))
+            pnw = (pn << s1) | ((P[U(up + w - 1)] >> s63) if prv else np.uint64(0))
+            pse = (ps >> s1) | ((P[U(dn + w + 1)] << s63) if nxt else np.uint64(0))
+            psw = (ps << s1) | ((P[U(dn + w - 1)] >> s63) if prv else np.uint64(0))
+            out[U(r * we + w)] = ~(p & pe) | (p & ps & ~(pw & psw)) | (p & pn & ~(pw & pnw))
+            W_rows[U(w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
+            S_rows[U(r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
+            N_rows[U(r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
+        # west: the row mirrored, bit c to bit cols_p - 1 - c
+        for w in range(we):
+            x = W_rows[U(we - 1 - w)]  # reverse the bits of the mirrored word
+            x = ((x >> np.uint64(1)) & np.uint64(0x5555555555555555)) | ((x & np.uint64(0x5555555555555555)) << np.uint64(1))
+            x = ((x >> np.uint64(2)) & np.uint64(0x3333333333333333)) | ((x & np.uint64(0x3333333333333333)) << np.uint64(2))
+            x = ((x >> np.uint64(4)) & np.uint64(0x0F0F0F0F0F0F0F0F)) | ((x & np.uint64(0x0F0F0F0F0F0F0F0F)) << np.uint64(4))
+            x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) | ((x & np.uint64(0x00FF00FF00FF00FF)) << np.uint64(8))
+            x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) | ((x & np.uint64(0x0000FFFF0000FFFF)) << np.uint64(16))
+            x = (x >> np.uint64(32)) | (x << np.uint64(32))
+            W_rows[U(we - 1 - w)] = x
+        # reversed row: position we * 64 - 1 - c; shift down by the unused tail bits
+        for w in range(we):
+            lo = W_rows[U(we - 1 - w)]
+            if tail == 0:
+                v = lo
+            else:
+                hi = W_rows[U(we - 2 - w)] if w + 1 < we else np.uint64(0)
+                v = (lo >> tail) | (hi << (np.uint64(64) - tail))
+            out[U(base_w + r * we + w)] = v
+    block = np.empty(64, np.uint64)
+    for b in range(ws):
+        for w in range(we):
+            for i in range(64):  # south: rows 64 b + i
+                r = (b << 6) + i
+                block[i] = S_rows[U(r * we + w)] if r < rows_p else np.uint64(0)
+            _transpose64(block)
+            for j in range(min(64, cols_p - (w << 6))):
+                out[U(base_s + ((w << 6) + j) * ws + b)] = block[j]
+            for i in range(64):  # north: mirrored rows, position q = rows_p - 1 - r
+                q = (b << 6) + i
+                block[i] = N_rows[U((rows_p - 1 - q) * we + w)] if q < rows_p else np.uint64(0)
+            _transpose64(block)
+            for j in range(min(64, cols_p - (w << 6))):
+                out[U(base_n + ((w << 6) + j) * ws + b)] = block[j]
+    return out.view(np.int64)
 
 
 def jps_margin(rows_p, cols_p):

@@ -344,3 +344,93 @@ def test_networkx_agrees_on_a_sample():
         except nx.NetworkXNoPath:
             want = np.inf
         assert sn.astar(sn.Grid(occ), s, t).length == pytest.approx(want, abs=1e-9)
+
+
+# ------------------------------------------------- the one-call memo on a grid
+def _random_pairs(grid, n, seed):
+    rng = np.random.default_rng(seed)
+    free = np.argwhere(grid.free)
+    return [tuple(tuple(int(x) for x in free[i]) for i in rng.integers(len(free), size=2))
+            for _ in range(n)]
+
+
+def test_one_call_reuses_the_preparation_and_matches_a_planner():
+    from safenav import search
+
+    rng = np.random.default_rng(21)
+    g = sn.Grid(rng.random((40, 50)) < 0.25)
+    pairs = _random_pairs(g, 30, 1)
+    for kw, planner in ((dict(), sn.Planner(g, method="astar")),
+                        (dict(heuristic="octile"), sn.Planner(g, method="astar", heuristic="octile"))):
+        for s, t in pairs:
+            a = sn.astar(g, start=s, goal=t, **kw)
+            b = planner.plan(s, t)
+            assert (a.found, a.length, a.expanded, a.message) == (b.found, b.length, b.expanded,
+                                                                  b.message)
+            assert np.array_equal(a.path, b.path)
+    for s, t in pairs:
+        a, b = sn.shortest_path(g, start=s, goal=t), sn.Planner(g).plan(s, t)
+        assert a.method == "jps" and np.array_equal(a.path, b.path)
+    tables = search._tables_of(g)
+    kept = dict(tables.searches)
+    assert len(kept) == 3  # one per set of options: euclidean A*, octile A*, JPS
+    sn.astar(g, start=pairs[0][0], goal=pairs[0][1])
+    assert tables.searches == kept  # the same prepared searches, not new ones
+    # the masks are shared by every search of the map with the same moves
+    assert len(tables.masks) == 1
+
+
+def test_one_call_memory_goes_with_the_grid():
+    import gc
+    import weakref
+
+    from safenav import search
+
+    g = sn.Grid(np.zeros((30, 30), bool))
+    sn.astar(g, start=(0, 0), goal=(29, 29))
+    sn.shortest_path(g, start=(0, 0), goal=(29, 29))
+    tables = weakref.ref(search._tables_of(g))
+    before = len(search._MAPS)
+    del g
+    gc.collect()
+    assert tables() is None
+    assert len(search._MAPS) == before - 1
+
+
+def test_one_call_from_many_threads_gives_the_serial_answers():
+    from concurrent.futures import ThreadPoolExecutor
+
+    rng = np.random.default_rng(5)
+    g = sn.Grid(rng.random((60, 60)) < 0.3)
+    pairs = _random_pairs(g, 200, 2)
+    want = [sn.Planner(g, method="astar").plan(s, t) for s, t in pairs]
+    with ThreadPoolExecutor(4) as pool:
+        got = list(pool.map(lambda st: sn.astar(g, start=st[0], goal=st[1]), pairs))
+    assert [(p.found, p.length, p.expanded) for p in got] == \
+        [(p.found, p.length, p.expanded) for p in want]
+    assert all(np.array_equal(a.path, b.path) for a, b in zip(got, want))
+
+
+def test_one_call_validates_options_every_time():
+    g = sn.Grid(np.zeros((5, 5), bool))
+    sn.astar(g, start=(0, 0), goal=(4, 4))
+    for _ in range(2):
+        with pytest.raises(sn.InvalidOptionError, match="heuristic"):
+            sn.astar(g, start=(0, 0), goal=(4, 4), heuristic="bogus")
+        with pytest.raises(sn.InvalidOptionError, match="connectivity"):
+            sn.astar(g, start=(0, 0), goal=(4, 4), connectivity=6)
+        with pytest.raises(sn.InvalidQueryError, match="outside"):
+            sn.astar(g, start=(0, 0), goal=(5, 4))
+        with pytest.raises(TypeError):
+            sn.astar(np.zeros((5, 5)), start=(0, 0), goal=(4, 4))
+    # numpy integers and lists are accepted and reported as Python ints
+    p = sn.astar(g, start=np.array([0, 0]), goal=[np.int64(4), 4])
+    assert p.found and p.start == (0, 0) and p.goal == (4, 4) and type(p.start[0]) is int
+
+
+def test_plan_fields_are_frozen_like_a_dataclass():
+    p = sn.astar(sn.Grid(np.zeros((3, 3), bool)), start=(0, 0), goal=(2, 2))
+    with pytest.raises(AttributeError):
+        p.found = False
+    assert p == sn.Plan(**{f: getattr(p, f) for f in p.__dataclass_fields__})
+    assert not p.path.flags.writeable
