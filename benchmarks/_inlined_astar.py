@@ -76,11 +76,9 @@ def astar_inlined(mask, cols_p, start, goal, hkind, unit, diag,
             ssize -= 1
             pk = sn[U(ssize)]
             gu = sg[U(ssize)]
-            fu = sf[U(ssize)]
         elif size > 0:
             pk = hn[0]
             gu = hg[0]
-            fu = hf[0]
             size -= 1
             lf = hf[U(size)]
             lg = hg[U(size)]

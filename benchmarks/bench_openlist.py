@@ -25,11 +25,11 @@ import numpy as np
 
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 
-import _inlined_astar  # noqa: E402
-import _movingai  # noqa: E402
+import _inlined_astar
+import _movingai
 
-import safenav as sn  # noqa: E402
-from safenav import _kernel  # noqa: E402
+import safenav as sn
+from safenav import _kernel
 
 
 def run(search, kernel, s, t):

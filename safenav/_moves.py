@@ -26,7 +26,7 @@ from llvmlite import ir
 from numba import types
 from numba.extending import intrinsic
 
-__all__ = ["DR", "DC", "VERT", "HORZ", "STEPS", "ctz"]
+__all__ = ["DC", "DR", "HORZ", "STEPS", "VERT", "ctz"]
 
 #: Row step of each move.
 DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)

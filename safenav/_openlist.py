@@ -50,10 +50,10 @@ import numpy as np
 from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
-__all__ = ["open_init", "open_push", "open_pop"]
+__all__ = ["FAST", "open_init", "open_pop", "open_push"]
 
 #: Compile options of the helpers (see the module docstring for ``_nrt``).
-FAST = dict(cache=True, nogil=True, _nrt=False)
+FAST = {"cache": True, "nogil": True, "_nrt": False}
 
 
 @njit(**FAST)

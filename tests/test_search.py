@@ -360,8 +360,8 @@ def test_one_call_reuses_the_preparation_and_matches_a_planner():
     rng = np.random.default_rng(21)
     g = sn.Grid(rng.random((40, 50)) < 0.25)
     pairs = _random_pairs(g, 30, 1)
-    for kw, planner in ((dict(), sn.Planner(g, method="astar")),
-                        (dict(heuristic="octile"), sn.Planner(g, method="astar", heuristic="octile"))):
+    for kw, planner in (({}, sn.Planner(g, method="astar")),
+                        ({"heuristic": "octile"}, sn.Planner(g, method="astar", heuristic="octile"))):
         for s, t in pairs:
             a = sn.astar(g, start=s, goal=t, **kw)
             b = planner.plan(s, t)
