@@ -25,10 +25,9 @@ from heapq import heappop, heappush
 import numpy as np
 from numba import njit
 
-__all__ = ["escape_kernel"]
+from ._moves import DC, DR
 
-_DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)
-_DC = np.array([0, 1, 0, -1, 1, 1, -1, -1], dtype=np.int64)
+__all__ = ["escape_kernel"]
 
 
 @njit(cache=True, nogil=True)
@@ -49,7 +48,7 @@ def escape_kernel(cls, dist, weights, use_weights, cols_p, connectivity, corner_
     ndir = 8 if connectivity == 8 else 4
     off = np.empty(8, np.int64)
     for d in range(8):
-        off[d] = _DR[d] * cols_p + _DC[d]
+        off[d] = DR[d] * cols_p + DC[d]
     gr = goal // cols_p
     gc = goal - gr * cols_p
     g = np.full(3 * n, np.inf)
@@ -94,8 +93,8 @@ def escape_kernel(cls, dist, weights, use_weights, cols_p, connectivity, corner_
                     continue
                 nphase = 2
             if d >= 4 and not corner_cutting:
-                ca = cls[u + off[0 if _DR[d] < 0 else 2]]
-                cb = cls[u + off[1 if _DC[d] > 0 else 3]]
+                ca = cls[u + off[0 if DR[d] < 0 else 2]]
+                cb = cls[u + off[1 if DC[d] > 0 else 3]]
                 if ca == 0 or cb == 0:
                     continue
                 if cls[u] == 1 and cv == 1 and (ca != 1 or cb != 1):
