@@ -182,7 +182,7 @@ def _heuristic(kind, dr, dc, unit, diag, unit_f):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_heuristic, inline="always")
+@overload(_heuristic)
 def _heuristic_impl(kind, dr, dc, unit, diag, unit_f):
     if isinstance(unit, types.Integer):  # fixed-point units (fixed_point_units)
         def fixed(kind, dr, dc, unit, diag, unit_f):
@@ -213,7 +213,7 @@ def _scaled(step, weight):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_scaled, inline="always")
+@overload(_scaled)
 def _scaled_impl(step, weight):
     if isinstance(step, types.Integer):
         return lambda step, weight: step
@@ -225,7 +225,7 @@ def _largest(unit):
     raise NotImplementedError("compiled code only")
 
 
-@overload(_largest, inline="always")
+@overload(_largest)
 def _largest_impl(unit):
     if isinstance(unit, types.Integer):
         return lambda unit: np.int64(9223372036854775807)
