@@ -53,18 +53,14 @@ import numpy as np
 from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
-from ._kernel import _ctz
+from ._moves import DC, DR, HORZ, VERT, ctz
+from ._openlist import FAST, open_init, open_pop, open_push
 
 __all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
-# Directions as in safenav._kernel: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
-_DR = (-1, 0, 1, 0, -1, 1, 1, -1)
-_DC = (0, 1, 0, -1, 1, 1, -1, -1)
-DR = np.array(_DR, dtype=np.int64)
-DC = np.array(_DC, dtype=np.int64)
-#: Straight components (vertical, horizontal) of each diagonal 4..7.
-_VERT = np.array([0, 0, 0, 0, 0, 2, 2, 0], dtype=np.int64)
-_HORZ = np.array([0, 0, 0, 0, 1, 1, 3, 3], dtype=np.int64)
+# Directions as in safenav._moves: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
+_DR = tuple(int(x) for x in DR)
+_DC = tuple(int(x) for x in DC)
 
 
 def _side_rules():
@@ -111,7 +107,7 @@ def _tables():
                     jp[d, m] = 1
             succ[d, m] = s
         for d in range(4, 8):
-            succ[d, m] = (1 << d) | (1 << int(_VERT[d])) | (1 << int(_HORZ[d]))
+            succ[d, m] = (1 << d) | (1 << int(VERT[d])) | (1 << int(HORZ[d]))
         succ[8, m] = 0xFF
     return succ, jp
 
@@ -134,6 +130,24 @@ def _stop_table():
 STOP = _stop_table()
 
 
+@njit(**FAST)
+def _transpose64(a):
+    """Transpose the 64 x 64 bit matrix ``a`` (uint64 words, bit ``j`` of word ``i`` is
+    entry ``(i, j)``) in place."""
+    j = 32
+    m = np.uint64(0x00000000FFFFFFFF)
+    while j != 0:
+        sj = np.uint64(j)
+        k = 0
+        while k < 64:
+            t = ((a[k] >> sj) ^ a[k | j]) & m
+            a[k | j] ^= t
+            a[k] ^= t << sj
+            k = ((k | j) + 1) & ~j
+        j >>= 1
+        m ^= m << np.uint64(j)
+
+
 @njit(cache=True, nogil=True)
 def jps_tables(mask, rows_p, cols_p):
     """Per-direction stop bitsets of a padded move mask.
@@ -144,56 +158,124 @@ def jps_tables(mask, rows_p, cols_p):
     64)`` words for south (bit ``r``) and north (bit ``rows_p - 1 - r``).  A
     bit is set where a straight scan in that direction must stop: the cell
     cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
-    One pass over the mask, row by row; the column words are gathered 64 rows
-    at a time.
+
+    Computed 64 cells at a time: the cells with a legal move are packed into
+    one bit row per grid row (a cell without one stops every scan, as a
+    blocked cell does), the four stop rules are word operations on a row and
+    its two neighbours (east, for instance, stops where the cell cannot step
+    east, or where a side neighbour is open while the cell diagonally behind
+    it is not), and the south and north rows are turned into columns by
+    64 x 64 bit transposes.
     """
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     base_w = rows_p * we
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
-    bits = np.zeros(base_n + cols_p * ws, np.int64)
-    acc_s = np.zeros(cols_p, np.int64)
-    acc_n = np.zeros(cols_p, np.int64)
-    one = np.int64(1)
+    out = np.zeros(base_n + cols_p * ws, np.uint64)
+    # bit rows of "has a legal move", with an empty row above and below
+    P = np.zeros((rows_p + 2) * we, np.uint64)
     for r in range(rows_p):
         row = r * cols_p
-        re_ = r * we
-        rw = base_w + r * we
-        ks = r & 63
-        q = rows_p - 1 - r
-        kn = q & 63
-        acc_e = np.int64(0)
-        acc_w = np.int64(0)
-        for c in range(cols_p):
-            st = np.int64(STOP[mask[U(row + c)]])
-            acc_e |= (st & 1) << (c & 63)
-            if (c & 63) == 63 or c == cols_p - 1:
-                bits[U(re_ + (c >> 6))] = acc_e
-                acc_e = 0
-            cw = cols_p - 1 - c
-            acc_w |= ((st >> 1) & 1) << (cw & 63)
-            if (cw & 63) == 0:
-                bits[U(rw + (cw >> 6))] = acc_w
-                acc_w = 0
-            acc_s[U(c)] |= ((st >> 2) & 1) << ks
-            acc_n[U(c)] |= ((st >> 3) & 1) << kn
-        if ks == 63 or r == rows_p - 1:
-            blk = r >> 6
-            for c in range(cols_p):
-                bits[U(base_s + c * ws + blk)] = acc_s[U(c)]
-                acc_s[U(c)] = 0
-        if kn == 0:
-            blk = q >> 6
-            for c in range(cols_p):
-                bits[U(base_n + c * ws + blk)] = acc_n[U(c)]
-                acc_n[U(c)] = 0
-    return bits
+        base = (r + 1) * we
+        for w in range(we):
+            acc = np.uint64(0)
+            c0 = w << 6
+            for j in range(min(64, cols_p - c0)):
+                acc |= np.uint64(mask[U(row + c0 + j)] != 0) << np.uint64(j)
+            P[U(base + w)] = acc
+    S_rows = np.empty(rows_p * we, np.uint64)
+    N_rows = np.empty(rows_p * we, np.uint64)
+    W_rows = np.empty(we, np.uint64)
+    s63 = np.uint64(63)
+    s1 = np.uint64(1)
+    tail = np.uint64(we * 64 - cols_p)  # unused bits at the end of a row
+    for r in range(rows_p):
+        up = r * we
+        mid = up + we
+        dn = mid + we
+        for w in range(we):
+            p = P[U(mid + w)]
+            pn = P[U(up + w)]
+            ps = P[U(dn + w)]
+            # neighbours east (bit c holds c + 1) and west (bit c holds c - 1)
+            nxt = w + 1 < we
+            prv = w > 0
+            pe = (p >> s1) | ((P[U(mid + w + 1)] << s63) if nxt else np.uint64(0))
+            pw = (p << s1) | ((P[U(mid + w - 1)] >> s63) if prv else np.uint64(0))
+            pne = (pn >> s1) | ((P[U(up + w + 1)] << s63) if nxt else np.uint64(0))
+            pnw = (pn << s1) | ((P[U(up + w - 1)] >> s63) if prv else np.uint64(0))
+            pse = (ps >> s1) | ((P[U(dn + w + 1)] << s63) if nxt else np.uint64(0))
+            psw = (ps << s1) | ((P[U(dn + w - 1)] >> s63) if prv else np.uint64(0))
+            out[U(r * we + w)] = ~(p & pe) | (p & ps & ~(pw & psw)) | (p & pn & ~(pw & pnw))
+            W_rows[U(w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
+            S_rows[U(r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
+            N_rows[U(r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
+        # west: the row mirrored, bit c to bit cols_p - 1 - c
+        for w in range(we):
+            x = W_rows[U(we - 1 - w)]  # reverse the bits of the mirrored word
+            x = ((x >> np.uint64(1)) & np.uint64(0x5555555555555555)) | ((x & np.uint64(0x5555555555555555)) << np.uint64(1))
+            x = ((x >> np.uint64(2)) & np.uint64(0x3333333333333333)) | ((x & np.uint64(0x3333333333333333)) << np.uint64(2))
+            x = ((x >> np.uint64(4)) & np.uint64(0x0F0F0F0F0F0F0F0F)) | ((x & np.uint64(0x0F0F0F0F0F0F0F0F)) << np.uint64(4))
+            x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) | ((x & np.uint64(0x00FF00FF00FF00FF)) << np.uint64(8))
+            x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) | ((x & np.uint64(0x0000FFFF0000FFFF)) << np.uint64(16))
+            x = (x >> np.uint64(32)) | (x << np.uint64(32))
+            W_rows[U(we - 1 - w)] = x
+        # reversed row: position we * 64 - 1 - c; shift down by the unused tail bits
+        for w in range(we):
+            lo = W_rows[U(we - 1 - w)]
+            if tail == 0:
+                v = lo
+            else:
+                hi = W_rows[U(we - 2 - w)] if w + 1 < we else np.uint64(0)
+                v = (lo >> tail) | (hi << (np.uint64(64) - tail))
+            out[U(base_w + r * we + w)] = v
+    block = np.empty(64, np.uint64)
+    for b in range(ws):
+        for w in range(we):
+            for i in range(64):  # south: rows 64 b + i
+                r = (b << 6) + i
+                block[i] = S_rows[U(r * we + w)] if r < rows_p else np.uint64(0)
+            _transpose64(block)
+            for j in range(min(64, cols_p - (w << 6))):
+                out[U(base_s + ((w << 6) + j) * ws + b)] = block[j]
+            for i in range(64):  # north: mirrored rows, position q = rows_p - 1 - r
+                q = (b << 6) + i
+                block[i] = N_rows[U((rows_p - 1 - q) * we + w)] if q < rows_p else np.uint64(0)
+            _transpose64(block)
+            for j in range(min(64, cols_p - (w << 6))):
+                out[U(base_n + ((w << 6) + j) * ws + b)] = block[j]
+    return out.view(np.int64)
 
 
 def jps_margin(rows_p, cols_p):
     """Most successors one JPS expansion can generate (the open list keeps this much room)."""
     return 8 * min(rows_p, cols_p) + 16
+
+
+@njit(**FAST)
+def _heur(r, c, gr, gc, hkind, unit, dunit, unit_f):
+    """The heuristic of cell (r, c) in fixed-point units: octile (2), Euclidean (1) or zero."""
+    dr = abs(r - gr)
+    dc = abs(c - gc)
+    if hkind == 2:
+        if dr < dc:
+            return unit * dc + dunit * dr
+        return unit * dr + dunit * dc
+    if hkind == 1:
+        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
+    return np.int64(0)
+
+
+@njit(**FAST)
+def _scan(bits, base, pos):
+    """First set bit at position >= pos of the bit row that starts at word ``base``."""
+    w = base + (pos >> 6)
+    word = bits[U(w)] & (np.int64(-1) << (pos & 63))
+    while word == 0:
+        w += 1
+        word = bits[U(w)]
+    return ((w - base) << 6) + ctz(word)
 
 
 @njit(cache=True, nogil=True)
@@ -206,7 +288,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
     diagonal step), ``g`` is ``int64``.  ``buf`` is scratch space for
     ``3 * jps_margin(rows_p, cols_p)`` int64.  Heap, stack, ``resume`` and
-    the result are as for :func:`safenav._kernel.astar_fixed_kernel`, except
+    the result are as for :func:`safenav._kernel.astar_kernel`, except
     that the heap and the stack keep ``jps_margin`` free entries; the path
     holds every cell, the jump points and the cells between them.
 
@@ -222,69 +304,38 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     margin = 8 * min(rows_p, cols_p) + 16
     cap = hf.shape[0] - margin
     scap = sf.shape[0] - margin
-    we = (cols_p + 63) >> 6
-    ws = (rows_p + 63) >> 6
-    base_w = rows_p * we
-    base_s = 2 * base_w
-    base_n = base_s + cols_p * ws
     gr = goal // cols_p
     gc = goal - gr * cols_p
     closed = stamp + 1
     unit_f = float(unit)
     dunit = diag - unit
-
-    def heur(r, c):
-        dr = abs(r - gr)
-        dc = abs(c - gc)
-        if hkind == 2:
-            if dr < dc:
-                return unit * dc + dunit * dr
-            return unit * dr + dunit * dc
-        if hkind == 1:
-            return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
-        return np.int64(0)
-
-    def scan(base, pos):
-        """First set bit at position >= pos of the bit row at word ``base``."""
-        w = base + (pos >> 6)
-        word = bits[U(w)] & (np.int64(-1) << (pos & 63))
-        while word == 0:
-            w += 1
-            word = bits[U(w)]
-        return ((w - base) << 6) + _ctz(word)
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    base_w = rows_p * we
+    base_s = 2 * base_w
+    base_n = base_s + cols_p * ws
 
     def straight(d, r, c):
-        """Jump from (r, c) in straight direction d: (jump point, distance)."""
-        if d == 1:
-            q = scan(r * we, c + 1)
-            if gr == r and c < gc <= q:
-                return goal, gc - c
-            v = r * cols_p + q
-            if JUMP_POINT[1, mask[U(v)]]:
-                return v, q - c
-            return -1, 0
-        if d == 3:
-            q = cols_p - 1 - scan(base_w + r * we, cols_p - c)
-            if gr == r and q <= gc < c:
-                return goal, c - gc
-            v = r * cols_p + q
-            if JUMP_POINT[3, mask[U(v)]]:
-                return v, c - q
-            return -1, 0
-        if d == 2:
-            q = scan(base_s + c * ws, r + 1)
-            if gc == c and r < gr <= q:
-                return goal, gr - r
-            v = q * cols_p + c
-            if JUMP_POINT[2, mask[U(v)]]:
-                return v, q - r
-            return -1, 0
-        q = rows_p - 1 - scan(base_n + c * ws, rows_p - r)
-        if gc == c and q <= gr < r:
-            return goal, r - gr
-        v = q * cols_p + c
-        if JUMP_POINT[0, mask[U(v)]]:
-            return v, r - q
+        """Jump from (r, c) in straight direction d: (jump point or -1, distance)."""
+        if d == 1 or d == 3:  # along the row: line r, position c
+            line, x, gline, gx, n, step = r, c, gr, gc, cols_p, 1
+            base = r * we if d == 1 else base_w + r * we
+        else:  # along the column: line c, position r
+            line, x, gline, gx, n, step = c, r, gc, gr, rows_p, cols_p
+            base = base_s + c * ws if d == 2 else base_n + c * ws
+        if d == 1 or d == 2:  # bits in order: the next stop at or after x + 1
+            q = _scan(bits, base, x + 1)
+            k = q - x
+            reached = gline == line and x < gx <= q
+        else:  # mirrored bits: position n - 1 - x, the next stop at or after n - x
+            q = n - 1 - _scan(bits, base, n - x)
+            k = x - q
+            reached = gline == line and q <= gx < x
+        if reached:
+            return goal, abs(gx - x)
+        v = line * cols_p + q if step == 1 else q * cols_p + line  # position q of the line
+        if JUMP_POINT[d, mask[U(v)]]:
+            return v, k
         return -1, 0
 
     size, ssize, expanded = resume
@@ -293,69 +344,18 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         parent[U(start)] = -1
         state[U(start)] = stamp
         sr = start // cols_p
-        hf[0] = heur(sr, start - sr * cols_p)
+        hf[0] = _heur(sr, start - sr * cols_p, gr, gc, hkind, unit, dunit, unit_f)
         hg[0] = 0
         hn[0] = (np.int64(8) << 60) | (sr << 30) | (start - sr * cols_p)  # (direction, row, col)
         size = 1
         ssize = 0
         expanded = 0
-    big = np.int64(9223372036854775807)
-    for j in range(size, size + 4):
-        hf[U(j)] = big
+    open_init(hf, size, np.int64(9223372036854775807))
     status = 0
-    while True:
+    while size + ssize > 0:
         if size > cap or ssize > scap:
-            return 2, size, ssize, expanded, np.empty(0, np.int64)
-        if ssize > 0 and (size == 0 or sf[U(ssize - 1)] < hf[0]
-                          or (sf[U(ssize - 1)] == hf[0] and sg[U(ssize - 1)] >= hg[0])):
-            ssize -= 1
-            pk = sn[U(ssize)]
-            gu = sg[U(ssize)]
-            fu = sf[U(ssize)]
-        elif size > 0:
-            pk = hn[0]
-            gu = hg[0]
-            fu = hf[0]
-            size -= 1
-            lf = hf[U(size)]
-            lg = hg[U(size)]
-            ln = hn[U(size)]
-            hf[U(size)] = big  # keep four sentinels after the last entry
-            if size > 0:
-                i = 0
-                c0 = 1
-                while c0 < size:  # the best of four children
-                    f0 = hf[U(c0)]
-                    f1 = hf[U(c0 + 1)]
-                    f2 = hf[U(c0 + 2)]
-                    f3 = hf[U(c0 + 3)]
-                    g0 = hg[U(c0)]
-                    g1 = hg[U(c0 + 1)]
-                    g2 = hg[U(c0 + 2)]
-                    g3 = hg[U(c0 + 3)]
-                    # comparisons turned into index arithmetic: no unpredictable branches
-                    ia = c0 + np.int64((f1 < f0) | ((f1 == f0) & (g1 > g0)))
-                    ib = c0 + 2 + np.int64((f3 < f2) | ((f3 == f2) & (g3 > g2)))
-                    fa = hf[U(ia)]
-                    ga = hg[U(ia)]
-                    fb = hf[U(ib)]
-                    gb = hg[U(ib)]
-                    best = ia + (ib - ia) * np.int64((fb < fa) | ((fb == fa) & (gb > ga)))
-                    bf = hf[U(best)]
-                    bg = hg[U(best)]
-                    if bf < lf or (bf == lf and bg > lg):
-                        hf[U(i)] = bf
-                        hg[U(i)] = bg
-                        hn[U(i)] = hn[U(best)]
-                        i = best
-                        c0 = 4 * i + 1
-                    else:
-                        break
-                hf[U(i)] = lf
-                hg[U(i)] = lg
-                hn[U(i)] = ln
-        else:
-            break
+            return 2, size, ssize, expanded, np.empty((0, 2), np.int64), 0
+        pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
         pd = (pk >> 60) & 15  # the entry carries the direction of arrival and the cell's row, col
         ur = (pk >> 30) & 0x3FFFFFFF
         uc = pk & 0x3FFFFFFF
@@ -372,7 +372,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         nb = 0
         dirs = np.int64(SUCC[pd, m] & m)
         while dirs:
-            d = _ctz(dirs)
+            d = ctz(dirs)
             dirs &= dirs - 1
             if d < 4:
                 v, k = straight(d, ur, uc)
@@ -382,13 +382,13 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     vc = uc + DC[d] * k
                     buf[U(nb)] = (d << 60) | (vr << 30) | vc
                     buf[U(nb + 1)] = gv
-                    buf[U(nb + 2)] = gv + heur(vr, vc)
+                    buf[U(nb + 2)] = gv + _heur(vr, vc, gr, gc, hkind, unit, dunit, unit_f)
                     nb += 3
                 continue
             dr = DR[d]
             dc = DC[d]
-            a = _VERT[d]
-            b = _HORZ[d]
+            a = VERT[d]
+            b = HORZ[d]
             step = dr * cols_p + dc
             w = u
             r = ur
@@ -413,7 +413,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         vr = r + DR[a] * k
                         buf[U(nb)] = (a << 60) | (vr << 30) | c
                         buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + heur(vr, c)
+                        buf[U(nb + 2)] = gv + _heur(vr, c, gr, gc, hkind, unit, dunit, unit_f)
                         nb += 3
                 if (mw >> b) & 1:
                     v, k = straight(b, r, c)
@@ -422,7 +422,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         vc = c + DC[b] * k
                         buf[U(nb)] = (b << 60) | (r << 30) | vc
                         buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + heur(r, vc)
+                        buf[U(nb + 2)] = gv + _heur(r, vc, gr, gc, hkind, unit, dunit, unit_f)
                         nb += 3
         for j in range(0, nb, 3):
             pk = buf[U(j)]
@@ -436,44 +436,17 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             g[U(v)] = gv
             parent[U(v)] = u
             state[U(v)] = stamp
-            f = buf[U(j + 2)]
-            # at least as good as the best open entry (the stack's top and the heap's
-            # root; the root is a sentinel when the heap is empty): onto the LIFO stack
-            if ssize > 0:
-                tf = sf[U(ssize - 1)]
-                top = f < tf or (f == tf and gv >= sg[U(ssize - 1)])
-            else:
-                top = True
-            if top and (f < hf[0] or (f == hf[0] and gv >= hg[0])):
-                sf[U(ssize)] = f
-                sg[U(ssize)] = gv
-                sn[U(ssize)] = pk
-                ssize += 1
-                continue
-            i = size
-            size += 1
-            hf[U(size + 3)] = big
-            while i > 0:
-                q = (i - 1) >> 2
-                qf = hf[U(q)]
-                if f < qf or (f == qf and gv > hg[U(q)]):
-                    hf[U(i)] = qf
-                    hg[U(i)] = hg[U(q)]
-                    hn[U(i)] = hn[U(q)]
-                    i = q
-                else:
-                    break
-            hf[U(i)] = f
-            hg[U(i)] = gv
-            hn[U(i)] = pk
+            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, buf[U(j + 2)], gv, pk)
     if status == 0:
-        return 0, size, ssize, expanded, np.empty(0, np.int64)
-    return 1, size, ssize, expanded, _expand_path(parent, start, goal, cols_p)
+        return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
+    path, diagonals = _expand_path(parent, start, goal, cols_p)
+    return 1, size, ssize, expanded, path, diagonals
 
 
 @njit(cache=True, nogil=True)
 def _expand_path(parent, start, goal, cols_p):
-    """Every cell of the path from ``start`` to ``goal`` through the jump points.
+    """``(path, diagonals)``: every cell from ``start`` to ``goal`` through the jump
+    points, as ``(n, 2)`` cells of the unpadded grid, and its number of diagonal steps.
 
     A segment from a jump point ``p`` to its successor ``v`` is a diagonal run
     of ``min(|dr|, |dc|)`` steps followed by a straight run of the rest (one
@@ -487,31 +460,39 @@ def _expand_path(parent, start, goal, cols_p):
         pr = p // cols_p
         n += max(abs(vr - pr), abs((v - vr * cols_p) - (p - pr * cols_p)))
         v = p
-    path = np.empty(n, np.int64)
+    path = np.empty((n, 2), np.int64)
     i = n - 1
     v = goal
-    path[i] = v
+    r = v // cols_p
+    c = v - r * cols_p
+    path[i, 0] = r - 1
+    path[i, 1] = c - 1
+    diagonals = 0
     while v != start:
         p = parent[U(v)]
-        vr = v // cols_p
         pr = p // cols_p
-        dr = vr - pr
-        dc = (v - vr * cols_p) - (p - pr * cols_p)
+        dr = r - pr
+        dc = c - (p - pr * cols_p)
         sr = (dr > 0) - (dr < 0)
         sc = (dc > 0) - (dc < 0)
         kd = min(abs(dr), abs(dc))
         ks = max(abs(dr), abs(dc)) - kd
         if abs(dr) > abs(dc):
-            straight_step = sr * cols_p
+            tr, tc = sr, 0
         else:
-            straight_step = sc
+            tr, tc = 0, sc
         for j in range(ks):  # walking back: the straight run first
             i -= 1
-            v -= straight_step
-            path[i] = v
-        diag_step = sr * cols_p + sc
+            r -= tr
+            c -= tc
+            path[i, 0] = r - 1
+            path[i, 1] = c - 1
         for j in range(kd):
             i -= 1
-            v -= diag_step
-            path[i] = v
-    return path
+            r -= sr
+            c -= sc
+            path[i, 0] = r - 1
+            path[i, 1] = c - 1
+        diagonals += kd
+        v = p
+    return path, diagonals
