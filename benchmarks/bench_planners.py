@@ -442,11 +442,9 @@ def part_big(args):
 def part_inflate(args, occ):
     from scipy import ndimage
 
-    import inspect
-
     grid = sn.Grid(occ)
     rows = []
-    key = "radius_m" if "radius_m" in inspect.signature(sn.inflate).parameters else "radius"
+    key = "radius_m"
     for label, kw in (("layers=3 (Chebyshev rings)", {"layers": 3}),
                       (f"{key}=3 (Euclidean disc, 3 cells)", {key: 3.0}),
                       (f"{key}=10 (Euclidean disc, 10 cells)", {key: 10.0})):

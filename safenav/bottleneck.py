@@ -37,6 +37,8 @@ from heapq import heappop, heappush
 import numpy as np
 from numba import njit
 
+from ._moves import DC, DR
+
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 from .inflation import (  # check_metric once the formats branch lands
@@ -104,8 +106,7 @@ def _widest(dist, cols_p, start, goal, corner_cutting):
     n = dist.shape[0]
     best = np.full(n, -1.0)
     done = np.zeros(n, np.bool_)
-    dr = np.array([-1, 0, 1, 0, -1, 1, 1, -1])
-    dc = np.array([0, 1, 0, -1, 1, 1, -1, -1])
+    dr, dc = DR, DC  # the planner's moves (safenav._moves), frozen into the compiled code
     best[start] = dist[start]
     heap = [(-dist[start], start)]
     while len(heap) > 0:
