@@ -13,6 +13,7 @@ The layout of the package follows the flow of data, low to high::
     inflation, costmap        virtual obstacles (hard rings) and soft costs
     search                    astar / shortest_path / Planner
     _kernel, _jps, _escape    the numba kernels behind search (private)
+    _openlist, _moves         their shared open list and move tables (private)
     stepwise                  the paper's step-by-step A* (for teaching)
     teaching, animation       lab feedback checks; the animated search
     metrics, robot            path length, clearance, collisions

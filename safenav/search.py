@@ -14,8 +14,11 @@ change paths:
   cannot squeeze between two obstacles that touch at a corner.  The paper's
   literal rule checks only the target cell (``corner_cutting=True``).
 * **Ties.**  Among open cells of equal ``F = G + H`` the one with the larger
-  ``G`` (nearer the goal) is expanded first; cells equal in both come off a
-  last-in first-out tie stack, so a query always gives the same path.
+  ``G`` (nearer the goal) is expanded first; cells equal in both are taken
+  last-in first-out while they sit on the tie stack and otherwise in the
+  heap's (deterministic) order, so a query always gives the same path.
+  :mod:`safenav.stepwise` uses pure LIFO among such ties and can pick
+  another path of the same cost exactly then.
   Unweighted searches compute ``F`` exactly (fixed-point integers), so cells
   whose ``F`` is mathematically equal are ties.
 
