@@ -67,7 +67,7 @@ def main(argv=None):
     print("| map type | heuristic | rows | shared open list s | inlined s | ratio | same paths |")
     print("|---|---|---:|---:|---:|---:|---|")
     grand = {k: 0.0 for k in kernels}
-    for cat, name, grid, scens in suite:
+    for cat, _name, grid, scens in suite:
         rows = scens[::20] if args.quick else scens
         for heuristic in ("euclidean", "octile"):
             search = sn.Planner(grid, method="astar", heuristic=heuristic)._search
@@ -91,7 +91,7 @@ def main(argv=None):
                     total[k] += best[k]
                 a, b = results.values()
                 same &= all(x[0] == y[0] and x[1] == y[1] and np.array_equal(x[2], y[2])
-                            for x, y in zip(a, b))
+                            for x, y in zip(a, b, strict=False))
             for k in kernels:
                 grand[k] += total[k]
             ratio = total["shared open list"] / total["inlined"]

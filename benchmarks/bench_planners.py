@@ -661,7 +661,7 @@ def main(argv=None):
               "included), per padded cell; it can be below the work arrays because pages a query "
               "never touches are never resident.  expanded counts cells for A*, jump points for "
               "JPS.\n")
-    for label, occ, s, t, rows in big:
+    for label, _occ, _s, _t, rows in big:
         q = {r[0]: r[2] for r in rows}
         wb = max(r[5] for r in rows if not math.isnan(r[5]))
         worst_a = max(q["safenav A* (octile)"], q["safenav A* (euclidean)"])

@@ -97,7 +97,7 @@ def _tables():
     jp = np.zeros((4, 256), dtype=np.uint8)
     for m in range(256):
         def legal(d):
-            return (m >> d) & 1
+            return (m >> d) & 1  # noqa: B023 (called only within this iteration)
 
         for d in range(4):
             s = 1 << d
@@ -133,7 +133,8 @@ STOP = _stop_table()
 @njit(**FAST)
 def _transpose64(a):
     """Transpose the 64 x 64 bit matrix ``a`` (uint64 words, bit ``j`` of word ``i`` is
-    entry ``(i, j)``) in place."""
+    entry ``(i, j)``) in place.
+    """
     j = 32
     m = np.uint64(0x00000000FFFFFFFF)
     while j != 0:
@@ -214,11 +215,11 @@ def jps_tables(mask, rows_p, cols_p):
         # west: the row mirrored, bit c to bit cols_p - 1 - c
         for w in range(we):
             x = W_rows[U(we - 1 - w)]  # reverse the bits of the mirrored word
-            x = ((x >> np.uint64(1)) & np.uint64(0x5555555555555555)) | ((x & np.uint64(0x5555555555555555)) << np.uint64(1))
-            x = ((x >> np.uint64(2)) & np.uint64(0x3333333333333333)) | ((x & np.uint64(0x3333333333333333)) << np.uint64(2))
-            x = ((x >> np.uint64(4)) & np.uint64(0x0F0F0F0F0F0F0F0F)) | ((x & np.uint64(0x0F0F0F0F0F0F0F0F)) << np.uint64(4))
-            x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) | ((x & np.uint64(0x00FF00FF00FF00FF)) << np.uint64(8))
-            x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) | ((x & np.uint64(0x0000FFFF0000FFFF)) << np.uint64(16))
+            x = ((x >> np.uint64(1)) & np.uint64(0x5555555555555555)) | ((x & np.uint64(0x5555555555555555)) << np.uint64(1))  # noqa: E501
+            x = ((x >> np.uint64(2)) & np.uint64(0x3333333333333333)) | ((x & np.uint64(0x3333333333333333)) << np.uint64(2))  # noqa: E501
+            x = ((x >> np.uint64(4)) & np.uint64(0x0F0F0F0F0F0F0F0F)) | ((x & np.uint64(0x0F0F0F0F0F0F0F0F)) << np.uint64(4))  # noqa: E501
+            x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) | ((x & np.uint64(0x00FF00FF00FF00FF)) << np.uint64(8))  # noqa: E501
+            x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) | ((x & np.uint64(0x0000FFFF0000FFFF)) << np.uint64(16))  # noqa: E501
             x = (x >> np.uint64(32)) | (x << np.uint64(32))
             W_rows[U(we - 1 - w)] = x
         # reversed row: position we * 64 - 1 - c; shift down by the unused tail bits
@@ -481,13 +482,13 @@ def _expand_path(parent, start, goal, cols_p):
             tr, tc = sr, 0
         else:
             tr, tc = 0, sc
-        for j in range(ks):  # walking back: the straight run first
+        for _j in range(ks):  # walking back: the straight run first
             i -= 1
             r -= tr
             c -= tc
             path[i, 0] = r - 1
             path[i, 1] = c - 1
-        for j in range(kd):
+        for _j in range(kd):
             i -= 1
             r -= sr
             c -= sc

@@ -134,7 +134,8 @@ def move_masks(passable, *, connectivity=8, corner_cutting=False):
 
 def layer_masks(occupied, virtual, *, connectivity=8, corner_cutting=False):
     """:func:`move_masks` of the cells that are neither ``occupied`` nor ``virtual``
-    (a grid's two layers), in one compiled pass."""
+    (a grid's two layers), in one compiled pass.
+    """
     occupied = np.ascontiguousarray(occupied, dtype=np.bool_)
     virtual = np.ascontiguousarray(virtual, dtype=np.bool_)
     return _move_masks(occupied, virtual, connectivity == 8, bool(corner_cutting))
@@ -327,7 +328,8 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
 @njit(cache=True, nogil=True)
 def trace_path(parent, start, goal, cols_p):
     """``(path, diagonals)``: the ``(n, 2)`` unpadded cells from ``start`` to ``goal``
-    following ``parent`` (flat padded indices), and the number of diagonal steps."""
+    following ``parent`` (flat padded indices), and the number of diagonal steps.
+    """
     n = 1
     v = goal
     while v != start:

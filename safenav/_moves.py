@@ -37,7 +37,7 @@ VERT = np.array([0, 0, 0, 0, 0, 2, 2, 0], dtype=np.int64)
 #: The horizontal straight component (E 1 or W 3) of each diagonal 4..7 (0 for straight moves).
 HORZ = np.array([0, 0, 0, 0, 1, 1, 3, 3], dtype=np.int64)
 #: ``(dr, dc)`` of each move, as Python tuples (for code that is not compiled).
-STEPS = tuple((int(r), int(c)) for r, c in zip(DR, DC))
+STEPS = tuple((int(r), int(c)) for r, c in zip(DR, DC, strict=False))
 
 for _a in (DR, DC, VERT, HORZ):
     _a.setflags(write=False)

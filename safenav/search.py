@@ -147,7 +147,8 @@ class _MapTables:
     legal-move masks per ``(connectivity, corner_cutting)``, the JPS bitsets,
     the escape search's classes and distances, and the one-call searches per
     set of options.  Holds no reference to the grid or its arrays (it is kept
-    alive by them, see :func:`_tables_of`)."""
+    alive by them, see :func:`_tables_of`).
+    """
 
     def __init__(self, occ, virt):
         self.occ = weakref.ref(occ)
@@ -296,7 +297,8 @@ class _Search:
         cell = grid.check_endpoint(cell, what)
         if grid.virtual[cell] and self.on_virtual == "raise":
             ring = self.ring_of(grid, cell)
-            where = f" (ring {ring}: {ring} cell{'s' if ring != 1 else ''} from the nearest real obstacle)" if ring else ""
+            plural = "s" if ring != 1 else ""
+            where = f" (ring {ring}: {ring} cell{plural} from the nearest real obstacle)" if ring else ""
             lies = "the robot starts" if what == "start" else "the goal lies"
             raise InvalidQueryError(
                 f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
@@ -606,7 +608,8 @@ def _plan(found, path, length, length_m, cost, expanded, reason, message, start,
           escaped):
     """``Plan(...)`` for values known to be right, at half the cost of the frozen ``__init__``
     (which goes through ``object.__setattr__`` once per field): one query's result on a small
-    map costs about as much as the search itself."""
+    map costs about as much as the search itself.
+    """
     p = _new(Plan)
     p.__dict__.update(found=found, path=path, length=length, length_m=length_m, cost=cost,
                       expanded=expanded, reason=reason, message=message, start=start, goal=goal,

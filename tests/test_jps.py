@@ -114,7 +114,7 @@ def test_jps_is_optimal_on_every_row(suite):
     results = [_check_rows(task) for task in tasks]
     done = {}
     bad = []
-    for name, n, compared, b in results:
+    for name, n, _compared, b in results:
         done[name] = done.get(name, 0) + n
         bad += b
     assert done == ROWS
@@ -195,7 +195,7 @@ def test_jps_with_each_heuristic_and_reused_planner():
     ref = [sn.astar(g, s, t).length for s, t in pairs]
     for h in ("euclidean", "octile", "zero"):
         planner = sn.Planner(g, method="jps", heuristic=h)
-        for (s, t), want, plan in zip(pairs, ref, planner.plan_many(pairs), strict=False):
+        for (_s, _t), want, plan in zip(pairs, ref, planner.plan_many(pairs), strict=False):
             assert plan.length == pytest.approx(want, abs=1e-6) if math.isfinite(want) else not plan.found
             assert_valid_path(g, plan)
 
@@ -301,7 +301,7 @@ def test_stop_bitsets_match_a_cell_by_cell_scan():
         m = mask.reshape(rows_p, cols_p)
 
         def bit(base, line, words, pos):
-            return (int(bits[base + line * words + pos // 64]) >> (pos % 64)) & 1
+            return (int(bits[base + line * words + pos // 64]) >> (pos % 64)) & 1  # noqa: B023
 
         for r in range(rows_p):
             for c in range(cols_p):

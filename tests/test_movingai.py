@@ -6,6 +6,7 @@ The optimal lengths assume 8-connected moves, sqrt 2 diagonals and no
 corner cutting, which is safenav's default.
 """
 
+import numpy as np
 import pytest
 
 import safenav as sn

@@ -58,7 +58,7 @@ def _ops(rng, n, keys):
 def test_pop_order_matches_heapq(dtype, keys):
     """Smallest f, then largest g, whatever mix of pushes and pops; many ties with 3 keys."""
     rng = np.random.default_rng(keys)
-    for trial in range(20):
+    for _trial in range(20):
         ops = _ops(rng, 400, keys)
         got, want = _run(ops, dtype), _reference(ops)
         assert [(f, g) for f, g, _ in got] == [(f, g) for f, g, _ in want]

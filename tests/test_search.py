@@ -408,7 +408,7 @@ def test_one_call_from_many_threads_gives_the_serial_answers():
         got = list(pool.map(lambda st: sn.astar(g, start=st[0], goal=st[1]), pairs))
     assert [(p.found, p.length, p.expanded) for p in got] == \
         [(p.found, p.length, p.expanded) for p in want]
-    assert all(np.array_equal(a.path, b.path) for a, b in zip(got, want))
+    assert all(np.array_equal(a.path, b.path) for a, b in zip(got, want, strict=False))
 
 
 def test_one_call_validates_options_every_time():
