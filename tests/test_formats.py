@@ -12,10 +12,10 @@ from PIL import Image
 
 import safenav as sn
 from safenav.errors import InvalidGridError, InvalidOptionError, MapFormatError
+from conftest import movingai_location, movingai_or_skip
 from safenav.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
 
-MOVINGAI = Path(os.environ.get("SAFENAV_SHARED_DIR",
-                               Path(__file__).resolve().parents[2] / "shared")) / "movingai"
+MOVINGAI = movingai_location()
 
 TINY_MAP = "type octile\nheight 3\nwidth 4\nmap\n.@..\nG.TS\nOW..\n"
 TINY_OCC = [[0, 1, 0, 0], [0, 0, 1, 0], [1, 1, 0, 0]]
@@ -794,9 +794,7 @@ REAL = {
 
 @pytest.fixture(scope="module")
 def movingai():
-    if not (MOVINGAI / "SOURCE.md").is_file():
-        pytest.skip(f"../shared/movingai not found beside the repository: {MOVINGAI}")
-    return MOVINGAI
+    return movingai_or_skip()
 
 
 @pytest.mark.parametrize("name", sorted(REAL))

@@ -11,17 +11,16 @@ IEEE TCIAIG 4(2):144-148, 2012 (Open Data Commons Attribution License).
 
 import math
 import os
-from pathlib import Path
 
 import numpy as np
 import pytest
 
 import safenav as sn
+from conftest import assert_valid_path, movingai_location, movingai_or_skip
 from safenav import _jps, _kernel
 
 SQ2 = math.sqrt(2.0)
-SHARED = Path(os.environ.get("SAFENAV_SHARED_DIR", Path(__file__).resolve().parents[2] / "shared"))
-MOVINGAI = SHARED / "movingai"
+MOVINGAI = movingai_location()
 MAPS = ["dao/arena2.map", "maze/maze512-1-0.map", "random/random512-10-0.map",
         "room/8room_000.map", "street/Berlin_0_512.map"]
 ROWS = {"dao/arena2.map": 910, "maze/maze512-1-0.map": 12120, "random/random512-10-0.map": 1780,
@@ -29,26 +28,6 @@ ROWS = {"dao/arena2.map": 910, "maze/maze512-1-0.map": 12120, "random/random512-
 
 
 # ------------------------------------------------------------------ helpers
-def assert_valid_path(grid, plan):
-    """Connected, on free cells, no corner cut, length and cost the sum of the steps."""
-    p = plan.path
-    if not plan.found:
-        assert p.shape == (0, 2) and math.isinf(plan.length)
-        return
-    assert p.ndim == 2 and p.shape[1] == 2 and p.dtype.kind == "i"
-    assert tuple(p[0]) == plan.start and tuple(p[-1]) == plan.goal
-    assert not grid.blocked[p[:, 0], p[:, 1]].any()
-    d = np.diff(p, axis=0)
-    assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
-    diag = np.abs(d).sum(axis=1) == 2
-    for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag], strict=False):
-        assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc], "corner cut"
-    steps = np.where(diag, SQ2, 1.0)
-    assert abs(plan.length - steps.sum()) < 1e-9
-    assert abs(plan.cost - 10 * steps.sum()) < 1e-9
-    assert len({tuple(x) for x in p.tolist()}) == len(p), "a cell visited twice"
-
-
 def _load_map(path):
     return sn.load_map(path)
 
@@ -59,9 +38,7 @@ def _load_rows(path):
 
 @pytest.fixture(scope="module")
 def suite():
-    if not (MOVINGAI / "SOURCE.md").is_file():
-        pytest.skip(f"Moving AI benchmark maps not found at {MOVINGAI} (they live in ../shared "
-                    "beside the repository, or set SAFENAV_SHARED_DIR)")
+    movingai_or_skip()
     out = {}
     for name in MAPS:
         out[name] = (_load_map(MOVINGAI / name), _load_rows(MOVINGAI / (name + ".scen")))

@@ -6,6 +6,7 @@ from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import safenav as sn
+from conftest import assert_valid_path
 
 SQ2 = np.sqrt(2.0)
 
@@ -24,24 +25,6 @@ def queries(draw, max_side=16):
     return occ, tuple(int(x) for x in free[i]), tuple(int(x) for x in free[j])
 
 
-def assert_valid(grid, plan, corner_cutting=False):
-    p = plan.path
-    if not plan.found:
-        assert p.shape == (0, 2)
-        return
-    assert tuple(p[0]) == plan.start and tuple(p[-1]) == plan.goal
-    assert not grid.blocked[p[:, 0], p[:, 1]].any()
-    d = np.diff(p, axis=0)
-    assert (np.abs(d).max(axis=1) == 1).all() if len(d) else True
-    diag = np.abs(d).sum(axis=1) == 2
-    if not corner_cutting:
-        for (r, c), (dr, dc) in zip(p[:-1][diag], d[diag], strict=False):
-            assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
-    steps = np.where(diag, SQ2, 1.0)
-    assert abs(plan.length - steps.sum()) < 1e-9
-    assert abs(plan.cost - 10 * steps.sum()) < 1e-9
-
-
 @settings(max_examples=300, deadline=None, suppress_health_check=[HealthCheck.too_slow])
 @given(queries(), st.booleans(), st.sampled_from(["auto", "astar"]))
 def test_paths_are_valid(q, corner_cutting, method):
@@ -49,7 +32,7 @@ def test_paths_are_valid(q, corner_cutting, method):
     g = sn.Grid(occ)
     plan = sn.shortest_path(g, s, t, corner_cutting=corner_cutting,
                     method="astar" if corner_cutting else method)
-    assert_valid(g, plan, corner_cutting)
+    assert_valid_path(g, plan, corner_cutting=corner_cutting)
 
 
 @settings(max_examples=150, deadline=None, suppress_health_check=[HealthCheck.too_slow])
@@ -64,7 +47,7 @@ def test_rings_keep_distance_and_never_shorten(q, kmax):
         if safe.virtual[s] or safe.virtual[t]:
             break
         plan = sn.astar(safe, s, t)
-        assert_valid(safe, plan)
+        assert_valid_path(safe, plan)
         if not plan.found:
             # once the passage closes it stays closed
             for k2 in range(k + 1, kmax + 1):

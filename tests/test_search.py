@@ -4,7 +4,7 @@ from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 import safenav as sn
-from conftest import grid_from_text
+from conftest import grid_from_text, assert_valid_path
 
 SQ2 = np.sqrt(2.0)
 
@@ -273,21 +273,6 @@ def oracle_lengths(occ, source, *, connectivity=8, corner_cutting=False, weights
     return dijkstra(m, indices=idx[source]).reshape(rows, cols)
 
 
-def check_path(grid, plan, *, connectivity=8, corner_cutting=False):
-    path = plan.path
-    assert tuple(path[0]) == plan.start and tuple(path[-1]) == plan.goal
-    assert not grid.blocked[path[:, 0], path[:, 1]].any()
-    d = np.diff(path, axis=0)
-    assert (np.abs(d).max(axis=1) == 1).all()
-    if connectivity == 4:
-        assert (np.abs(d).sum(axis=1) == 1).all()
-    diag = np.abs(d).sum(axis=1) == 2
-    if not corner_cutting:
-        for (r, c), (dr, dc) in zip(path[:-1][diag], d[diag], strict=False):
-            assert not grid.blocked[r + dr, c] and not grid.blocked[r, c + dc]
-    assert plan.length == pytest.approx(np.where(diag, SQ2, 1.0).sum(), abs=1e-12)
-
-
 @pytest.mark.parametrize("seed", range(5))
 def test_optimal_against_independent_dijkstra(seed):
     """600 random grids (120 per seed): every option, lengths equal to 1e-9."""
@@ -318,7 +303,7 @@ def test_optimal_against_independent_dijkstra(seed):
         assert plan.cost == pytest.approx(10 * want, abs=1e-9)
         if weights is None:
             assert plan.length == pytest.approx(want, abs=1e-9)
-        check_path(g, plan, connectivity=connectivity, corner_cutting=corner_cutting)
+        assert_valid_path(g, plan, connectivity=connectivity, corner_cutting=corner_cutting, weights=weights)
         checked += 1
     assert checked > 60
 
