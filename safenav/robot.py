@@ -223,6 +223,22 @@ def _polyline_clearance(xs, ys, occ, reach, stop):
 
 
 @njit(cache=True, nogil=True)
+def _unit_normals(xs, ys):
+    """Unit normals of a polyline's central directions (zero at its two ends)."""
+    n = xs.shape[0]
+    nx = np.zeros(n)
+    ny = np.zeros(n)
+    for i in range(1, n - 1):
+        ex = xs[i + 1] - xs[i - 1]
+        ey = ys[i + 1] - ys[i - 1]
+        norm = math.hypot(ex, ey)
+        if norm > 0.0:
+            nx[i] = -ey / norm
+            ny[i] = ex / norm
+    return nx, ny
+
+
+@njit(cache=True, nogil=True)
 def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
     """Body clearance (capped at ``reach``) of each noisy copy of the polyline.
 
@@ -238,15 +254,7 @@ def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
     m = offsets.shape[0]
     n = xs.shape[0]
     out = np.empty(m)
-    nx = np.zeros(n)
-    ny = np.zeros(n)
-    for i in range(1, n - 1):  # unit normal of the central direction
-        ex = xs[i + 1] - xs[i - 1]
-        ey = ys[i + 1] - ys[i - 1]
-        norm = math.hypot(ex, ey)
-        if norm > 0.0:
-            nx[i] = -ey / norm
-            ny[i] = ex / norm
+    nx, ny = _unit_normals(xs, ys)
     px = xs.copy()
     py = ys.copy()
     half_diag = 0.7071067811865476
@@ -309,15 +317,7 @@ def _noisy_sorted(xs, ys, seg, order, offsets, occ, reach, stop):
     m = offsets.shape[0]
     n = xs.shape[0]
     out = np.empty(m)
-    nx = np.zeros(n)
-    ny = np.zeros(n)
-    for i in range(1, n - 1):  # unit normal of the central direction
-        ex = xs[i + 1] - xs[i - 1]
-        ey = ys[i + 1] - ys[i - 1]
-        norm = math.hypot(ex, ey)
-        if norm > 0.0:
-            nx[i] = -ey / norm
-            ny[i] = ex / norm
+    nx, ny = _unit_normals(xs, ys)
     px = xs.copy()
     py = ys.copy()
     sx = np.empty(2)
