@@ -18,7 +18,9 @@ small with ``max_frames`` (or ``stride``) and a low ``dpi``.  (This module
 imports matplotlib; ``import safenav`` loads it only on first use.)
 """
 
+import hashlib
 import math
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -142,6 +144,19 @@ class SearchAnimation(FuncAnimation):
     frame_picks : list of int
         The number of picks shown by each frame.
     """
+
+    def to_jshtml(self, fps=None, embed_frames=True, default_mode=None):
+        """:meth:`matplotlib.animation.Animation.to_jshtml` with a reproducible element id.
+
+        matplotlib names the page's elements with a random ``uuid4``; here
+        the id is a hash of the page itself, so re-executing a notebook gives
+        identical bytes.
+        """
+        html = super().to_jshtml(fps=fps, embed_frames=embed_frames, default_mode=default_mode)
+        for old in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
+            stable = hashlib.sha1(html.replace(old, "").encode("utf-8")).hexdigest()[:32]
+            html = html.replace(old, stable)
+        return html
 
     def _repr_html_(self):
         return self.to_jshtml()

@@ -81,3 +81,12 @@ def test_save_gif(tmp_path):
         sn.save_animation(anim, tmp_path / "search.mp4")
     with pytest.raises(TypeError):
         sn.save_animation("not an animation", tmp_path / "x.gif")
+
+
+def test_jshtml_is_reproducible():
+    import safenav as sn
+
+    g = sn.Grid.from_codes([[-1, 0, 0, 0], [0, 1, 1, 0], [0, 0, 0, -2]])
+    a = sn.animate_search(g, max_frames=4).to_jshtml()
+    b = sn.animate_search(g, max_frames=4).to_jshtml()
+    assert a == b and "_anim_img" in a
