@@ -19,7 +19,6 @@ Examples
 
 import argparse
 import csv
-import inspect
 import json
 import math
 import os
@@ -276,24 +275,10 @@ def safe_layers(grid, start, goal):
 
 
 def write_figures(directory=None, **options):
-    """Call ``safenav.figures.write_all(directory, **options)`` with the options it accepts.
-
-    Options left at ``None`` are not passed (``write_all`` keeps its
-    defaults); an option the installed ``write_all`` does not take is a
-    :class:`CommandLineError`.
-    """
+    """``safenav.figures.write_all(directory, **options)``, options left at ``None`` not passed."""
     from safenav.figures import write_all
 
-    params = inspect.signature(write_all).parameters
-    kwargs = {}
-    for name, value in options.items():
-        if value is None:
-            continue
-        if name not in params:
-            raise CommandLineError(f"--{name.rstrip('s') if name == 'formats' else name} is not "
-                                   "supported by this version of safenav.figures.write_all")
-        kwargs[name] = value
-    return write_all(directory, **kwargs)
+    return write_all(directory, **{k: v for k, v in options.items() if v is not None})
 
 
 # ------------------------------------------------------------------ checking

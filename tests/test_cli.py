@@ -332,21 +332,13 @@ def test_figures_passes_only_the_options_given(capsys, monkeypatch, tmp_path):
 
     calls = []
 
-    def write_all(directory=None, *, tables_directory=None, dpi=300):
-        calls.append((directory, dpi))
-        return [tmp_path / "fig1.pdf"]
-
-    monkeypatch.setattr(safenav.figures, "write_all", write_all)
-    code, out, _ = run(capsys, "figures", "--out", tmp_path, "--dpi", 72)
-    assert code == 0 and calls == [(tmp_path, 72)] and out == f"wrote {tmp_path / 'fig1.pdf'}\n"
-    code, out, err = run(capsys, "figures", "--format", "svg")
-    assert code == 2 and out == "" and "--format is not supported by this version" in err
-
     def write_all_new(directory=None, *, width="single", formats=("pdf", "png"), dpi=300, style=None):
         calls.append((directory, width, formats, dpi))
         return []
 
     monkeypatch.setattr(safenav.figures, "write_all", write_all_new)
+    code, out, _ = run(capsys, "figures", "--out", tmp_path, "--dpi", 72)
+    assert code == 0 and calls == [(tmp_path, "single", ("pdf", "png"), 72)] and out == ""
     calls.clear()
     assert run(capsys, "figures", "--width", "double", "--format", "svg,PDF,svg")[0] == 0
     assert run(capsys, "figures", "--width", "4.5")[0] == 0
