@@ -207,7 +207,8 @@ def build_parser():
 
     r = sub.add_parser("reproduce", help="recompute the study, execute the notebooks, write the figures",
                        description="Recompute the study's tables (where safenav.study provides "
-                       "reproduce_tables), execute notebooks/NN_*.ipynb in order in place, then "
+                       "reproduce_tables), execute notebooks/NN_*.ipynb and then notebooks/labs/NN_*.ipynb "
+                       "in order in place, then "
                        "write every figure and table (as 'safenav figures').")
     r.add_argument("--timeout", type=_positive, default=600, metavar="S",
                    help="seconds allowed per notebook cell (default 600)")

@@ -3,7 +3,8 @@
 :func:`reproduce` first recomputes the study's tables (with
 ``safenav.study.reproduce_tables`` where the installed safenav has it), then
 executes each numbered notebook of ``notebooks/`` (``00_*.ipynb``,
-``01_*.ipynb``, ...; any number of them; not the labs in sub-folders) in
+``01_*.ipynb``, ...; any number of them) and then the labs' instructor
+notebooks (``notebooks/labs/NN_*.ipynb``, :func:`notebooks_to_run`) in
 place with nbclient and the ``python3`` kernel, in the notebooks' folder,
 then writes every figure and table with :func:`safenav.figures.write_all`.
 Figures are byte-reproducible; notebooks are re-executed so that their
@@ -33,6 +34,7 @@ __all__ = [
     "NotebookRun",
     "code_cells",
     "execute_notebook",
+    "notebooks_to_run",
     "numbered_notebooks",
     "reproduce",
     "study_tables",
@@ -86,6 +88,31 @@ def numbered_notebooks(directory=None):
         directory = notebooks_dir()
     directory = Path(directory)
     return sorted(p for p in directory.iterdir() if p.is_file() and NOTEBOOK_PATTERN.match(p.name))
+
+
+def notebooks_to_run(directory=None):
+    """What the main job executes: the numbered notebooks, then the labs' instructor versions.
+
+    The labs (``notebooks/labs/NN_*.ipynb``, nbgrader instructor notebooks with
+    their solutions) are checked by strict nbval like the others, so the main
+    job refreshes their outputs too.
+
+    Examples
+    --------
+    >>> import tempfile, pathlib
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     (pathlib.Path(d) / "labs").mkdir()
+    ...     for n in ("01_b.ipynb", "labs/01_lab.ipynb", "00_a.ipynb"):
+    ...         _ = (pathlib.Path(d) / n).write_text("{}")
+    ...     [p.relative_to(d).as_posix() for p in notebooks_to_run(d)]
+    ['00_a.ipynb', '01_b.ipynb', 'labs/01_lab.ipynb']
+    """
+    if directory is None:
+        from .paths import notebooks_dir
+
+        directory = notebooks_dir()
+    labs = Path(directory) / "labs"
+    return numbered_notebooks(directory) + (numbered_notebooks(labs) if labs.is_dir() else [])
 
 
 def _drop_widget_views(nb):
@@ -232,7 +259,7 @@ def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, director
     if notebooks:
         from tqdm import tqdm
 
-        for nb in numbered_notebooks(directory):
+        for nb in notebooks_to_run(directory):
             if bars:
                 with tqdm(desc=nb.name, unit="cell", total=code_cells(nb), dynamic_ncols=True) as bar:
                     def advance(index, count, bar=bar):

@@ -368,12 +368,13 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
                                  progress=lambda m: events.append(m))
     _, err = capfd.readouterr()
     assert events[0] == "recomputing the study's tables" and events[1] == ("study", True)
-    assert [r.path.name for r in result["notebooks"]] == ["00_a.ipynb", "01_b.ipynb"]   # no labs
+    assert [r.path.relative_to(folder).as_posix() for r in result["notebooks"]] == [
+        "00_a.ipynb", "01_b.ipynb", "labs/00_lab.ipynb"]              # the labs' instructor versions last
     assert "without encryption" not in err and "Kernel is running over TCP" not in err
     assert "00_a.ipynb: 100%" in err and "2/2" in err and "01_b.ipynb: 100%" in err
     ran = nbformat.read(folder / "00_a.ipynb", as_version=4)
     assert ran.cells[0].outputs[0]["text"] == "42\n"
-    assert nbformat.read(folder / "labs/00_lab.ipynb", as_version=4).cells[0].execution_count is None
+    assert nbformat.read(folder / "labs/00_lab.ipynb", as_version=4).cells[0].outputs[0]["text"] == "42\n"
 
 
 def test_reproduce_command_passes_its_flags(capsys, monkeypatch, tmp_path):
