@@ -25,7 +25,6 @@ import math
 import numbers
 
 import numpy as np
-from scipy import ndimage
 
 from .errors import InvalidOptionError
 from .grid import require_grid
@@ -140,7 +139,11 @@ def obstacle_distance(grid, *, metric="euclidean"):
     if not occ.any():
         return np.full(grid.shape, np.inf)
     if metric == "euclidean":
+        from scipy import ndimage  # imported on first use: `import safenav.inflation` stays cheap
+
         return ndimage.distance_transform_edt(~occ)
+    from scipy import ndimage
+
     return ndimage.distance_transform_cdt(~occ, metric="chessboard").astype(np.float64)
 
 
@@ -228,6 +231,8 @@ def _ring_mask(occ, k, metric):
     # Euclidean: the same test as on the distance transform, sqrt(dx^2 + dy^2) <= k + 1e-9
     n = int(math.floor(k + 1e-9))
     if n > 64:
+        from scipy import ndimage
+
         d = ndimage.distance_transform_edt(~occ)
         return d <= k + 1e-9
     half = [max(x for x in range(n + 1) if math.sqrt(x * x + dy * dy) <= k + 1e-9)
