@@ -239,53 +239,6 @@ def _unit_normals(xs, ys):
 
 
 @njit(cache=True, nogil=True)
-def _noisy_clearances(xs, ys, dv, offsets, occ, reach, stop):
-    """Body clearance (capped at ``reach``) of each noisy copy of the polyline.
-
-    ``dv`` is the centre-to-centre obstacle distance of each base vertex.  A
-    point ``q`` of a noisy segment lies within ``|o| + L / 2`` of one of its
-    two base vertices ``v`` (``o`` that vertex's offset, ``L`` the noisy
-    segment's length), and a square centred on ``c`` is at least
-    ``|q - c| - sqrt(2) / 2`` from ``q``; so every square is at least
-    ``min_v(dv - |o|) - L / 2 - sqrt(2) / 2`` from the segment, and a segment
-    whose bound is not below the best distance so far is skipped without
-    losing exactness.
-    """
-    m = offsets.shape[0]
-    n = xs.shape[0]
-    out = np.empty(m)
-    nx, ny = _unit_normals(xs, ys)
-    px = xs.copy()
-    py = ys.copy()
-    half_diag = 0.7071067811865476
-    sx = np.empty(2)
-    sy = np.empty(2)
-    for k in range(m):
-        for i in range(1, n - 1):
-            px[i] = xs[i] + offsets[k, i - 1] * nx[i]
-            py[i] = ys[i] + offsets[k, i - 1] * ny[i]
-        best = reach
-        for s in range(max(n - 1, 1)):
-            t = min(s + 1, n - 1)
-            oa = abs(offsets[k, s - 1]) if 0 < s < n - 1 else 0.0
-            ob = abs(offsets[k, t - 1]) if 0 < t < n - 1 else 0.0
-            half = 0.5 * math.hypot(px[t] - px[s], py[t] - py[s])
-            lb = min(dv[s] - oa, dv[t] - ob) - half - half_diag
-            if lb >= best:
-                continue
-            sx[0] = px[s]
-            sx[1] = px[t]
-            sy[0] = py[s]
-            sy[1] = py[t]
-            d = _polyline_clearance(sx, sy, occ, best, stop)
-            best = min(best, d)
-            if best < stop:
-                break
-        out[k] = best
-    return out
-
-
-@njit(cache=True, nogil=True)
 def _segment_clearances(xs, ys, occ, cap):
     """Body clearance of each segment of the polyline, capped at ``cap``."""
     n = xs.shape[0]
@@ -497,8 +450,9 @@ def noisy_polyline_clearances(occupied, path, offsets, reach, stop=0.0):
     xs = path[:, 0].astype(np.float64)
     ys = path[:, 1].astype(np.float64)
     offsets = np.ascontiguousarray(offsets, dtype=np.float64)
-    if len(xs) < 2:
-        return _noisy_clearances(xs, ys, np.full(len(xs), np.inf), offsets, occupied, float(reach), float(stop))
+    if len(xs) < 2:  # one cell: no vertex to move, every copy is the path itself
+        d = min(_polyline_clearance(xs, ys, occupied, float(reach), float(stop)), float(reach))
+        return np.full(offsets.shape[0], d)
     cap = float(reach) + (float(np.abs(offsets).max()) if offsets.size else 0.0)
     seg = _segment_clearances(xs, ys, occupied, cap)
     order = np.argsort(seg, kind="stable")

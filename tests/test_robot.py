@@ -8,11 +8,11 @@ import pytest
 import safenav as sn
 from safenav.robot import (
     CONTACT_TOL,
-    _noisy_clearances,
     _polyline_clearance,
     _seg_box_dist,
     body_clearance,
     noisy_clearances,
+    noisy_polyline_clearances,
     polyline_body_clearance,
     wilson_interval,
 )
@@ -177,10 +177,13 @@ def test_noisy_clearances_skip_is_exact():
                 qy[1:-1] += offsets[j] * ny
                 slow = _polyline_clearance(qx, qy, g.occupied, 3.0, 0.0)
                 assert fast[j] == pytest.approx(slow, abs=1e-12)
-    # the kernel is importable with explicit arguments too
-    out = _noisy_clearances(np.zeros(2), np.arange(2.0), np.full(2, 5.0), np.zeros((3, 0)),
-                            np.zeros((3, 3), bool), 1.0, 0.0)
+    # paths with no interior vertex to move: every copy is the path itself, capped at reach
+    out = noisy_polyline_clearances(np.zeros((3, 3), bool), np.array([[0, 0], [0, 1]]), np.zeros((3, 0)), 1.0)
     assert out.tolist() == [1.0, 1.0, 1.0] and CONTACT_TOL < 1e-6
+    one = np.zeros((3, 3), bool)
+    one[2, 2] = True
+    out = noisy_polyline_clearances(one, np.array([[0, 0]]), np.zeros((2, 0)), 5.0)
+    assert out.tolist() == pytest.approx([np.hypot(1.5, 1.5)] * 2)
     # the public no-validation helpers agree with the validated functions
     g = sn.random_map((20, 20), density=0.2, seed=2)
     s, t = sn.random_queries(g, 1, min_distance=8, seed=2)[0]
