@@ -6,6 +6,7 @@ obstacle, ``2`` virtual obstacle, ``-1`` start and ``-2`` goal.  A
 virtual obstacles stay distinct everywhere.
 """
 
+import functools
 import os
 
 import numpy as np
@@ -74,8 +75,9 @@ def check_resolution(resolution, what="resolution"):
     return res
 
 
+@functools.lru_cache(maxsize=1)
 def _available_memory():
-    """Physical memory in bytes that a map may use (half of the machine's)."""
+    """Physical memory in bytes that a map may use (half of the machine's; read once)."""
     try:
         return os.sysconf("SC_PAGE_SIZE") * os.sysconf("SC_PHYS_PAGES") // 2
     except (ValueError, OSError, AttributeError):  # pragma: no cover - non-POSIX

@@ -47,6 +47,7 @@ options, and are dropped when the grid is, so calling them in a loop on one
 grid costs about what a reused :class:`Planner` does.
 """
 
+import functools
 import threading
 import weakref
 from dataclasses import dataclass, field
@@ -119,6 +120,15 @@ class Plan:
     method: str = "astar"
     escaped: int = 0
 
+    def __getattr__(self, name):
+        # only for an attribute not yet set: the message of a found path is written on first
+        # use (formatting it costs as much as a small search, and most callers never read it)
+        if name == "message" and "found" in self.__dict__:
+            msg = _found_message(self)
+            object.__setattr__(self, "message", msg)
+            return msg
+        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+
     def __bool__(self):
         return self.found
 
@@ -155,7 +165,6 @@ class _MapTables:
         self.virt = weakref.ref(virt)
         rows, cols = occ.shape
         self.rows_p, self.cols_p = rows + 2, cols + 2
-        self.any_virtual = bool(virt.any())
         self.masks = {}
         self.bits = None
         self.escape = None  # (cls, dist) for the escape search
@@ -251,7 +260,7 @@ class _Search:
         n = rows_p * cols_p
         if weights is None:
             self.w = _ONE
-            self.unit, self.diag = _kernel.fixed_point_units(n, rows_p + cols_p)
+            self.unit, self.diag = _fixed_point_units(n, rows_p + cols_p)
             key = np.int64
         else:
             wp = np.ones((rows_p, cols_p))
@@ -259,10 +268,6 @@ class _Search:
             self.w = wp.ravel()
             self.unit, self.diag = 1.0, _SQRT2
             key = np.float64
-        self.g = np.empty(n, key)
-        self.parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
-        self.state = np.zeros(n, np.int32)  # calloc: pages appear when a query touches them
-        self.stamp = 0
         margin = 16  # free entries the kernel keeps for one expansion's pushes
         self.bits = self.buf = None
         if method == "jps":
@@ -272,13 +277,16 @@ class _Search:
             self.bits = tables.jps_bits(grid)
             margin = _jps.jps_margin(rows_p, cols_p)
             self.buf = np.empty(3 * margin, np.int64)
-        cap = max(1024, 4 * (rows_p + cols_p)) + margin
-        self.heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
-        self.stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
-                      np.empty(256 + margin, np.int64)]
+        self.work = _take_work(n, key, rows_p + cols_p, margin)
+
+    def __del__(self):
+        work = getattr(self, "work", None)
+        if work is not None and _give_back is not None:  # None: the interpreter is shutting down
+            _give_back(work)
 
     def work_bytes(self):
-        arrays = [self.mask, self.g, self.parent, self.state, *self.heap, *self.stack]
+        w = self.work
+        arrays = [self.mask, w.g, w.parent, w.state, *w.heap, *w.stack]
         if self.bits is not None:
             arrays += [self.bits, self.buf]
         return int(sum(a.nbytes for a in arrays))
@@ -328,29 +336,30 @@ class _Search:
                 return self.escape(grid, s, t, start, goal)
             # an end with no legal move
             return self.result(grid, False, 0, None, 0, start, goal, self.method)
-        self.stamp += 2
-        if self.stamp >= 2**31 - 4:
-            self.state[:] = 0
-            self.stamp = 2
+        work = self.work
+        work.stamp += 2
+        if work.stamp >= 2**31 - 4:
+            work.state[:] = 0
+            work.stamp = 2
         resume = (-1, 0, 0)
         while True:
-            hf, hg, hn = self.heap
-            sf, sg, sn = self.stack
+            hf, hg, hn = work.heap
+            sf, sg, sn = work.stack
             if self.method == "jps":
                 status, size, ssize, expanded, path, diagonals = self.jps.jps_kernel(
                     mask, self.bits, self.rows_p, self.cols_p, s, t, self.hkind, self.unit,
-                    self.diag, self.g, self.parent, self.state, self.stamp,
+                    self.diag, work.g, work.parent, work.state, work.stamp,
                     hf, hg, hn, sf, sg, sn, self.buf, resume)
             else:
                 status, size, ssize, expanded, path, diagonals = self.kernel.astar_kernel(
                     mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,
-                    self.unit, self.diag, self.g, self.parent, self.state, self.stamp,
+                    self.unit, self.diag, work.g, work.parent, work.state, work.stamp,
                     hf, hg, hn, sf, sg, sn, resume)
             if status != 2:
                 break
             # the open list is full: enlarge it, keep its entries, carry on
-            self.heap = _grown(self.heap, size)
-            self.stack = _grown(self.stack, ssize)
+            work.heap = _grown(work.heap, size)
+            work.stack = _grown(work.stack, ssize)
             resume = (size, ssize, expanded)
         return self.result(grid, status == 1, expanded, path, diagonals, start, goal, self.method)
 
@@ -382,15 +391,14 @@ class _Search:
         if not found:
             what = "jump point" if method == "jps" else "cell"
             n = int(expanded)
-            blockers = "real and virtual obstacles" if self.tables.any_virtual else "obstacles"
+            blockers = "real and virtual obstacles" if grid.virtual.any() else "obstacles"
             msg = (f"no path exists from {start} to {goal}: the search used up every cell "
                    f"reachable from the start ({n} {what}{'' if n == 1 else 's'} expanded) "
                    f"without reaching the goal; {blockers} close off every route")
             return Plan(False, _EMPTY_PATH, _INF, _INF, _INF, n, "no_path", msg, start, goal,
                         method, 0)
         res = grid.resolution
-        cells = len(path)
-        length = (cells - 1 - diagonals) + diagonals * _SQRT2
+        length = (len(path) - 1 - diagonals) + diagonals * _SQRT2
         if self.weights is None:
             cost = length
         else:
@@ -400,17 +408,78 @@ class _Search:
         escaped = 0
         if self.on_virtual == "escape":
             escaped = int(grid.virtual[path[:, 0], path[:, 1]].sum())
-        expanded = int(expanded)
-        unit = "jump points" if method == "jps" else "cells"
-        if expanded == 1:
-            unit = unit[:-1]
-        msg = (f"path of {cells} cell{'' if cells == 1 else 's'}, length {length:.4g} cells "
-               f"({length * res:.4g} m), {expanded} {unit} expanded")
-        if escaped:
-            msg += f"; {escaped} virtual cells crossed at the ends (on_virtual='escape')"
         path.setflags(write=False)
-        return _plan(True, path, length, length * res, PAPER_COST_SCALE * cost, expanded,
-                     reason, msg, start, goal, method, escaped)
+        return _plan(True, path, length, length * res, PAPER_COST_SCALE * cost, int(expanded),
+                     reason, start, goal, method, escaped)
+
+
+@functools.lru_cache(maxsize=1024)
+def _fixed_point_units(n_cells, span):
+    """:func:`safenav._kernel.fixed_point_units`, remembered (a study prepares many maps of one size)."""
+    from . import _kernel
+
+    return _kernel.fixed_point_units(n_cells, span)
+
+
+class _Work:
+    """The arrays one search writes, and the generation ``stamp`` that says which of their
+    entries are valid (see :mod:`safenav._kernel`): ``g``, ``parent``, ``state`` per padded
+    cell and the open list's heap and tie stack, which grow when a query needs more.
+    """
+
+    __slots__ = ("n", "key", "g", "parent", "state", "stamp", "heap", "stack")
+
+    def __init__(self, n, key, span, margin):
+        self.n, self.key = n, key
+        self.g = np.empty(n, key)
+        self.parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
+        self.state = np.zeros(n, np.int32)
+        self.stamp = 0
+        cap = max(1024, 4 * span) + margin
+        self.heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
+        self.stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
+                      np.empty(256 + margin, np.int64)]
+
+    def fits(self, span, margin):
+        return (self.heap[0].shape[0] >= max(1024, 4 * span) + margin
+                and self.stack[0].shape[0] >= 256 + margin)
+
+    def nbytes(self):
+        return sum(a.nbytes for a in (self.g, self.parent, self.state, *self.heap, *self.stack))
+
+
+#: Work arrays of searches that were dropped, kept for the next search of a map with as
+#: many cells (a study or a loop over maps prepares one planner per map): ``state`` needs
+#: no clearing, because the arrays keep their ``stamp``.  At most _POOL_SETS sets of at
+#: most _POOL_SET_BYTES each.  No lock: :meth:`_Search.__del__` may run inside any
+#: allocation (a garbage collection), so the pool only uses list operations that are
+#: atomic (``append``, ``pop``, ``remove`` of an object without ``__eq__``).
+_POOL = []
+_POOL_SETS = 4
+_POOL_SET_BYTES = 16 << 20
+
+
+def _take_work(n, key, span, margin):
+    """Work arrays for ``n`` padded cells and keys of type ``key``: pooled ones if any fit."""
+    for w in reversed(_POOL[:]):
+        if w.n == n and w.key is key and w.fits(span, margin):
+            try:
+                _POOL.remove(w)
+            except ValueError:  # another thread took it first
+                continue
+            return w
+    return _Work(n, key, span, margin)
+
+
+def _give_back(work):
+    """Keep ``work`` for a later search (the newest _POOL_SETS sets are kept)."""
+    if work.nbytes() <= _POOL_SET_BYTES:
+        _POOL.append(work)
+        while len(_POOL) > _POOL_SETS:
+            try:
+                _POOL.pop(0)
+            except IndexError:
+                break
 
 
 def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
@@ -604,15 +673,28 @@ _ONE = np.ones(1)
 _new = object.__new__
 
 
-def _plan(found, path, length, length_m, cost, expanded, reason, message, start, goal, method,
-          escaped):
-    """``Plan(...)`` for values known to be right, at half the cost of the frozen ``__init__``
-    (which goes through ``object.__setattr__`` once per field): one query's result on a small
-    map costs about as much as the search itself.
+def _found_message(plan):
+    """The :attr:`Plan.message` of a path that was found."""
+    cells, length, expanded = len(plan.path), plan.length, plan.expanded
+    unit = "jump points" if plan.method == "jps" else "cells"
+    if expanded == 1:
+        unit = unit[:-1]
+    msg = (f"path of {cells} cell{'' if cells == 1 else 's'}, length {length:.4g} cells "
+           f"({plan.length_m:.4g} m), {expanded} {unit} expanded")
+    if plan.escaped:
+        msg += f"; {plan.escaped} virtual cells crossed at the ends (on_virtual='escape')"
+    return msg
+
+
+def _plan(found, path, length, length_m, cost, expanded, reason, start, goal, method, escaped):
+    """``Plan(...)`` of a found path, for values known to be right, at a third of the cost
+    of the frozen ``__init__`` (which goes through ``object.__setattr__`` once per field);
+    its ``message`` is written when first read (:meth:`Plan.__getattr__`): one query's
+    result on a small map costs about as much as the search itself.
     """
     p = _new(Plan)
     p.__dict__.update(found=found, path=path, length=length, length_m=length_m, cost=cost,
-                      expanded=expanded, reason=reason, message=message, start=start, goal=goal,
+                      expanded=expanded, reason=reason, start=start, goal=goal,
                       method=method, escaped=escaped)
     return p
 

@@ -324,12 +324,12 @@ def test_open_list_growth_resumes_the_search(method):
     s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
     want = sn.shortest_path(g, s, t, method=method)
     planner = sn.Planner(g, method=method)
-    search = planner._search
-    margin = len(search.stack[0]) - 256
-    search.heap = [a[: margin + 20].copy() for a in search.heap]
-    search.stack = [a[: margin + 2].copy() for a in search.stack]
+    work = planner._search.work
+    margin = len(work.stack[0]) - 256
+    work.heap = [a[: margin + 20].copy() for a in work.heap]
+    work.stack = [a[: margin + 2].copy() for a in work.stack]
     got = planner.plan(s, t)
-    assert len(search.heap[0]) > margin + 20
+    assert len(work.heap[0]) > margin + 20
     assert got.found == want.found and got.length == want.length
     assert np.array_equal(got.path, want.path) and got.expanded == want.expanded
 
@@ -339,7 +339,7 @@ def test_work_arrays_are_about_17_bytes_per_cell():
     cells = 402 * 502
     jps = sn.Planner(g)
     astar = sn.Planner(g, method="astar")
-    assert jps._search.parent.dtype == np.int32
+    assert jps._search.work.parent.dtype == np.int32
     # g 8 + parent 4 + state 4 + mask 1 (+ 0.5 bitsets), plus the open list
     assert astar.work_bytes / cells < 17.5
     assert jps.work_bytes / cells < 20

@@ -419,3 +419,45 @@ def test_plan_fields_are_frozen_like_a_dataclass():
         p.found = False
     assert p == sn.Plan(**{f: getattr(p, f) for f in p.__dataclass_fields__})
     assert not p.path.flags.writeable
+
+
+def test_work_arrays_of_a_dropped_planner_serve_the_next_map_correctly():
+    """A planner of a new map may take the work arrays (and their stamp) of a dropped one;
+    the stale entries they hold from the other map never leak into its answers."""
+    from safenav import search
+
+    rng = np.random.default_rng(11)
+    grids = [sn.Grid(rng.random((30, 30)) < 0.3) for _ in range(6)]
+    queries = []
+    for g in grids:
+        free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
+        queries.append([(free[i], free[j]) for i, j in rng.integers(0, len(free), (15, 2))])
+    for method in ("astar", "jps"):
+        search._POOL.clear()
+        fresh = []
+        for g, qs in zip(grids, queries, strict=True):
+            planner = sn.Planner(g, method=method)
+            fresh.append(planner.plan_many(qs))
+            search._POOL.clear()  # no reuse: every planner starts on new arrays
+        seen = set()
+        for g, qs, want in zip(grids, queries, fresh, strict=True):
+            planner = sn.Planner(g, method=method)
+            seen.add(id(planner._search.work))
+            for p, q in zip(planner.plan_many(qs), want, strict=True):
+                assert (p.found, p.length, p.expanded) == (q.found, q.length, q.expanded)
+                assert np.array_equal(p.path, q.path)
+            del planner
+        assert len(seen) == 1  # every planner after the first reused the same arrays
+
+
+def test_found_message_is_written_on_first_read_and_survives_pickle():
+    import pickle
+
+    g = sn.Grid.from_codes([[-1, 0, 0], [1, 1, 0], [-2, 0, 0]])
+    p = sn.astar(g)
+    assert "message" not in p.__dict__
+    assert p.message == "path of 7 cells, length 6 cells (6 m), 7 cells expanded"
+    q = pickle.loads(pickle.dumps(sn.astar(g)))
+    assert q.message == p.message and q.length == p.length
+    with pytest.raises(AttributeError, match="no attribute 'nope'"):
+        p.nope  # noqa: B018
