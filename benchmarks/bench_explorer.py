@@ -3,7 +3,10 @@
 
 Usage::
 
-    python benchmarks/bench_explorer.py [--repeats 15] [--map street/Berlin_0_512.map]
+    python benchmarks/bench_explorer.py [--repeats 15] [--map street/Berlin_0_512.map] [--out FILE]
+
+``--out`` also writes the medians as a markdown table (``bench_planners.py --out`` includes
+``benchmarks/RESULTS-explorer.md`` in ``RESULTS.md`` when it exists).
 
 For every map, medians over ``--repeats`` redraws (numba compiled and caches warm first) of:
 
@@ -119,7 +122,32 @@ def main(argv=None):
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--repeats", type=int, default=15)
     ap.add_argument("--map", default="street/Berlin_0_512.map")
+    ap.add_argument("--out", type=Path, default=None, help="also write a markdown table here")
     args = ap.parse_args(argv)
+    results = _run(args)
+    if args.out is not None:
+        write_markdown(results, args)
+    return results
+
+
+def write_markdown(results, args):
+    """The medians of every map as one markdown table in ``args.out``."""
+    import os
+
+    names = list(results)
+    keys = list(results[names[0]])
+    lines = ["## Explorer redraw\n",
+             f"Command: `python benchmarks/bench_explorer.py --repeats {args.repeats}`; medians in ms, "
+             f"load average {os.getloadavg()[0]:.2f} at the end.\n",
+             "| step | " + " | ".join(names) + " |", "|---|" + "---:|" * len(names)]
+    for k in keys:
+        lines.append(f"| {k} | " + " | ".join(f"{results[n][k]:.1f}" for n in names) + " |")
+    lines.append("| redraw (widget + agg draw) | "
+                 + " | ".join(f"{results[n]['widget'] + results[n]['agg draw']:.1f}" for n in names) + " |")
+    args.out.write_text("\n".join(lines) + "\n")
+
+
+def _run(args):
     results = {"paper 50x50": bench("paper environment", sn.paper.paper_grid(), args.repeats,
                                     [0, 1, 2, 3, 4])}
     d = _movingai.movingai_dir()        # ../shared/movingai or $SAFENAV_SHARED_DIR/movingai

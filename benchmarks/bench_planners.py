@@ -702,9 +702,30 @@ def main(argv=None):
     text = "\n".join(md) + "\n"
     log(text)
     if args.out:
+        text += _other_results(args.out.parent)
         args.out.parent.mkdir(parents=True, exist_ok=True)
         args.out.write_text(text)
         log(f"wrote {args.out}")
+
+
+#: Results of the other benchmark scripts, each written by its own ``--out`` and included
+#: at the end of RESULTS.md (run them first: see benchmarks/README in RESULTS.md's header).
+OTHER_RESULTS = (("RESULTS-prepare.md", "bench_prepare.py"), ("RESULTS-study.md", "bench_study.py"),
+                 ("RESULTS-explorer.md", "bench_explorer.py"))
+
+
+def _other_results(folder):
+    """The markdown of the other benchmarks found in ``folder``, each under its own heading."""
+    parts = []
+    for name, script in OTHER_RESULTS:
+        f = folder / name
+        if f.is_file():
+            parts.append(f"\n<!-- included from {name}, written by `python benchmarks/{script} --out "
+                         f"benchmarks/{name}` -->\n\n" + f.read_text())
+        else:
+            parts.append(f"\n## {script}\n\nNot run: `python benchmarks/{script} --out benchmarks/{name}` "
+                         "writes its results here.\n")
+    return "".join(parts)
 
 
 if __name__ == "__main__":
