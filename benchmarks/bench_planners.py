@@ -709,7 +709,7 @@ def main(argv=None):
 
 
 #: Results of the other benchmark scripts, each written by its own ``--out`` and included
-#: at the end of RESULTS.md (run them first: see benchmarks/README in RESULTS.md's header).
+#: at the end of RESULTS.md (run them before this script).
 OTHER_RESULTS = (("RESULTS-prepare.md", "bench_prepare.py"), ("RESULTS-study.md", "bench_study.py"),
                  ("RESULTS-explorer.md", "bench_explorer.py"))
 
