@@ -25,8 +25,8 @@ enters them anyway).
 
 Choice for the inscribed zone: Nav2 treats inscribed cells as lethal for a
 circular robot, and so does this package, but weights must be finite, so the
-*blocking* is done by hard inflation: plan on
-``sn.inflate(grid, radius=inscribed_radius)`` with these weights (this is what
+*blocking* is done by hard inflation: plan on ``sn.inflate(grid, radius_m=r)``,
+``r`` the inscribed radius in metres, with these weights (this is what
 :func:`safenav.study.sweep` does).  With an inscribed radius below one cell
 (a robot no wider than a cell) nothing but the obstacles themselves is
 blocked, and the soft cost never closes a passage.
@@ -133,7 +133,9 @@ def soft_costmap(grid, *, inscribed_radius=0.0, cost_scaling_factor=3.0, inflati
     ndarray of float64
         Finite weights >= 1, ready for ``Planner(grid, weights=...)``.  To
         block the inscribed zone as Nav2 does, plan on
-        ``sn.inflate(grid, radius=inscribed_radius)`` with them.
+        ``sn.inflate(grid, radius_m=r)`` with them, ``r`` the inscribed
+        radius in metres (``inscribed_radius * grid.resolution`` when
+        ``units="cells"``).
 
     Examples
     --------
