@@ -115,7 +115,7 @@ _EXPORTS = {
 _SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
                "plotting", "figures", "widgets", "explorer_view", "paths", "reproduce", "cli",
-               "teaching", "animation", "study_stats", "rng")
+               "teaching", "animation", "study_stats", "rng", "montecarlo", "study_maps")
 
 __all__ = sorted(_EXPORTS) + ["__version__"]
 

@@ -43,11 +43,10 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
-from numba import njit
-
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 from .metrics import as_path
+from .montecarlo import noisy_sorted_clearances, polyline_clearance, segment_clearances
 from .rng import as_rng
 
 __all__ = [
@@ -130,179 +129,6 @@ def _radius_cells(robot_or_radius_cells, grid):
     return _real(robot_or_radius_cells, "radius_cells")
 
 
-# ------------------------------------------------------------- kernels
-@njit(cache=True, nogil=True)
-def _seg_box_dist(ax, ay, bx, by, cx, cy):
-    """Distance from segment a-b to the unit square centred on (cx, cy)."""
-    x0 = cx - 0.5
-    x1 = cx + 0.5
-    y0 = cy - 0.5
-    y1 = cy + 0.5
-    dx = bx - ax
-    dy = by - ay
-    # Liang-Barsky: does the segment meet the square?
-    t0 = 0.0
-    t1 = 1.0
-    hit = True
-    for k in range(4):
-        if k == 0:
-            p, q = -dx, ax - x0
-        elif k == 1:
-            p, q = dx, x1 - ax
-        elif k == 2:
-            p, q = -dy, ay - y0
-        else:
-            p, q = dy, y1 - ay
-        if p == 0.0:
-            if q < 0.0:
-                hit = False
-                break
-        else:
-            t = q / p
-            if p < 0.0:
-                if t > t1:
-                    hit = False
-                    break
-                t0 = max(t0, t)
-            else:
-                if t < t0:
-                    hit = False
-                    break
-                t1 = min(t1, t)
-    if hit:
-        return 0.0
-    # Disjoint convex sets: the nearest pair has a vertex of one of them.
-    best = np.inf
-    for k in range(2):
-        px = ax if k == 0 else bx
-        py = ay if k == 0 else by
-        ex = max(x0 - px, 0.0, px - x1)
-        ey = max(y0 - py, 0.0, py - y1)
-        best = min(best, ex * ex + ey * ey)
-    ll = dx * dx + dy * dy
-    for k in range(4):
-        qx = x0 if k < 2 else x1
-        qy = y0 if k % 2 == 0 else y1
-        t = 0.0
-        if ll > 0.0:
-            t = ((qx - ax) * dx + (qy - ay) * dy) / ll
-            t = min(1.0, max(0.0, t))
-        ex = ax + t * dx - qx
-        ey = ay + t * dy - qy
-        best = min(best, ex * ex + ey * ey)
-    return np.sqrt(best)
-
-
-@njit(cache=True, nogil=True)
-def _polyline_clearance(xs, ys, occ, reach, stop):
-    """Least distance from the polyline to an occupied square, capped at ``reach``.
-
-    Returns as soon as the distance is below ``stop`` (the exact minimum is
-    then not needed).
-    """
-    rows, cols = occ.shape
-    best = reach
-    n = xs.shape[0]
-    for s in range(max(n - 1, 1)):
-        ax = xs[s]
-        ay = ys[s]
-        bx = xs[min(s + 1, n - 1)]
-        by = ys[min(s + 1, n - 1)]
-        r0 = max(int(math.floor(min(ax, bx) - best - 0.5)), 0)
-        r1 = min(int(math.ceil(max(ax, bx) + best + 0.5)), rows - 1)
-        c0 = max(int(math.floor(min(ay, by) - best - 0.5)), 0)
-        c1 = min(int(math.ceil(max(ay, by) + best + 0.5)), cols - 1)
-        for i in range(r0, r1 + 1):
-            for j in range(c0, c1 + 1):
-                if occ[i, j]:
-                    d = _seg_box_dist(ax, ay, bx, by, float(i), float(j))
-                    best = min(best, d)
-        if best < stop:
-            break
-    return best
-
-
-@njit(cache=True, nogil=True)
-def _unit_normals(xs, ys):
-    """Unit normals of a polyline's central directions (zero at its two ends)."""
-    n = xs.shape[0]
-    nx = np.zeros(n)
-    ny = np.zeros(n)
-    for i in range(1, n - 1):
-        ex = xs[i + 1] - xs[i - 1]
-        ey = ys[i + 1] - ys[i - 1]
-        norm = math.hypot(ex, ey)
-        if norm > 0.0:
-            nx[i] = -ey / norm
-            ny[i] = ex / norm
-    return nx, ny
-
-
-@njit(cache=True, nogil=True)
-def _segment_clearances(xs, ys, occ, cap):
-    """Body clearance of each segment of the polyline, capped at ``cap``."""
-    n = xs.shape[0]
-    out = np.empty(max(n - 1, 0))
-    sx = np.empty(2)
-    sy = np.empty(2)
-    for s in range(n - 1):
-        sx[0] = xs[s]
-        sx[1] = xs[s + 1]
-        sy[0] = ys[s]
-        sy[1] = ys[s + 1]
-        out[s] = _polyline_clearance(sx, sy, occ, cap, 0.0)
-    return out
-
-
-@njit(cache=True, nogil=True)
-def _noisy_sorted(xs, ys, seg, order, offsets, occ, reach, stop):
-    """Body clearance (capped at ``reach``) of each noisy copy of the polyline (>= 2 vertices).
-
-    ``seg[s]`` is the body clearance of base segment ``s`` (capped at
-    ``reach`` plus the largest offset) and ``order`` sorts it.  Every point
-    of noisy segment ``s`` lies within ``max(|o_s|, |o_s+1|)`` of a point of
-    the base segment (it is the base point plus a convex combination of the
-    two offset vectors), so the noisy segment is at least
-    ``seg[s] - max(|o_s|, |o_s+1|)`` from every obstacle: segments whose
-    bound is not below the best distance so far are skipped, and once even
-    ``seg[s] - max_i |o_i|`` is not, all later ones are.  Exact.
-    """
-    m = offsets.shape[0]
-    n = xs.shape[0]
-    out = np.empty(m)
-    nx, ny = _unit_normals(xs, ys)
-    px = xs.copy()
-    py = ys.copy()
-    sx = np.empty(2)
-    sy = np.empty(2)
-    ab = np.zeros(n)
-    for k in range(m):
-        maxo = 0.0
-        for i in range(1, n - 1):
-            o = offsets[k, i - 1]
-            px[i] = xs[i] + o * nx[i]
-            py[i] = ys[i] + o * ny[i]
-            ab[i] = abs(o)
-            maxo = max(maxo, ab[i])
-        best = reach
-        for q in range(order.shape[0]):
-            s = order[q]
-            if seg[s] - maxo >= best:
-                break
-            if seg[s] - max(ab[s], ab[s + 1]) >= best:
-                continue
-            sx[0] = px[s]
-            sx[1] = px[s + 1]
-            sy[0] = py[s]
-            sy[1] = py[s + 1]
-            d = _polyline_clearance(sx, sy, occ, best, stop)
-            best = min(best, d)
-            if best < stop:
-                break
-        out[k] = best
-    return out
-
-
 # ------------------------------------------------------------- public
 def _check(grid, path):
     require_grid(grid)
@@ -382,7 +208,7 @@ def collides(grid, path, robot_or_radius_cells):
     xs = p[:, 0].astype(np.float64)
     ys = p[:, 1].astype(np.float64)
     limit = r + CONTACT_TOL
-    return bool(_polyline_clearance(xs, ys, grid.occupied, limit + CONTACT_TOL, limit) <= limit)
+    return bool(polyline_clearance(xs, ys, grid.occupied, limit + CONTACT_TOL, limit) <= limit)
 
 
 def wilson_interval(successes, n, *, z=1.959963984540054):
@@ -434,7 +260,7 @@ def polyline_body_clearance(occupied, path, centre_distance):
         return 0.0
     xs = path[:, 0].astype(np.float64)
     ys = path[:, 1].astype(np.float64)
-    return float(min(_polyline_clearance(xs, ys, occupied, reach, 0.0), reach))
+    return float(min(polyline_clearance(xs, ys, occupied, reach, 0.0), reach))
 
 
 def noisy_polyline_clearances(occupied, path, offsets, reach, stop=0.0):
@@ -451,12 +277,12 @@ def noisy_polyline_clearances(occupied, path, offsets, reach, stop=0.0):
     ys = path[:, 1].astype(np.float64)
     offsets = np.ascontiguousarray(offsets, dtype=np.float64)
     if len(xs) < 2:  # one cell: no vertex to move, every copy is the path itself
-        d = min(_polyline_clearance(xs, ys, occupied, float(reach), float(stop)), float(reach))
+        d = min(polyline_clearance(xs, ys, occupied, float(reach), float(stop)), float(reach))
         return np.full(offsets.shape[0], d)
     cap = float(reach) + (float(np.abs(offsets).max()) if offsets.size else 0.0)
-    seg = _segment_clearances(xs, ys, occupied, cap)
+    seg = segment_clearances(xs, ys, occupied, cap)
     order = np.argsort(seg, kind="stable")
-    return _noisy_sorted(xs, ys, seg, order, offsets, occupied, float(reach), float(stop))
+    return noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, float(reach), float(stop))
 
 
 def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0):

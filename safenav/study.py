@@ -60,7 +60,6 @@ import json
 import math
 import numbers
 import os
-import time
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
 from pathlib import Path
 
@@ -68,7 +67,8 @@ import numpy as np
 import pandas as pd
 
 from . import __version__
-from .errors import InvalidOptionError, InvalidQueryError
+from .errors import InvalidOptionError
+from .study_maps import COLUMNS, chunk_rows, pcoll_column
 
 __all__ = [
     "COLUMNS",
@@ -101,30 +101,8 @@ DEFAULT_STUDY_FILE = "study_default.csv.gz"
 TABLES = ("study_default.csv.gz", "study_default_meta.csv", "study_summary.csv",
           "study_paired.csv", "study_sensitivity.csv", "study_robots.csv")
 _CACHE_FORMAT = 2
-_STRICT_EPS = 1e-9
-_TIE_EPS = 1e-6
 _OLD = {"radii": "radii_cells", "robot_radii": "robot_radii_cells", "sigma": "sigmas_cells",
         "soft_inscribed": "soft_inscribed_cells"}
-
-#: Columns of a sweep, before the ``pcoll_s<sigma>_r<r>`` columns.
-COLUMNS = ("map_id", "query_id", "method", "family", "k", "param", "corner_cutting", "start_r",
-           "start_c", "goal_r", "goal_c", "found", "reason", "length", "length_ratio",
-           "min_clearance", "mean_clearance", "body_clearance", "expanded", "time_s",
-           "max_safe_k", "max_safe_k_cc", "max_safe_radius", "redraws")
-
-
-def _label(x):
-    return f"{float(x):g}"
-
-
-def pcoll_column(sigma_cells, radius_cells):
-    """Name of the collision column for noise ``sigma_cells`` and robot radius ``radius_cells``.
-
-    >>> pcoll_column(0.2, 1)
-    'pcoll_s0.2_r1'
-    """
-    return f"pcoll_s{_label(sigma_cells)}_r{_label(radius_cells)}"
-
 
 def _int(v, name, lo=0):
     if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Integral):
@@ -171,144 +149,11 @@ def _params(n_maps, queries_per_map, **kw):
     return p
 
 
-def _methods(p):
-    """(name, family, k, param, corner_cutting) of every setting, in row order."""
-    out = [("classical", "classical", 0.0, 0.0, False)]
-    if p["tie_breaks"]:
-        out += [("classical_far", "tie_break", 0.0, 0.0, False),
-                ("classical_near", "tie_break", 0.0, 0.0, False)]
-    out += [(f"rings_{k}", "rings", float(k), float(k), False) for k in p["layers"] if k > 0]
-    out += [("classical_cc" if k == 0 else f"rings_{k}_cc", "corner_cutting", float(k), float(k), True)
-            for k in p["cc_layers"]]
-    out += [(f"radius_{_label(r)}", "radius", math.nan, r, False) for r in p["radii_cells"]]
-    out += [(f"soft_{_label(c)}", "soft", math.nan, c, False) for c in p["soft"]]
-    return out
-
-
 def study_key(params):
     """Hash of everything that determines a sweep's rows except ``n_maps``."""
     keyed = {k: v for k, v in params.items() if k != "n_maps"}
     blob = json.dumps([keyed, __version__, _CACHE_FORMAT], sort_keys=True, default=list)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
-
-
-# ------------------------------------------------------------- one map
-def _draw(p, map_id):
-    from .generators import random_map, random_queries
-
-    ss_map, ss_query, ss_mc = np.random.SeedSequence(p["seed"], spawn_key=(int(map_id),)).spawn(3)
-    map_rng = np.random.Generator(np.random.PCG64(ss_map))
-    q_rng = np.random.Generator(np.random.PCG64(ss_query))
-    for redraws in range(50):  # a map with no fitting query is redrawn (deterministically)
-        grid = random_map(p["shape"], density=p["density"], rng=map_rng)
-        try:
-            queries = random_queries(grid, p["queries_per_map"], min_distance=p["min_distance"],
-                                     min_clearance=p["endpoint_clearance"], rng=q_rng)
-            return grid, queries, redraws, np.random.Generator(np.random.PCG64(ss_mc))
-        except InvalidQueryError:
-            continue
-    raise InvalidQueryError(f"map {map_id}: no map in 50 draws admits the queries asked for")  # pragma: no cover
-
-
-def _one_map(p, map_id):
-    """Columns (dict of lists) and the pcoll block for every setting x query of map ``map_id``."""
-    from .bottleneck import bottleneck_value
-    from .costmap import soft_costmap
-    from .inflation import obstacle_distance
-    from .robot import CONTACT_TOL, noisy_polyline_clearances, polyline_body_clearance
-    from .search import Planner
-
-    grid, queries, redraws, mc_rng = _draw(p, map_id)
-    occ = grid.occupied
-    d_euc = obstacle_distance(grid, metric="euclidean")
-    d_cheb = obstacle_distance(grid, metric="chebyshev")
-
-    def k_of(w):
-        return int(math.ceil(w - 1e-9)) - 1 if math.isfinite(w) else math.inf
-
-    safe_k = [k_of(bottleneck_value(grid, s, t, distance=d_cheb)) for s, t in queries]
-    safe_kc = [k_of(bottleneck_value(grid, s, t, distance=d_cheb, corner_cutting=True)) for s, t in queries]
-    safe_r = [bottleneck_value(grid, s, t, metric="euclidean", distance=d_euc) for s, t in queries]
-    radii = np.asarray(p["robot_radii_cells"])
-    limits = radii + CONTACT_TOL
-    sigmas = p["sigmas_cells"]
-    noisy = [s for s in sigmas if s > 0]
-    reach = float(limits.max()) + CONTACT_TOL if len(radii) else 0.0
-    stop = float(limits.min()) if len(radii) else 0.0
-    n_pc = len(sigmas) * len(radii)
-    records, pcoll = [], []
-    base_len = {}
-    free = ~occ
-    with np.errstate(divide="ignore"):
-        tie = {"classical_far": 1.0 + _TIE_EPS / np.maximum(d_euc, 1.0) ** 2,
-               "classical_near": 1.0 + _TIE_EPS * d_euc / (d_euc + 1.0)}
-    nan = math.nan
-    for name, family, k, param, cc in _methods(p):
-        weights = None
-        if family in ("classical", "rings", "corner_cutting", "tie_break"):
-            virtual = (d_cheb <= k) & free
-            weights = tie.get(name)
-        elif family == "radius":
-            virtual = (d_euc <= param + _STRICT_EPS) & free
-        else:
-            virtual = (d_euc <= p["soft_inscribed_cells"] + _STRICT_EPS) & free
-            weights = soft_costmap(grid, inscribed_radius=p["soft_inscribed_cells"],
-                                   cost_scaling_factor=param, alpha=p["soft_alpha"], distance=d_euc)
-        planner = Planner(grid.replace(virtual=virtual), weights=weights, corner_cutting=cc,
-                          method=p["planner_method"] if weights is None and not cc else "astar")
-        for qi, (s, t) in enumerate(queries):
-            t0 = time.perf_counter()
-            plan = None if (virtual[s] or virtual[t]) else planner.plan(s, t)
-            dt = time.perf_counter() - t0
-            found = plan is not None and plan.found
-            row = [map_id, qi, name, family, k, param, cc, s[0], s[1], t[0], t[1], found,
-                   "endpoint_in_zone" if plan is None else plan.reason]
-            pc = np.full(n_pc, nan)
-            if found:
-                path = plan.path
-                dv = d_euc[path[:, 0], path[:, 1]]  # = sn.clearance(grid, path).values
-                body = polyline_body_clearance(occ, path, dv)
-                if name in ("classical", "classical_cc"):  # each move rule against its own baseline
-                    base_len[(cc, qi)] = plan.length
-                elif family == "tie_break" and abs(plan.length - base_len[(False, qi)]) > 1e-9:
-                    raise AssertionError(f"map {map_id} query {qi}: the {name} tie-break changed "
-                                         f"the length ({plan.length} vs {base_len[(False, qi)]})")  # pragma: no cover
-                ref = base_len.get((cc, qi), base_len.get((False, qi)))
-                ratio = plan.length / ref if ref else nan
-                row += [plan.length, ratio, float(dv.min()), float(dv.mean()), body]
-                if len(radii):
-                    pc = np.empty((len(sigmas), len(radii)))
-                    if noisy:  # every sigma in one call, on one block of normals
-                        ns = p["n_samples"]
-                        z = mc_rng.standard_normal((ns, max(len(path) - 2, 0)))
-                        offsets = (np.asarray(noisy)[:, None, None] * z[None]).reshape(len(noisy) * ns, -1)
-                        c = noisy_polyline_clearances(occ, path, offsets, reach, stop).reshape(len(noisy), ns)
-                        hit = (c[:, :, None] <= limits[None, None, :]).mean(axis=1)
-                    j = 0
-                    for i, sig in enumerate(sigmas):
-                        if sig == 0:
-                            pc[i] = body <= limits
-                        else:
-                            pc[i] = hit[j]
-                            j += 1
-                    pc = pc.ravel()
-            else:
-                row += [nan, nan, nan, nan, nan]
-            row += [0 if plan is None else plan.expanded, dt, safe_k[qi], safe_kc[qi], safe_r[qi], redraws]
-            records.append(row)
-            pcoll.append(pc)
-    cols = {c: list(v) for c, v in zip(COLUMNS, zip(*records, strict=False), strict=False)}
-    names = [pcoll_column(s, r) for s in sigmas for r in radii]
-    block = np.asarray(pcoll).reshape(len(pcoll), n_pc)
-    for j, c in enumerate(names):
-        cols[c] = block[:, j]
-    return cols
-
-
-def _run_chunk(p, lo, hi):
-    """Rows of maps ``lo .. hi - 1`` as a dict of numpy arrays (cheap to pickle)."""
-    parts = [_one_map(p, m) for m in range(lo, hi)]
-    return {key: np.concatenate([np.asarray(part[key]) for part in parts]) for key in parts[0]}
 
 
 # ------------------------------------------------------------- cache
@@ -466,9 +311,9 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
             executor = own = ProcessPoolExecutor(max_workers=workers)
         if executor is None or isinstance(executor, str) or not todo:
             for c in todo:
-                done(c, _run_chunk(p, *c))
+                done(c, chunk_rows(p, *c))
         else:
-            futures = {executor.submit(_run_chunk, p, *c): c for c in todo}
+            futures = {executor.submit(chunk_rows, p, *c): c for c in todo}
             try:
                 for f in as_completed(futures):
                     done(futures[f], f.result())

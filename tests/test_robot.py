@@ -6,10 +6,9 @@ import numpy as np
 import pytest
 
 import safenav as sn
+from safenav.montecarlo import polyline_clearance, segment_square_distance
 from safenav.robot import (
     CONTACT_TOL,
-    _polyline_clearance,
-    _seg_box_dist,
     body_clearance,
     noisy_clearances,
     noisy_polyline_clearances,
@@ -26,14 +25,14 @@ def _box_point_dist(px, py, cx, cy):
 
 def test_segment_square_distance_by_hand():
     # square centred (0, 0): [-0.5, 0.5]^2
-    assert _seg_box_dist(-3.0, 1.0, 3.0, 1.0, 0.0, 0.0) == pytest.approx(0.5)      # parallel, above
-    assert _seg_box_dist(1.0, 1.0, 2.0, 2.0, 0.0, 0.0) == pytest.approx(math.sqrt(0.5))  # from the corner
-    assert _seg_box_dist(-1.0, 1.0, 1.0, -1.0, 0.0, 0.0) == 0.0                    # crosses it
-    assert _seg_box_dist(0.0, 0.0, 0.0, 0.0, 0.0, 0.0) == 0.0                      # a point inside
-    assert _seg_box_dist(2.0, 0.0, 2.0, 0.0, 0.0, 0.0) == pytest.approx(1.5)       # a point outside
+    assert segment_square_distance(-3.0, 1.0, 3.0, 1.0, 0.0, 0.0) == pytest.approx(0.5)      # parallel, above
+    assert segment_square_distance(1.0, 1.0, 2.0, 2.0, 0.0, 0.0) == pytest.approx(math.sqrt(0.5))  # from the corner
+    assert segment_square_distance(-1.0, 1.0, 1.0, -1.0, 0.0, 0.0) == 0.0                    # crosses it
+    assert segment_square_distance(0.0, 0.0, 0.0, 0.0, 0.0, 0.0) == 0.0                      # a point inside
+    assert segment_square_distance(2.0, 0.0, 2.0, 0.0, 0.0, 0.0) == pytest.approx(1.5)       # a point outside
     # passes the corner (0.5, 0.5) at distance 1 along the line x + y = 1 + sqrt(2)
     d = 1.0 + math.sqrt(2.0)
-    assert _seg_box_dist(0.0, d, d, 0.0, 0.0, 0.0) == pytest.approx(1.0)
+    assert segment_square_distance(0.0, d, d, 0.0, 0.0, 0.0) == pytest.approx(1.0)
 
 
 def test_segment_square_distance_against_dense_sampling():
@@ -42,7 +41,7 @@ def test_segment_square_distance_against_dense_sampling():
     for _ in range(300):
         ax, ay, bx, by = rng.uniform(-3, 3, size=4)
         cx, cy = rng.uniform(-1, 1, size=2)
-        exact = _seg_box_dist(ax, ay, bx, by, cx, cy)
+        exact = segment_square_distance(ax, ay, bx, by, cx, cy)
         sampled = _box_point_dist(ax + t * (bx - ax), ay + t * (by - ay), cx, cy).min()
         assert exact <= sampled + 1e-12
         assert sampled - exact <= math.hypot(bx - ax, by - ay) / 4000 + 1e-9
@@ -83,7 +82,7 @@ def test_body_clearance_is_never_above_centre_clearance_minus_half():
         # brute force over every obstacle square and every segment
         occ = np.argwhere(g.occupied)
         p = plan.path.astype(float)
-        brute = min(_seg_box_dist(p[i, 0], p[i, 1], p[min(i + 1, len(p) - 1), 0],
+        brute = min(segment_square_distance(p[i, 0], p[i, 1], p[min(i + 1, len(p) - 1), 0],
                                   p[min(i + 1, len(p) - 1), 1], float(r), float(c))
                     for i in range(max(len(p) - 1, 1)) for r, c in occ)
         assert body == pytest.approx(brute, abs=1e-12)
@@ -175,7 +174,7 @@ def test_noisy_clearances_skip_is_exact():
                 qx, qy = xs.copy(), ys.copy()
                 qx[1:-1] += offsets[j] * nx
                 qy[1:-1] += offsets[j] * ny
-                slow = _polyline_clearance(qx, qy, g.occupied, 3.0, 0.0)
+                slow = polyline_clearance(qx, qy, g.occupied, 3.0, 0.0)
                 assert fast[j] == pytest.approx(slow, abs=1e-12)
     # paths with no interior vertex to move: every copy is the path itself, capped at reach
     out = noisy_polyline_clearances(np.zeros((3, 3), bool), np.array([[0, 0], [0, 1]]), np.zeros((3, 0)), 1.0)
