@@ -1,7 +1,9 @@
 """Timings of the random-map study (issue 9, target 5).
 
 Measures, each as the median of ``--repeats`` runs (wall clock, the machine
-as it is; say how loaded it was when quoting):
+as it is; say how loaded it was when quoting), with the CPU seconds the run
+used (this process plus its finished worker processes; on a shared machine
+the wall time of a pool run is about CPU / free cores):
 
 * the default study (``safenav.study.DEFAULT_STUDY``: 1,000 maps x 5
   queries x 18 settings x 6 noise levels x 5 robot radii), in this process
@@ -21,6 +23,7 @@ Run::
 
 import argparse
 import os
+import resource
 import statistics
 import time
 
@@ -39,13 +42,20 @@ def _kw(extra=None):
     return p
 
 
+def _cpu():
+    own = resource.getrusage(resource.RUSAGE_SELF)
+    kids = resource.getrusage(resource.RUSAGE_CHILDREN)  # pool workers, once shut down
+    return own.ru_utime + own.ru_stime + kids.ru_utime + kids.ru_stime
+
+
 def timed(n_maps, repeats, **kw):
-    times = []
+    times, cpus = [], []
     for _ in range(repeats):
-        t0 = time.perf_counter()
+        t0, c0 = time.perf_counter(), _cpu()
         df = study.sweep(n_maps, 5, progress=False, **kw)
         times.append(time.perf_counter() - t0)
-    return statistics.median(times), times, df
+        cpus.append(_cpu() - c0)
+    return statistics.median(times), times, statistics.median(cpus), df
 
 
 def main():
@@ -63,29 +73,30 @@ def main():
     rows = []
     for label, extra in (("default study", None), ("old-size study", OLD_SIZE)):
         if not a.skip_serial:
-            med, times, df = timed(a.maps, a.repeats, executor="serial", **_kw(extra))
-            rows.append((label, "1 process", a.maps, len(df), med, times))
-        med, times, df = timed(a.maps, a.repeats, executor=None, workers=a.workers, **_kw(extra))
-        rows.append((label, f"{a.workers} workers", a.maps, len(df), med, times))
+            med, times, cpu, df = timed(a.maps, a.repeats, executor="serial", **_kw(extra))
+            rows.append((label, "1 process", a.maps, len(df), med, times, cpu))
+        med, times, cpu, df = timed(a.maps, a.repeats, executor=None, workers=a.workers, **_kw(extra))
+        rows.append((label, f"{a.workers} workers", a.maps, len(df), med, times, cpu))
     if a.big:
-        med, times, df = timed(10 * a.maps, 1, executor=None, workers=a.workers, **_kw())
-        rows.append(("10x study", f"{a.workers} workers", 10 * a.maps, len(df), med, times))
+        med, times, cpu, df = timed(10 * a.maps, 1, executor=None, workers=a.workers, **_kw())
+        rows.append(("10x study", f"{a.workers} workers", 10 * a.maps, len(df), med, times, cpu))
     if a.dask:
         import distributed
 
         ref = study.sweep(100, 5, progress=False, executor="serial", **_kw()).drop(columns="time_s")
         with distributed.LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
                                       dashboard_address=None) as cluster, distributed.Client(cluster) as client:
-            med, times, df = timed(100, a.repeats, executor=client.get_executor(), chunk_size=10, **_kw())
+            med, times, _, df = timed(100, a.repeats, executor=client.get_executor(), chunk_size=10, **_kw())
         same = df.drop(columns="time_s").equals(ref)
         rows.append(("dask LocalCluster, 100 maps", f"{a.workers} workers (rows equal: {same})", 100,
-                     len(df), med, times))
+                     len(df), med, times, float("nan")))
     print(f"load average after: {os.getloadavg()}")
-    print("| study | how | maps | rows | median s | runs (s) | target |")
-    print("|---|---|---|---|---|---|---|")
-    for label, how, n, nrows, med, times in rows:
+    print("| study | how | maps | rows | median s | runs (s) | CPU s (median) | CPU ms per map | target |")
+    print("|---|---|---|---|---|---|---|---|---|")
+    for label, how, n, nrows, med, times, cpu in rows:
         target = {"default study": "<= 10 s on 2 cores", "10x study": "about 60 s"}.get(label, "")
-        print(f"| {label} | {how} | {n} | {nrows} | {med:.1f} | {', '.join(f'{t:.1f}' for t in times)} | {target} |")
+        print(f"| {label} | {how} | {n} | {nrows} | {med:.1f} | {', '.join(f'{t:.1f}' for t in times)} "
+              f"| {cpu:.1f} | {1000 * cpu / n:.1f} | {target} |")
 
 
 if __name__ == "__main__":

@@ -42,6 +42,11 @@ means a closed passage; a map that admits no such query is redrawn (column
 ``redraws``).  Each map is seeded from ``(seed, map_id)`` alone, so the rows
 do not depend on the executor or the chunking.
 
+The rows of one map come from :func:`safenav.study_maps.map_rows` (one
+planner per setting, and one compiled call of
+:func:`safenav.montecarlo.path_statistics` for the clearances and the whole
+sigma x radius Monte Carlo of every path of the map); :func:`sweep` runs
+chunks of maps on an executor, caches them and assembles the table.
 The statistics (paired comparisons, bootstrap intervals, the sensitivity
 table and the verdict) are in :mod:`safenav.study_stats`;
 :func:`reproduce_tables` recomputes every committed study table.
