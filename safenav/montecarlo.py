@@ -56,18 +56,10 @@ _SLACK = 1e-9  # far above the rounding error of a distance of a few cells (~1e-
 
 # ------------------------------------------------------------- geometry kernels
 @njit(cache=True, nogil=True)
-def segment_square_distance(ax, ay, bx, by, cx, cy):
-    """Distance from segment a-b to the unit square centred on (cx, cy) (0.0 when they meet)."""
-    x0 = cx - 0.5
-    x1 = cx + 0.5
-    y0 = cy - 0.5
-    y1 = cy + 0.5
-    dx = bx - ax
-    dy = by - ay
-    # Liang-Barsky: does the segment meet the square?
+def _meets_square(ax, ay, dx, dy, x0, x1, y0, y1):
+    """Whether the segment from (ax, ay) by (dx, dy) meets the box [x0, x1] x [y0, y1] (Liang-Barsky)."""
     t0 = 0.0
     t1 = 1.0
-    hit = True
     for k in range(4):
         if k == 0:
             p, q = -dx, ax - x0
@@ -79,23 +71,26 @@ def segment_square_distance(ax, ay, bx, by, cx, cy):
             p, q = dy, y1 - ay
         if p == 0.0:
             if q < 0.0:
-                hit = False
-                break
+                return False
         else:
             t = q / p
             if p < 0.0:
                 if t > t1:
-                    hit = False
-                    break
+                    return False
                 t0 = max(t0, t)
             else:
                 if t < t0:
-                    hit = False
-                    break
+                    return False
                 t1 = min(t1, t)
-    if hit:
-        return 0.0
-    # Disjoint convex sets: the nearest pair has a vertex of one of them.
+    return True
+
+
+@njit(cache=True, nogil=True)
+def _apart_distance(ax, ay, bx, by, dx, dy, x0, x1, y0, y1):
+    """Distance from a segment to a box it does not meet.
+
+    Disjoint convex sets: the nearest pair has a vertex of one of them.
+    """
     best = np.inf
     for k in range(2):
         px = ax if k == 0 else bx
@@ -115,6 +110,20 @@ def segment_square_distance(ax, ay, bx, by, cx, cy):
         ey = ay + t * dy - qy
         best = min(best, ex * ex + ey * ey)
     return np.sqrt(best)
+
+
+@njit(cache=True, nogil=True)
+def segment_square_distance(ax, ay, bx, by, cx, cy):
+    """Distance from segment a-b to the unit square centred on (cx, cy) (0.0 when they meet)."""
+    x0 = cx - 0.5
+    x1 = cx + 0.5
+    y0 = cy - 0.5
+    y1 = cy + 0.5
+    dx = bx - ax
+    dy = by - ay
+    if _meets_square(ax, ay, dx, dy, x0, x1, y0, y1):
+        return 0.0
+    return _apart_distance(ax, ay, bx, by, dx, dy, x0, x1, y0, y1)
 
 
 @njit(cache=True, nogil=True)
@@ -153,7 +162,14 @@ def polyline_clearance(xs, ys, occupied, reach, stop):
                     bound = best + _SLACK
                     if ex * ex + ey * ey > bound * bound:
                         continue
-                    d = segment_square_distance(ax, ay, bx, by, float(i), float(j))
+                    if ex > _SLACK or ey > _SLACK:
+                        # bounding box and square apart by far more than any rounding: they
+                        # cannot meet, and the distance is computed exactly as
+                        # segment_square_distance computes it
+                        d = _apart_distance(ax, ay, bx, by, bx - ax, by - ay, float(i) - 0.5,
+                                            float(i) + 0.5, float(j) - 0.5, float(j) + 0.5)
+                    else:
+                        d = segment_square_distance(ax, ay, bx, by, float(i), float(j))
                     best = min(best, d)
         if best < stop:
             break
