@@ -208,6 +208,44 @@ def segment_clearances(xs, ys, occupied, cap):
     return out
 
 
+_MAX_LISTED = 1 << 22  # candidate-list entries per path, beyond which the plain window scan is used
+
+
+@njit(cache=True, nogil=True)
+def _list_candidates(xs, ys, s, occupied, cap, ci, cj, cd, at):
+    """The occupied squares within ``cap`` of base segment ``s``, nearest first; returns how many.
+
+    Written to ``ci, cj, cd`` (row, column, distance) from index ``at``.
+    """
+    rows, cols = occupied.shape
+    ax = xs[s]
+    ay = ys[s]
+    bx = xs[s + 1]
+    by = ys[s + 1]
+    r0 = max(int(math.floor(min(ax, bx) - cap - 0.5)), 0)
+    r1 = min(int(math.ceil(max(ax, bx) + cap + 0.5)), rows - 1)
+    c0 = max(int(math.floor(min(ay, by) - cap - 0.5)), 0)
+    c1 = min(int(math.ceil(max(ay, by) + cap + 0.5)), cols - 1)
+    k = at
+    for i in range(r0, r1 + 1):
+        for j in range(c0, c1 + 1):
+            if occupied[i, j]:
+                d = segment_square_distance(ax, ay, bx, by, float(i), float(j))
+                if d <= cap:
+                    # insertion sort: the lists are short
+                    q = k
+                    while q > at and cd[q - 1] > d:
+                        ci[q] = ci[q - 1]
+                        cj[q] = cj[q - 1]
+                        cd[q] = cd[q - 1]
+                        q -= 1
+                    ci[q] = i
+                    cj[q] = j
+                    cd[q] = d
+                    k += 1
+    return k - at
+
+
 @njit(cache=True, nogil=True)
 def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
     """Body clearance (capped at ``reach``) of each noisy copy of the polyline (>= 2 vertices).
@@ -220,7 +258,15 @@ def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
     point plus a convex combination of the two offset vectors), so the noisy
     segment is at least ``seg[s] - max(|o_s|, |o_s+1|)`` from every obstacle:
     segments whose bound is not below the best distance so far are skipped,
-    and once even ``seg[s] - max_i |o_i|`` is not, all later ones are.  Exact.
+    and once even ``seg[s] - max_i |o_i|`` is not, all later ones are.
+
+    The same holds square by square: the first time a segment is looked at,
+    the occupied squares within ``reach + max |offsets|`` of the base segment
+    are listed, nearest first; a noisy copy of the segment then looks at
+    them in that order until the base distance minus the offset bound
+    exceeds the best distance so far (by a margin far above rounding).  The
+    squares skipped cannot come nearer than the best distance, so the values
+    are those of a scan of every square (:func:`polyline_clearance`).  Exact.
     """
     m = offsets.shape[0]
     n = xs.shape[0]
@@ -229,6 +275,25 @@ def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
     sx = np.empty(2)
     sy = np.empty(2)
     ab = np.zeros(n)
+    big = 0.0
+    for k in range(m):
+        for i in range(offsets.shape[1]):
+            big = max(big, abs(offsets[k, i]))
+    cap = reach + big + _SLACK
+    # room for the candidate squares of each segment (its window at cap)
+    first = np.zeros(n, np.int64)
+    for s in range(n - 1):
+        h = abs(xs[s + 1] - xs[s]) + 2.0 * cap + 4.0
+        w = abs(ys[s + 1] - ys[s]) + 2.0 * cap + 4.0
+        first[s + 1] = first[s] + int(min(h, 1e9) * min(w, 1e9))
+        if first[s + 1] > _MAX_LISTED:
+            break
+    listed = n > 1 and first[n - 1] <= _MAX_LISTED
+    size = first[n - 1] if listed else 0
+    ci = np.empty(size, np.int64)
+    cj = np.empty(size, np.int64)
+    cd = np.empty(size)
+    count = np.full(n, -1, np.int64)  # -1: not listed yet
     for k in range(m):
         maxo = 0.0
         for i in range(1, n - 1):
@@ -239,7 +304,8 @@ def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
             s = order[q]
             if seg[s] - maxo >= best:
                 break
-            if seg[s] - max(ab[s], ab[s + 1]) >= best:
+            amax = max(ab[s], ab[s + 1])
+            if seg[s] - amax >= best:
                 continue
             # the moved ends of segment s (only the segments looked at need them)
             for e in range(2):
@@ -251,8 +317,36 @@ def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
                 else:
                     sx[e] = xs[i]
                     sy[e] = ys[i]
-            d = polyline_clearance(sx, sy, occupied, best, stop)
-            best = min(best, d)
+            if not listed:
+                d = polyline_clearance(sx, sy, occupied, best, stop)
+                best = min(best, d)
+            else:
+                if count[s] < 0:
+                    count[s] = _list_candidates(xs, ys, s, occupied, cap, ci, cj, cd, first[s])
+                ax = sx[0]
+                ay = sy[0]
+                bx = sx[1]
+                by = sy[1]
+                lx = min(ax, bx)
+                hx = max(ax, bx)
+                ly = min(ay, by)
+                hy = max(ay, by)
+                for c in range(first[s], first[s] + count[s]):
+                    if cd[c] - amax > best + _SLACK:
+                        break  # this square and every later one are farther than best
+                    fi = float(ci[c])
+                    fj = float(cj[c])
+                    ex = max(fi - 0.5 - hx, 0.0, lx - fi - 0.5)
+                    ey = max(fj - 0.5 - hy, 0.0, ly - fj - 0.5)
+                    bound = best + _SLACK
+                    if ex * ex + ey * ey > bound * bound:
+                        continue
+                    if ex > _SLACK or ey > _SLACK:
+                        d = _apart_distance(ax, ay, bx, by, bx - ax, by - ay, fi - 0.5, fi + 0.5,
+                                            fj - 0.5, fj + 0.5)
+                    else:
+                        d = segment_square_distance(ax, ay, bx, by, fi, fj)
+                    best = min(best, d)
             if best < stop:
                 break
         out[k] = best

@@ -86,3 +86,33 @@ def test_path_statistics_edge_cases():
     assert st.body.tolist() == [2.5] and st.collided.shape == (1, 0)  # no radius: no draw needed
     with pytest.raises(ValueError, match="needs 8 normals"):
         path_statistics(occ, dist, [path], np.zeros(3), sigmas_cells=[0.2], limits=[1.0], n_samples=4)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_noisy_copies_equal_a_scan_of_every_square(seed):
+    """The segment and square skips of the Monte Carlo kernel change no value (compared exactly)."""
+    from safenav.montecarlo import noisy_sorted_clearances, polyline_clearance, segment_clearances, unit_normals
+
+    grid = sn.random_map((30, 30), density=0.3, seed=seed)
+    rng = np.random.default_rng(seed)
+    for s, t in sn.random_queries(grid, 3, min_distance=8, seed=seed):
+        for k in (0, 1):
+            plan = sn.astar(sn.inflate(grid, layers=k), s, t, on_virtual="escape")
+            if not plan.found or len(plan.path) < 3:
+                continue
+            xs, ys = plan.path[:, 0].astype(float), plan.path[:, 1].astype(float)
+            offsets = rng.standard_normal((40, len(xs) - 2)) * rng.choice([0.05, 0.3, 1.0])
+            for reach, stop in ((2.5, 0.0), (1.7, 0.4)):
+                seg = segment_clearances(xs, ys, grid.occupied, reach + np.abs(offsets).max())
+                fast = noisy_sorted_clearances(xs, ys, seg, np.argsort(seg, kind="stable"), offsets,
+                                               grid.occupied, reach, stop)
+                nx, ny = unit_normals(xs, ys)
+                for j in range(len(offsets)):
+                    qx, qy = xs.copy(), ys.copy()
+                    qx[1:-1] += offsets[j] * nx[1:-1]
+                    qy[1:-1] += offsets[j] * ny[1:-1]
+                    slow = polyline_clearance(qx, qy, grid.occupied, reach, 0.0)
+                    if slow >= stop:
+                        assert fast[j] == slow          # exact in [stop, reach]
+                    else:
+                        assert fast[j] < stop           # below stop: some value below stop
