@@ -47,6 +47,7 @@ __all__ = [
     "polyline_clearance",
     "segment_clearances",
     "segment_square_distance",
+    "stable_argsort",
     "unit_normals",
 ]
 
@@ -354,6 +355,59 @@ def noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop):
 
 
 @njit(cache=True, nogil=True)
+def stable_argsort(values):
+    """``np.argsort(values, kind="stable")`` for a 1-D float array (compiles far faster in numba).
+
+    Insertion sort of runs of 16, then bottom-up merges; ties keep their
+    order, so the result is the unique stable order, that of NumPy.
+
+    >>> import numpy as np
+    >>> v = np.array([2.0, 1.0, 2.0, 0.5, 1.0])
+    >>> stable_argsort(v).tolist(), np.argsort(v, kind="stable").tolist()
+    ([3, 1, 4, 0, 2], [3, 1, 4, 0, 2])
+    """
+    n = values.shape[0]
+    idx = np.arange(n)
+    run = 16
+    for lo in range(0, n, run):
+        for i in range(lo + 1, min(lo + run, n)):
+            x = idx[i]
+            j = i
+            while j > lo and values[idx[j - 1]] > values[x]:
+                idx[j] = idx[j - 1]
+                j -= 1
+            idx[j] = x
+    tmp = np.empty(n, np.int64)
+    width = run
+    while width < n:
+        for lo in range(0, n, 2 * width):
+            mid = min(lo + width, n)
+            hi = min(lo + 2 * width, n)
+            i = lo
+            j = mid
+            k = lo
+            while i < mid and j < hi:
+                if values[idx[j]] < values[idx[i]]:  # the left one first on ties
+                    tmp[k] = idx[j]
+                    j += 1
+                else:
+                    tmp[k] = idx[i]
+                    i += 1
+                k += 1
+            while i < mid:
+                tmp[k] = idx[i]
+                i += 1
+                k += 1
+            while j < hi:
+                tmp[k] = idx[j]
+                j += 1
+                k += 1
+        idx, tmp = tmp, idx
+        width *= 2
+    return idx
+
+
+@njit(cache=True, nogil=True)
 def pairwise_sum(a):
     """Sum of a 1-D float array in NumPy's order (pairwise, blocks of 8), so ``a.mean()`` to the bit.
 
@@ -400,7 +454,7 @@ def _noisy_of_path(xs, ys, offsets, occupied, reach, stop):
             big = max(big, abs(offsets[k, i]))
     cap = reach + big if offsets.size else reach
     seg = segment_clearances(xs, ys, occupied, cap)
-    order = np.argsort(seg, kind="mergesort")  # stable, as numpy's kind="stable"
+    order = stable_argsort(seg)  # as robot.noisy_polyline_clearances: np.argsort(kind="stable")
     return noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, reach, stop)
 
 

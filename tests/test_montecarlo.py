@@ -116,3 +116,12 @@ def test_noisy_copies_equal_a_scan_of_every_square(seed):
                         assert fast[j] == slow          # exact in [stop, reach]
                     else:
                         assert fast[j] < stop           # below stop: some value below stop
+
+
+def test_stable_argsort_is_numpys_stable_order():
+    from safenav.montecarlo import stable_argsort
+
+    rng = np.random.default_rng(5)
+    for n in list(range(0, 70)) + [127, 128, 129, 1000]:
+        for v in (rng.random(n), rng.integers(0, 4, n).astype(float)):  # many ties in the second
+            assert np.array_equal(stable_argsort(v), np.argsort(v, kind="stable")), n
