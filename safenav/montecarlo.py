@@ -6,10 +6,12 @@ the polyline through its cell centres, contact is a collision) and one
 batched call, :func:`path_statistics`, that evaluates every path of one map
 of the study at once: centre clearances, exact body clearance, and the
 collision fraction of every noise level x robot radius on one block of
-standard normal draws per path.  It computes, number for number, what the
-per-path functions of :mod:`safenav.robot` compute (same operations in the
-same order, so the same floating-point values), without the Python around
-each path.
+standard normal draws per path.  It gives, bit for bit, what the per-path
+functions of :mod:`safenav.robot` gave one path at a time, without the
+Python around each path: every distance is computed by the same operations,
+the order the segments are visited in is the same, and the squares it skips
+are farther than the best distance so far by a margin (``1e-9`` cells) far
+above any rounding, so they cannot change a minimum.
 
 All functions take arrays already validated (``occupied`` a boolean grid,
 paths valid on it); use :mod:`safenav.robot` for checked inputs.

@@ -43,6 +43,7 @@ import numbers
 from dataclasses import dataclass
 
 import numpy as np
+
 from .errors import InvalidOptionError, InvalidQueryError
 from .grid import require_grid
 from .metrics import as_path
