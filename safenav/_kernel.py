@@ -35,7 +35,7 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from numba.extending import overload
 
 from ._moves import DC, DR, ctz
-from ._openlist import open_init, open_pop, open_push
+from ._openlist import open_init, open_pop, open_push, prefetch
 
 __all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
            "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path"]
@@ -290,6 +290,16 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         if size > cap or ssize > scap:  # room for the eight pushes of one expansion
             return 2, size, ssize, expanded, np.empty((0, 2), np.int64), 0
         pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
+        if size > 0:  # the heap's new root is likely next: start loading its cells
+            nk = hn[0]
+            nu = (nk >> 32) * cols_p + (nk & 0xFFFFFFFF)
+            prefetch(mask, U(nu))
+            prefetch(state, U(nu - cols_p))
+            prefetch(state, U(nu))
+            prefetch(state, U(nu + cols_p))
+            prefetch(g, U(nu - cols_p))
+            prefetch(g, U(nu))
+            prefetch(g, U(nu + cols_p))
         ur = pk >> 32
         uc = pk & 0xFFFFFFFF
         u = ur * cols_p + uc

@@ -47,13 +47,39 @@ Examples
 """
 
 import numpy as np
-from numba import njit
+from llvmlite import ir
+from numba import njit, types
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
+from numba.core import cgutils
+from numba.extending import intrinsic
 
-__all__ = ["FAST", "open_init", "open_pop", "open_push"]
+__all__ = ["FAST", "open_init", "open_pop", "open_push", "prefetch"]
 
 #: Compile options of the helpers (see the module docstring for ``_nrt``).
 FAST = {"cache": True, "nogil": True, "_nrt": False}
+
+
+@intrinsic
+def prefetch(typingctx, arr, i):
+    """Hint the CPU to load ``arr[i]`` into the cache (no effect on results; compiled code only).
+
+    ``i`` need not be a valid index: a prefetch never faults.
+    """
+    sig = types.void(arr, i)
+
+    def codegen(context, builder, signature, args):
+        ary = context.make_array(signature.args[0])(context, builder, args[0])
+        byte_ptr = ir.IntType(8).as_pointer()
+        ptr = builder.bitcast(builder.gep(ary.data, [args[1]]), byte_ptr)
+        i32 = ir.IntType(32)
+        fn = cgutils.get_or_insert_function(
+            builder.module, ir.FunctionType(ir.VoidType(), [byte_ptr, i32, i32, i32]),
+            "llvm.prefetch.p0i8")
+        # read, high temporal locality, data cache
+        builder.call(fn, [ptr, ir.Constant(i32, 0), ir.Constant(i32, 3), ir.Constant(i32, 1)])
+        return context.get_dummy_value()
+
+    return sig, codegen
 
 
 @njit(**FAST)
