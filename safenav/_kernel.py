@@ -23,7 +23,11 @@ stamp`` means "g[v] valid, open", ``stamp + 1`` "closed", anything else
 ``int32``), and the open list's arrays.  When the open list is full the kernel
 returns status 2 with its sizes; the caller enlarges the arrays and calls
 again with ``resume`` to carry on where it stopped.  Open-list entries hold
-``(row << 32) | col``, so an expansion needs no division.  Hot arrays are
+``(row << 32) | (back << 29) | col``, so an expansion needs no division, and
+``back``, the move to the parent (closed: never worth a look), is dropped from
+the cell's moves.  While a node is expanded, the cells of the heap's next root
+are prefetched (:func:`safenav._openlist.prefetch`), which hides much of the
+memory latency on large maps.  Hot arrays are
 indexed with ``uint64`` (``U(i)``): numba then emits no negative-index
 wrap-around code, which measurably speeds up the loops (the indices are never
 negative).
@@ -271,6 +275,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
     gc = goal - gr * cols_p
     closed = stamp + 1
     unit_f = float(unit)
+    # entries hold (row << 32) | (back << 29) | col, ``back`` the move to the parent (closed,
+    # so never worth a look); on maps 2**29 columns wide or more, (row << 32) | col
+    narrow = cols_p < (1 << 29)
+    cmask = 0x1FFFFFFF if narrow else 0xFFFFFFFF
+    bmask = 7 if narrow else 0
     size, ssize, expanded = resume
     if size < 0:
         g[U(start)] = unit - unit
@@ -280,7 +289,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         sc = start - sr * cols_p
         hf[0] = _heuristic(hkind, abs(sr - gr), abs(sc - gc), unit, diag, unit_f)
         hg[0] = unit - unit
-        hn[0] = (sr << 32) | sc  # entries hold (row << 32) | col
+        hn[0] = (sr << 32) | sc  # the start: no parent (the first expansion uses every move)
         size = 1
         ssize = 0
         expanded = 0
@@ -292,7 +301,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
         if size > 0:  # the heap's new root is likely next: start loading its cells
             nk = hn[0]
-            nu = (nk >> 32) * cols_p + (nk & 0xFFFFFFFF)
+            nu = (nk >> 32) * cols_p + (nk & cmask)
             prefetch(mask, U(nu))
             prefetch(state, U(nu - cols_p))
             prefetch(state, U(nu))
@@ -301,7 +310,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
             prefetch(g, U(nu))
             prefetch(g, U(nu + cols_p))
         ur = pk >> 32
-        uc = pk & 0xFFFFFFFF
+        uc = pk & cmask
         u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
             continue  # stale entry
@@ -310,7 +319,8 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         if u == goal:
             status = 1
             break
-        m = np.int64(mask[U(u)])
+        # the legal moves but the one back to the parent (none from the start)
+        m = np.int64(mask[U(u)]) & ~(np.int64(narrow and expanded > 1) << ((pk >> 29) & 7))
         while m:  # the legal moves, in the order of their bits
             d = ctz(m)
             m &= m - 1
@@ -328,7 +338,8 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
             vr = ur + DR[d]
             vc = uc + DC[d]
             f = gv + _heuristic(hkind, abs(vr - gr), abs(vc - gc), unit, diag, unit_f)
-            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv, (vr << 32) | vc)
+            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv,
+                                    (vr << 32) | (((d ^ 2) & bmask) << 29) | vc)
     if status == 0:
         return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
     path, diagonals = trace_path(parent, start, goal, cols_p)
