@@ -23,9 +23,11 @@ stamp`` means "g[v] valid, open", ``stamp + 1`` "closed", anything else
 ``int32``), and the open list's arrays.  When the open list is full the kernel
 returns status 2 with its sizes; the caller enlarges the arrays and calls
 again with ``resume`` to carry on where it stopped.  Open-list entries hold
-``(row << 32) | (back << 29) | col``, so an expansion needs no division, and
-``back``, the move to the parent (closed: never worth a look), is dropped from
-the cell's moves.  While a node is expanded, the cells of the heap's next root
+``(row << 32) | (skip << 24) | col``, so an expansion needs no division, and
+``skip`` holds the moves that cannot lower any ``g`` (on unweighted grids,
+those to cells the parent reaches in one step, :func:`_done_moves`; on
+weighted ones, the move back to the parent): they are not looked at.
+Skipping them changes nothing but the time.  While a node is expanded, the cells of the heap's next root
 are prefetched (:func:`safenav._openlist.prefetch`), which hides much of the
 memory latency on large maps.  Hot arrays are
 indexed with ``uint64`` (``U(i)``): numba then emits no negative-index
@@ -45,6 +47,32 @@ __all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
            "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path"]
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
+
+
+def _done_moves():
+    """``_DONE[(d << 8) | mask_p]``: the moves of a cell ``u`` entered by move ``d`` from
+    ``p`` (legal moves ``mask_p``) that cannot lower any ``g`` once ``p`` is expanded.
+
+    The move back to ``p``, and every move to a cell ``v`` that ``p`` reaches in one
+    legal step: ``g(v) <= g(p) + cost(p, v) <= g(p) + cost(p, u) + cost(u, v)`` (a
+    step costs 1 or sqrt 2, and sqrt 2 < 2), so the kernel would skip them anyway.
+    Valid for unweighted grids only.
+    """
+    done = np.zeros(8 * 256, np.uint8)
+    step = {(int(DR[e]), int(DC[e])): e for e in range(8)}
+    for d in range(8):
+        for mp in range(256):
+            bits = 0
+            for e in range(8):
+                t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))
+                if t == (0, 0) or (t in step and mp >> step[t] & 1):
+                    bits |= 1 << e
+            done[(d << 8) | mp] = bits
+    done.setflags(write=False)
+    return done
+
+
+_DONE = _done_moves()
 
 
 def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
@@ -275,11 +303,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
     gc = goal - gr * cols_p
     closed = stamp + 1
     unit_f = float(unit)
-    # entries hold (row << 32) | (back << 29) | col, ``back`` the move to the parent (closed,
-    # so never worth a look); on maps 2**29 columns wide or more, (row << 32) | col
-    narrow = cols_p < (1 << 29)
-    cmask = 0x1FFFFFFF if narrow else 0xFFFFFFFF
-    bmask = 7 if narrow else 0
+    # entries hold (row << 32) | (skip << 24) | col, ``skip`` the moves not worth a look
+    # (see _done_moves); on maps 2**24 columns wide or more, (row << 32) | col
+    narrow = cols_p < (1 << 24)
+    cmask = 0xFFFFFF if narrow else 0xFFFFFFFF
+    smask = 0xFF if narrow else 0
     size, ssize, expanded = resume
     if size < 0:
         g[U(start)] = unit - unit
@@ -319,8 +347,8 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         if u == goal:
             status = 1
             break
-        # the legal moves but the one back to the parent (none from the start)
-        m = np.int64(mask[U(u)]) & ~(np.int64(narrow and expanded > 1) << ((pk >> 29) & 7))
+        mu = np.int64(mask[U(u)])
+        m = mu & ~((pk >> 24) & smask)  # the legal moves but those not worth a look
         while m:  # the legal moves, in the order of their bits
             d = ctz(m)
             m &= m - 1
@@ -337,9 +365,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
             state[U(v)] = stamp
             vr = ur + DR[d]
             vc = uc + DC[d]
+            # what v need not look at: the move back here, and (unweighted) the cells u reaches
+            skip = np.int64(1) << (d ^ 2) if use_weights else np.int64(_DONE[U((d << 8) | mu)])
             f = gv + _heuristic(hkind, abs(vr - gr), abs(vc - gc), unit, diag, unit_f)
             size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv,
-                                    (vr << 32) | (((d ^ 2) & bmask) << 29) | vc)
+                                    (vr << 32) | ((skip & smask) << 24) | vc)
     if status == 0:
         return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
     path, diagonals = trace_path(parent, start, goal, cols_p)
