@@ -10,8 +10,9 @@ import numpy as np
 from numba import njit
 from numba import uint64 as U
 
-from safenav._kernel import trace_path
+from safenav._kernel import DONE_MOVES, trace_path
 from safenav._moves import DC, DR, ctz
+from safenav._openlist import prefetch
 
 __all__ = ["astar_inlined"]
 
@@ -119,8 +120,18 @@ def astar_inlined(mask, cols_p, start, goal, hkind, unit, diag,
                 hn[U(i)] = ln
         else:
             break
+        if size > 0:  # the heap's new root is likely next: start loading its cells
+            nk = hn[0]
+            nu = (nk >> 32) * cols_p + (nk & 0xFFFFFF)
+            prefetch(mask, U(nu))
+            prefetch(state, U(nu - cols_p))
+            prefetch(state, U(nu))
+            prefetch(state, U(nu + cols_p))
+            prefetch(g, U(nu - cols_p))
+            prefetch(g, U(nu))
+            prefetch(g, U(nu + cols_p))
         ur = pk >> 32
-        uc = pk & 0xFFFFFFFF
+        uc = pk & 0xFFFFFF  # entries hold (row << 32) | (skip << 24) | col
         u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
             continue  # stale entry
@@ -129,7 +140,8 @@ def astar_inlined(mask, cols_p, start, goal, hkind, unit, diag,
         if u == goal:
             status = 1
             break
-        m = np.int64(mask[U(u)])
+        mu = np.int64(mask[U(u)])
+        m = mu & ~((pk >> 24) & 0xFF)  # the legal moves but those not worth a look
         while m:  # the legal moves, in the order of their bits
             d = ctz(m)
             m &= m - 1
@@ -145,7 +157,7 @@ def astar_inlined(mask, cols_p, start, goal, hkind, unit, diag,
             state[U(v)] = stamp
             vr = ur + DR[d]
             vc = uc + DC[d]
-            pv = (vr << 32) | vc
+            pv = (vr << 32) | (np.int64(DONE_MOVES[U((d << 8) | mu)]) << 24) | vc
             f = gv + _heuristic_fixed(vr, vc, gr, gc, hkind, unit, diag, unit_f)
             # at least as good as the best open entry (the stack's top and the heap's
             # root; the root is a sentinel when the heap is empty): onto the LIFO stack

@@ -25,7 +25,7 @@ returns status 2 with its sizes; the caller enlarges the arrays and calls
 again with ``resume`` to carry on where it stopped.  Open-list entries hold
 ``(row << 32) | (skip << 24) | col``, so an expansion needs no division, and
 ``skip`` holds the moves that cannot lower any ``g`` (on unweighted grids,
-those to cells the parent reaches in one step, :func:`_done_moves`; on
+those to cells the parent reaches in one step, :func:`done_moves`; on
 weighted ones, the move back to the parent): they are not looked at.
 Skipping them changes nothing but the time.  While a node is expanded, the cells of the heap's next root
 are prefetched (:func:`safenav._openlist.prefetch`), which hides much of the
@@ -44,35 +44,56 @@ from ._moves import DC, DR, ctz
 from ._openlist import open_init, open_pop, open_push, prefetch
 
 __all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
-           "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path"]
+           "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path",
+           "done_moves", "DONE_MOVES"]
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
 
 
-def _done_moves():
-    """``_DONE[(d << 8) | mask_p]``: the moves of a cell ``u`` entered by move ``d`` from
-    ``p`` (legal moves ``mask_p``) that cannot lower any ``g`` once ``p`` is expanded.
+def done_moves():
+    """The moves a cell need not look at, by how it was entered (unweighted grids).
 
-    The move back to ``p``, and every move to a cell ``v`` that ``p`` reaches in one
-    legal step: ``g(v) <= g(p) + cost(p, v) <= g(p) + cost(p, u) + cost(u, v)`` (a
-    step costs 1 or sqrt 2, and sqrt 2 < 2), so the kernel would skip them anyway.
-    Valid for unweighted grids only.
+    When ``u`` is expanded after being entered from ``p`` by move ``d``, every
+    move of ``u`` to a cell ``v`` that ``p`` reaches in one legal step (or to
+    ``p`` itself) cannot lower ``g(v)``: ``p`` was expanded first, so ``g(v) <=
+    g(p) + cost(p, v) <= g(p) + cost(p, u) + cost(u, v) = g(u) + cost(u, v)``
+    (a step costs 1 or sqrt 2, and sqrt 2 < 2, also in the fixed-point units).
+    The kernel would find ``g(v)`` no larger and skip the move; leaving those
+    moves out changes nothing but the time.
+
+    Returns
+    -------
+    ndarray of uint8, shape (2048,)
+        Entry ``(d << 8) | mask_p``, ``mask_p`` the legal moves of ``p`` (bits as
+        in :mod:`safenav._moves`): the bits of the moves of ``u`` to leave out.
+
+    Examples
+    --------
+    Entered going east (move 1) from a cell with every move legal: north,
+    south, west, south-west and north-west need no look.
+
+    >>> f"{done_moves()[(1 << 8) | 0xFF]:08b}"
+    '11001101'
+    >>> f"{done_moves()[(1 << 8) | 0x00]:08b}"  # p had no other move: only back to p
+    '00001000'
     """
-    done = np.zeros(8 * 256, np.uint8)
+    mp = np.arange(256)
+    done = np.zeros((8, 256), np.uint8)
     step = {(int(DR[e]), int(DC[e])): e for e in range(8)}
     for d in range(8):
-        for mp in range(256):
-            bits = 0
-            for e in range(8):
-                t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))
-                if t == (0, 0) or (t in step and mp >> step[t] & 1):
-                    bits |= 1 << e
-            done[(d << 8) | mp] = bits
+        for e in range(8):
+            t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))
+            if t == (0, 0):
+                done[d] |= np.uint8(1 << e)
+            elif t in step:
+                done[d] |= (((mp >> step[t]) & 1) << e).astype(np.uint8)
+    done = done.ravel()
     done.setflags(write=False)
     return done
 
 
-_DONE = _done_moves()
+#: :func:`done_moves`, computed once (a compile-time constant of the kernels).
+DONE_MOVES = done_moves()
 
 
 def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
@@ -304,7 +325,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
     closed = stamp + 1
     unit_f = float(unit)
     # entries hold (row << 32) | (skip << 24) | col, ``skip`` the moves not worth a look
-    # (see _done_moves); on maps 2**24 columns wide or more, (row << 32) | col
+    # (see done_moves); on maps 2**24 columns wide or more, (row << 32) | col
     narrow = cols_p < (1 << 24)
     cmask = 0xFFFFFF if narrow else 0xFFFFFFFF
     smask = 0xFF if narrow else 0
@@ -366,7 +387,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
             vr = ur + DR[d]
             vc = uc + DC[d]
             # what v need not look at: the move back here, and (unweighted) the cells u reaches
-            skip = np.int64(1) << (d ^ 2) if use_weights else np.int64(_DONE[U((d << 8) | mu)])
+            skip = np.int64(1) << (d ^ 2) if use_weights else np.int64(DONE_MOVES[U((d << 8) | mu)])
             f = gv + _heuristic(hkind, abs(vr - gr), abs(vc - gc), unit, diag, unit_f)
             size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv,
                                     (vr << 32) | ((skip & smask) << 24) | vc)
