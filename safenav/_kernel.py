@@ -27,12 +27,12 @@ again with ``resume`` to carry on where it stopped.  Open-list entries hold
 ``skip`` holds the moves that cannot lower any ``g`` (on unweighted grids,
 those to cells the parent reaches in one step, :func:`done_moves`; on
 weighted ones, the move back to the parent): they are not looked at.
-Skipping them changes nothing but the time.  While a node is expanded, the cells of the heap's next root
-are prefetched (:func:`safenav._openlist.prefetch`), which hides much of the
-memory latency on large maps.  Hot arrays are
-indexed with ``uint64`` (``U(i)``): numba then emits no negative-index
-wrap-around code, which measurably speeds up the loops (the indices are never
-negative).
+Skipping them changes nothing but the time.  While a node is expanded, the
+cells of the heap's next root are prefetched
+(:func:`safenav._openlist.prefetch`), which hides much of the memory latency
+on large maps.  Hot arrays are indexed with ``uint64`` (``U(i)``): numba then
+emits no negative-index wrap-around code, which measurably speeds up the
+loops (the indices are never negative).
 """
 
 import numpy as np
