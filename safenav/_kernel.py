@@ -23,10 +23,16 @@ stamp`` means "g[v] valid, open", ``stamp + 1`` "closed", anything else
 ``int32``), and the open list's arrays.  When the open list is full the kernel
 returns status 2 with its sizes; the caller enlarges the arrays and calls
 again with ``resume`` to carry on where it stopped.  Open-list entries hold
-``(row << 32) | col``, so an expansion needs no division.  Hot arrays are
-indexed with ``uint64`` (``U(i)``): numba then emits no negative-index
-wrap-around code, which measurably speeds up the loops (the indices are never
-negative).
+``(row << 32) | (skip << 24) | col``, so an expansion needs no division, and
+``skip`` holds the moves that cannot lower any ``g`` (on unweighted grids,
+those to cells the parent reaches in one step, :func:`done_moves`; on
+weighted ones, the move back to the parent): they are not looked at.
+Skipping them changes nothing but the time.  While a node is expanded, the
+cells of the heap's next root are prefetched
+(:func:`safenav._openlist.prefetch`), which hides much of the memory latency
+on large maps.  Hot arrays are indexed with ``uint64`` (``U(i)``): numba then
+emits no negative-index wrap-around code, which measurably speeds up the
+loops (the indices are never negative).
 """
 
 import numpy as np
@@ -35,12 +41,59 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from numba.extending import overload
 
 from ._moves import DC, DR, ctz
-from ._openlist import open_init, open_pop, open_push
+from ._openlist import open_init, open_pop, open_push, prefetch
 
 __all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
-           "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path"]
+           "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path",
+           "done_moves", "DONE_MOVES"]
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
+
+
+def done_moves():
+    """The moves a cell need not look at, by how it was entered (unweighted grids).
+
+    When ``u`` is expanded after being entered from ``p`` by move ``d``, every
+    move of ``u`` to a cell ``v`` that ``p`` reaches in one legal step (or to
+    ``p`` itself) cannot lower ``g(v)``: ``p`` was expanded first, so ``g(v) <=
+    g(p) + cost(p, v) <= g(p) + cost(p, u) + cost(u, v) = g(u) + cost(u, v)``
+    (a step costs 1 or sqrt 2, and sqrt 2 < 2, also in the fixed-point units).
+    The kernel would find ``g(v)`` no larger and skip the move; leaving those
+    moves out changes nothing but the time.
+
+    Returns
+    -------
+    ndarray of uint8, shape (2048,)
+        Entry ``(d << 8) | mask_p``, ``mask_p`` the legal moves of ``p`` (bits as
+        in :mod:`safenav._moves`): the bits of the moves of ``u`` to leave out.
+
+    Examples
+    --------
+    Entered going east (move 1) from a cell with every move legal: north,
+    south, west, south-west and north-west need no look.
+
+    >>> f"{done_moves()[(1 << 8) | 0xFF]:08b}"
+    '11001101'
+    >>> f"{done_moves()[(1 << 8) | 0x00]:08b}"  # p had no other move: only back to p
+    '00001000'
+    """
+    mp = np.arange(256)
+    done = np.zeros((8, 256), np.uint8)
+    step = {(int(DR[e]), int(DC[e])): e for e in range(8)}
+    for d in range(8):
+        for e in range(8):
+            t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))
+            if t == (0, 0):
+                done[d] |= np.uint8(1 << e)
+            elif t in step:
+                done[d] |= (((mp >> step[t]) & 1) << e).astype(np.uint8)
+    done = done.ravel()
+    done.setflags(write=False)
+    return done
+
+
+#: :func:`done_moves`, computed once (a compile-time constant of the kernels).
+DONE_MOVES = done_moves()
 
 
 def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
@@ -271,6 +324,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
     gc = goal - gr * cols_p
     closed = stamp + 1
     unit_f = float(unit)
+    # entries hold (row << 32) | (skip << 24) | col, ``skip`` the moves not worth a look
+    # (see done_moves); on maps 2**24 columns wide or more, (row << 32) | col
+    narrow = cols_p < (1 << 24)
+    cmask = 0xFFFFFF if narrow else 0xFFFFFFFF
+    smask = 0xFF if narrow else 0
     size, ssize, expanded = resume
     if size < 0:
         g[U(start)] = unit - unit
@@ -280,7 +338,7 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         sc = start - sr * cols_p
         hf[0] = _heuristic(hkind, abs(sr - gr), abs(sc - gc), unit, diag, unit_f)
         hg[0] = unit - unit
-        hn[0] = (sr << 32) | sc  # entries hold (row << 32) | col
+        hn[0] = (sr << 32) | sc  # the start: no parent (the first expansion uses every move)
         size = 1
         ssize = 0
         expanded = 0
@@ -290,8 +348,18 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         if size > cap or ssize > scap:  # room for the eight pushes of one expansion
             return 2, size, ssize, expanded, np.empty((0, 2), np.int64), 0
         pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
+        if size > 0:  # the heap's new root is likely next: start loading its cells
+            nk = hn[0]
+            nu = (nk >> 32) * cols_p + (nk & cmask)
+            prefetch(mask, U(nu))
+            prefetch(state, U(nu - cols_p))
+            prefetch(state, U(nu))
+            prefetch(state, U(nu + cols_p))
+            prefetch(g, U(nu - cols_p))
+            prefetch(g, U(nu))
+            prefetch(g, U(nu + cols_p))
         ur = pk >> 32
-        uc = pk & 0xFFFFFFFF
+        uc = pk & cmask
         u = ur * cols_p + uc
         if state[U(u)] == closed or gu > g[U(u)]:
             continue  # stale entry
@@ -300,7 +368,8 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
         if u == goal:
             status = 1
             break
-        m = np.int64(mask[U(u)])
+        mu = np.int64(mask[U(u)])
+        m = mu & ~((pk >> 24) & smask)  # the legal moves but those not worth a look
         while m:  # the legal moves, in the order of their bits
             d = ctz(m)
             m &= m - 1
@@ -317,8 +386,11 @@ def astar_kernel(mask, weights, use_weights, cols_p, start, goal, hkind, unit, d
             state[U(v)] = stamp
             vr = ur + DR[d]
             vc = uc + DC[d]
+            # what v need not look at: the move back here, and (unweighted) the cells u reaches
+            skip = np.int64(1) << (d ^ 2) if use_weights else np.int64(DONE_MOVES[U((d << 8) | mu)])
             f = gv + _heuristic(hkind, abs(vr - gr), abs(vc - gc), unit, diag, unit_f)
-            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv, (vr << 32) | vc)
+            size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, f, gv,
+                                    (vr << 32) | ((skip & smask) << 24) | vc)
     if status == 0:
         return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
     path, diagonals = trace_path(parent, start, goal, cols_p)
