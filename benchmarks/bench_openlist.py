@@ -33,25 +33,26 @@ from safenav import _kernel
 
 
 def run(search, kernel, s, t):
-    search.stamp += 2
-    hf, hg, hn = search.heap
-    sf, sg, sn_ = search.stack
+    w = search.work  # the planner's work arrays (g, parent, state, open list) and stamp
+    w.stamp += 2
+    hf, hg, hn = w.heap
+    sf, sg, sn_ = w.stack
     while True:
         if kernel is _kernel.astar_kernel:
             out = kernel(search.mask, search.w, False, search.cols_p, s, t, search.hkind,
-                         search.unit, search.diag, search.g, search.parent, search.state,
-                         search.stamp, hf, hg, hn, sf, sg, sn_, (-1, 0, 0))
+                         search.unit, search.diag, w.g, w.parent, w.state,
+                         w.stamp, hf, hg, hn, sf, sg, sn_, (-1, 0, 0))
         else:
             out = kernel(search.mask, search.cols_p, s, t, search.hkind, search.unit,
-                         search.diag, search.g, search.parent, search.state, search.stamp,
+                         search.diag, w.g, w.parent, w.state, w.stamp,
                          hf, hg, hn, sf, sg, sn_, (-1, 0, 0))
         if out[0] != 2:
             return out[0], out[3], out[4]
-        search.heap = [np.empty(2 * len(a), a.dtype) for a in search.heap]
-        search.stack = [np.empty(2 * len(a), a.dtype) for a in search.stack]
-        search.stamp += 2  # start again on the larger arrays
-        hf, hg, hn = search.heap
-        sf, sg, sn_ = search.stack
+        w.heap = [np.empty(2 * len(a), a.dtype) for a in w.heap]
+        w.stack = [np.empty(2 * len(a), a.dtype) for a in w.stack]
+        w.stamp += 2  # start again on the larger arrays
+        hf, hg, hn = w.heap
+        sf, sg, sn_ = w.stack
 
 
 def main(argv=None):

@@ -375,6 +375,7 @@ def test_one_call_memory_goes_with_the_grid():
     sn.astar(g, start=(0, 0), goal=(29, 29))
     sn.shortest_path(g, start=(0, 0), goal=(29, 29))
     tables = weakref.ref(search._tables_of(g))
+    gc.collect()  # grids left in cycles by earlier tests go now, not below
     before = len(search._MAPS)
     del g
     gc.collect()
