@@ -90,6 +90,7 @@ _EXPORTS = {
     "max_safe_inflation": "bottleneck",
     "max_safe_radius": "bottleneck",
     "bottleneck_value": "bottleneck",
+    "bottleneck_values": "bottleneck",
     "InflationLimit": "bottleneck",
     "RadiusLimit": "bottleneck",
     # maps and the study

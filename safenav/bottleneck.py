@@ -6,7 +6,9 @@ that still leaves a path is the *bottleneck* (maximin) value of the
 obstacle-distance field: the best path maximises the smallest distance of
 any cell on it, and ``k`` rings block exactly the cells at distance ``<= k``.
 One Dijkstra-like search with a max-heap finds that value for all ``k`` at
-once, instead of one A* per ``k``.
+once, instead of one A* per ``k`` (:func:`bottleneck_value`); many queries on
+one map are answered together by one pass over the cells, widest first, that
+joins them into components (:func:`bottleneck_values`: the same values).
 
 The moves are the planner's: 8-connected, and without corner cutting a
 diagonal step also needs both orthogonal neighbours to pass the threshold (so
@@ -50,6 +52,7 @@ __all__ = [
     "InflationLimit",
     "RadiusLimit",
     "bottleneck_value",
+    "bottleneck_values",
     "max_safe_inflation",
     "max_safe_radius",
 ]
@@ -252,3 +255,125 @@ def max_safe_radius(grid, start, goal, *, corner_cutting=False, distance=None):
         return RadiusLimit(None, None, "no path exists even without inflation")
     m = w * grid.resolution
     return RadiusLimit(m, w, f"a path exists for every inflation radius below {m:g} m ({w:g} cells)")
+
+
+@njit(cache=True, nogil=True)
+def _root(parent, x):
+    """Representative of ``x``'s component (path halving)."""
+    while parent[x] != x:
+        parent[x] = parent[parent[x]]
+        x = parent[x]
+    return x
+
+
+@njit(cache=True, nogil=True)
+def _widest_many(dist, starts, goals, corner_cutting):
+    """Maximin value of every query ``(starts[i], goals[i])`` (flat indices) on ``dist``.
+
+    The cells are added widest first and joined to their added neighbours (union-find);
+    a query's value is the distance of the cell whose addition connects its two ends.
+    Without corner cutting only the four straight moves join cells: a diagonal step is
+    legal only when both orthogonal neighbours pass the threshold too, and then the
+    straight moves through them already connect its ends at the same value.
+    """
+    rows, cols = dist.shape
+    flat = dist.ravel()
+    n = rows * cols
+    nq = starts.shape[0]
+    out = np.zeros(nq)
+    order = np.argsort(-flat)
+    parent = np.full(n, -1, np.int64)  # -1: not added yet
+    dr, dc = DR, DC
+    moves = 8 if corner_cutting else 4
+    left = 0
+    for q in range(nq):
+        if starts[q] == goals[q]:
+            out[q] = max(flat[starts[q]], 0.0)
+        elif flat[starts[q]] > 0.0 and flat[goals[q]] > 0.0:
+            left += 1
+    for i in range(n):
+        u = order[i]
+        du = flat[u]
+        if left == 0 or du <= 0.0:
+            break
+        parent[u] = u
+        r = u // cols
+        c = u - r * cols
+        joined = False
+        for d in range(moves):
+            rr = r + dr[d]
+            cc = c + dc[d]
+            if rr < 0 or rr >= rows or cc < 0 or cc >= cols:
+                continue
+            v = rr * cols + cc
+            if parent[v] < 0:
+                continue
+            a = _root(parent, u)
+            b = _root(parent, v)
+            if a != b:
+                parent[b] = a
+                joined = True
+        if joined:
+            for q in range(nq):
+                s = starts[q]
+                t = goals[q]
+                if out[q] == 0.0 and s != t and parent[s] >= 0 and parent[t] >= 0:
+                    if _root(parent, s) == _root(parent, t):
+                        out[q] = du
+                        left -= 1
+    return out
+
+
+def bottleneck_values(grid, pairs, *, metric="chebyshev", corner_cutting=False, distance=None):
+    """:func:`bottleneck_value` of many ``(start, goal)`` pairs on one map, in one pass.
+
+    The same values, pair by pair, as calling :func:`bottleneck_value` for
+    each; cheaper when there are several pairs (the random-map study asks
+    five per map), because one pass over the cells, widest first, answers
+    them all.
+
+    Parameters
+    ----------
+    grid : Grid
+    pairs : sequence of ((int, int), (int, int))
+        ``(start, goal)`` cells.
+    metric, corner_cutting, distance
+        As for :func:`bottleneck_value`.
+
+    Returns
+    -------
+    ndarray of float
+        One value per pair, in cells.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0, 0, 0],
+    ...                         [0, 0, 0, 1, 0, 0, 0],
+    ...                         [0, 0, 0, 0, 0, 0, 0]])
+    >>> bottleneck_values(g, [((1, 0), (1, 6)), ((0, 0), (2, 2)), ((1, 1), (1, 1))]).tolist()
+    [1.0, 1.0, 2.0]
+    """
+    require_grid(grid)
+    check_metric(metric)
+    cells = []
+    for i, pair in enumerate(pairs):
+        try:
+            start, goal = pair
+        except (TypeError, ValueError):
+            raise InvalidQueryError(f"pairs[{i}] must be a (start, goal) pair, got {pair!r}") from None
+        start = grid.cell(start, f"pairs[{i}] start")
+        goal = grid.cell(goal, f"pairs[{i}] goal")
+        if start is None or goal is None:
+            raise InvalidQueryError(f"pairs[{i}]: give both a start and a goal")
+        cells.append((start, goal))
+    if distance is None:
+        distance = obstacle_distance(grid, metric=metric)
+    elif np.shape(distance) != grid.shape:
+        raise InvalidOptionError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
+    if not grid.occupied.any():
+        return np.full(len(cells), math.inf)
+    cols = grid.shape[1]
+    flat = np.array([[s[0] * cols + s[1], t[0] * cols + t[1]] for s, t in cells], np.int64).reshape(-1, 2)
+    d = np.ascontiguousarray(distance, dtype=np.float64)
+    return _widest_many(d, flat[:, 0].copy(), flat[:, 1].copy(), bool(corner_cutting))

@@ -124,7 +124,7 @@ def map_rows(p, map_id):
     dict of ndarray
         Keys :data:`COLUMNS` then the ``pcoll_s<sigma>_r<r>`` columns.
     """
-    from .bottleneck import bottleneck_value
+    from .bottleneck import bottleneck_values
     from .costmap import soft_costmap
     from .inflation import obstacle_distance
     from .montecarlo import normals_needed, path_statistics
@@ -139,9 +139,9 @@ def map_rows(p, map_id):
     def k_of(w):
         return int(math.ceil(w - 1e-9)) - 1 if math.isfinite(w) else math.inf
 
-    safe_k = [k_of(bottleneck_value(grid, s, t, distance=d_cheb)) for s, t in queries]
-    safe_kc = [k_of(bottleneck_value(grid, s, t, distance=d_cheb, corner_cutting=True)) for s, t in queries]
-    safe_r = [bottleneck_value(grid, s, t, metric="euclidean", distance=d_euc) for s, t in queries]
+    safe_k = [k_of(w) for w in bottleneck_values(grid, queries, distance=d_cheb)]
+    safe_kc = [k_of(w) for w in bottleneck_values(grid, queries, distance=d_cheb, corner_cutting=True)]
+    safe_r = [float(w) for w in bottleneck_values(grid, queries, metric="euclidean", distance=d_euc)]
     radii = np.asarray(p["robot_radii_cells"])
     limits = radii + CONTACT_TOL
     sigmas = p["sigmas_cells"]

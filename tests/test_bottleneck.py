@@ -99,3 +99,42 @@ def test_units_edge_cases_and_values():
         max_safe_inflation(wall, (0, 0), (0, 4), metric="manhattan")
     with pytest.raises(sn.InvalidOptionError):
         bottleneck_value(wall, (0, 0), (0, 4), distance=np.zeros((2, 2)))
+
+
+@pytest.mark.parametrize("density", [0.1, 0.25, 0.4])
+def test_many_pairs_at_once_give_the_values_of_one_pair_at_a_time(density):
+    from safenav.bottleneck import bottleneck_values
+
+    rng = np.random.default_rng(int(density * 100))
+    checked = 0
+    for seed in range(40):
+        g = sn.generators.random_map(seed=seed, density=density)
+        free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
+        blocked = [tuple(int(x) for x in c) for c in np.argwhere(g.occupied)]
+        pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), (6, 2))]
+        pairs += [(free[0], free[0]), (blocked[0], free[1])]  # start == goal; a start on an obstacle
+        for metric in ("chebyshev", "euclidean"):
+            d = sn.obstacle_distance(g, metric=metric)
+            for cc in (False, True):
+                want = [bottleneck_value(g, s, t, metric=metric, corner_cutting=cc, distance=d)
+                        for s, t in pairs]
+                got = bottleneck_values(g, pairs, metric=metric, corner_cutting=cc, distance=d)
+                assert got.tolist() == want
+                checked += len(pairs)
+    assert checked == 40 * 8 * 4
+
+
+def test_many_pairs_edge_cases():
+    from safenav.bottleneck import bottleneck_values
+
+    empty = sn.Grid(np.zeros((3, 4), bool))
+    assert bottleneck_values(empty, [((0, 0), (2, 3))]).tolist() == [math.inf]
+    assert bottleneck_values(empty, []).shape == (0,)
+    wall = sn.Grid.from_codes([[0, 1, 0]])
+    assert bottleneck_values(wall, [((0, 0), (0, 2))]).tolist() == [0.0]
+    with pytest.raises(sn.InvalidQueryError, match=r"pairs\[0\] goal"):
+        bottleneck_values(wall, [((0, 0), (0, 9))])
+    with pytest.raises(sn.InvalidQueryError, match=r"pairs\[1\] must be a \(start, goal\) pair"):
+        bottleneck_values(wall, [((0, 0), (0, 2)), 7])
+    with pytest.raises(sn.InvalidQueryError, match=r"pairs\[1\] start must be a \(row, col\) pair"):
+        bottleneck_values(wall, [((0, 0), (0, 2)), (0, 0)])
