@@ -121,13 +121,23 @@ class Plan:
     escaped: int = 0
 
     def __getattr__(self, name):
-        # only for an attribute not yet set: the message of a found path is written on first
-        # use (formatting it costs as much as a small search, and most callers never read it)
-        if name == "message" and "found" in self.__dict__:
-            msg = _found_message(self)
-            object.__setattr__(self, "message", msg)
-            return msg
-        raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        # only for an attribute not yet set: what costs as much as a small search to work out
+        # and most callers never read is written on first use -- the message of a found path,
+        # and the cost of a path on a weighted grid (the weights are kept until then)
+        d = self.__dict__
+        if name == "message" and "found" in d:
+            value = _found_message(self)
+        elif name == "cost" and "_weights" in d:
+            value = PAPER_COST_SCALE * _weighted_length(self.path, d["_weights"])
+        else:
+            raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
+        object.__setattr__(self, name, value)
+        return value
+
+    def __getstate__(self):
+        # what pickles is the finished result: cost and message written, the weights dropped
+        state = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        return state
 
     def __bool__(self):
         return self.found
@@ -399,18 +409,16 @@ class _Search:
                         method, 0)
         res = grid.resolution
         length = (len(path) - 1 - diagonals) + diagonals * _SQRT2
-        if self.weights is None:
-            cost = length
-        else:
-            d = np.abs(np.diff(path, axis=0))
-            steps = np.where(d[:, 0] & d[:, 1], _SQRT2, 1.0)
-            cost = float(np.sum(steps * self.weights[path[1:, 0], path[1:, 1]]))
         escaped = 0
         if self.on_virtual == "escape":
             escaped = int(grid.virtual[path[:, 0], path[:, 1]].sum())
         path.setflags(write=False)
-        return _plan(True, path, length, length * res, PAPER_COST_SCALE * cost, int(expanded),
-                     reason, start, goal, method, escaped)
+        p = _plan(True, path, length, length * res, PAPER_COST_SCALE * length, int(expanded),
+                  reason, start, goal, method, escaped)
+        if self.weights is not None:  # the cost is worked out when first read
+            del p.__dict__["cost"]
+            p.__dict__["_weights"] = self.weights
+        return p
 
 
 @functools.lru_cache(maxsize=1024)
@@ -671,6 +679,13 @@ _INF = float("inf")
 _SQRT2 = float(np.sqrt(2.0))
 _ONE = np.ones(1)
 _new = object.__new__
+
+
+def _weighted_length(path, weights):
+    """Sum of the steps of ``path``, each times the weight of the cell it enters."""
+    d = np.abs(np.diff(path, axis=0))
+    steps = np.where(d[:, 0] & d[:, 1], _SQRT2, 1.0)
+    return float(np.sum(steps * weights[path[1:, 0], path[1:, 1]]))
 
 
 def _found_message(plan):

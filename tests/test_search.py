@@ -462,3 +462,23 @@ def test_found_message_is_written_on_first_read_and_survives_pickle():
     assert q.message == p.message and q.length == p.length
     with pytest.raises(AttributeError, match="no attribute 'nope'"):
         p.nope  # noqa: B018
+
+
+def test_weighted_cost_is_written_on_first_read_and_pickles_without_the_weights():
+    import pickle
+
+    rng = np.random.default_rng(3)
+    g = sn.Grid(rng.random((20, 20)) < 0.2)
+    w = 1.0 + rng.random((20, 20)) * 3
+    free = np.argwhere(g.free)
+    s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
+    p = sn.astar(g, start=s, goal=t, weights=w)
+    assert p.found and "cost" not in p.__dict__
+    d = np.abs(np.diff(p.path, axis=0))
+    steps = np.where(d[:, 0] & d[:, 1], np.sqrt(2.0), 1.0)
+    want = 10.0 * float(np.sum(steps * w[p.path[1:, 0], p.path[1:, 1]]))
+    q = pickle.loads(pickle.dumps(p))  # pickling works out the cost first
+    assert "_weights" not in q.__dict__ and q.cost == want
+    assert p.cost == want and p.cost >= 10.0 * p.length
+    one = sn.astar(g, start=s, goal=s, weights=w)
+    assert one.cost == 0.0 and one.reason == "start_is_goal"
