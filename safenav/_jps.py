@@ -54,7 +54,7 @@ from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
 from ._moves import DC, DR, HORZ, VERT, ctz
-from ._openlist import FAST, open_init, open_pop, open_push
+from ._openlist import open_init, open_pop, open_push
 
 __all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
 
@@ -130,26 +130,12 @@ def _stop_table():
 STOP = _stop_table()
 
 
-@njit(**FAST)
-def _transpose64(a):
-    """Transpose the 64 x 64 bit matrix ``a`` (uint64 words, bit ``j`` of word ``i`` is
-    entry ``(i, j)``) in place.
-    """
-    j = 32
-    m = np.uint64(0x00000000FFFFFFFF)
-    while j != 0:
-        sj = np.uint64(j)
-        k = 0
-        while k < 64:
-            t = ((a[k] >> sj) ^ a[k | j]) & m
-            a[k | j] ^= t
-            a[k] ^= t << sj
-            k = ((k | j) + 1) & ~j
-        j >>= 1
-        m ^= m << np.uint64(j)
+#: Compile options of the JPS kernels.  ``error_model="numpy"`` leaves out the
+#: division-by-zero checks of ``//`` (no divisor here is ever zero), which makes
+#: the compiled code smaller and the first call's compilation shorter.
+_OPTS = {"cache": True, "nogil": True, "error_model": "numpy"}
 
 
-@njit(cache=True, nogil=True)
 def jps_tables(mask, rows_p, cols_p):
     """Per-direction stop bitsets of a padded move mask.
 
@@ -160,93 +146,144 @@ def jps_tables(mask, rows_p, cols_p):
     bit is set where a straight scan in that direction must stop: the cell
     cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
 
-    Computed 64 cells at a time: the cells with a legal move are packed into
-    one bit row per grid row (a cell without one stops every scan, as a
-    blocked cell does), the four stop rules are word operations on a row and
-    its two neighbours (east, for instance, stops where the cell cannot step
-    east, or where a side neighbour is open while the cell diagonally behind
-    it is not), and the south and north rows are turned into columns by
-    64 x 64 bit transposes.
+    Computed 64 cells at a time by :func:`_fill_tables`: the cells with a
+    legal move are packed into one bit row per grid row (a cell without one
+    stops every scan, as a blocked cell does), the four stop rules are word
+    operations on a row and its two neighbours (east, for instance, stops
+    where the cell cannot step east, or where a side neighbour is open while
+    the cell diagonally behind it is not), and the south and north rows are
+    turned into columns by 64 x 64 bit transposes.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> from safenav._kernel import move_masks
+    >>> mask = move_masks(np.ones((1, 3), bool))  # one row of three free cells
+    >>> bits = jps_tables(mask, 3, 5)
+    >>> bits.dtype, bits.shape  # east and west: 3 rows of 1 word; south and north: 5 columns
+    (dtype('int64'), (16,))
+    >>> [int(bits[1]) >> c & 1 for c in range(5)]  # row 1 east: stop at the last free cell
+    [1, 0, 0, 1, 1]
+    """
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    out = np.empty(2 * rows_p * we + 2 * cols_p * ws, np.uint64)
+    work = np.empty((3 * rows_p + 3) * we + 64, np.uint64)
+    _fill_tables(mask, np.int64(rows_p), np.int64(cols_p), out, work)
+    return out.view(np.int64)
+
+
+@njit(**_OPTS)
+def _fill_tables(mask, rows_p, cols_p, out, work):
+    """The body of :func:`jps_tables`: fills ``out``, using ``work`` as scratch space
+    (``(3 rows_p + 3) we + 64`` words: the packed rows with an empty row above and
+    below, the south and north rows, one west row, a 64-word block for transposes).
     """
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     base_w = rows_p * we
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
-    out = np.zeros(base_n + cols_p * ws, np.uint64)
+    o_s = (rows_p + 2) * we  # scratch: south rows, north rows, one west row, the block
+    o_n = o_s + rows_p * we
+    o_w = o_n + rows_p * we
+    blk = o_w + we
+    zero = np.uint64(0)
+    one = np.uint64(1)
+    s63 = np.uint64(63)
     # bit rows of "has a legal move", with an empty row above and below
-    P = np.zeros((rows_p + 2) * we, np.uint64)
+    for w in range(we):
+        work[U(w)] = zero
+        work[U((rows_p + 1) * we + w)] = zero
     for r in range(rows_p):
         row = r * cols_p
         base = (r + 1) * we
         for w in range(we):
-            acc = np.uint64(0)
+            acc = zero
             c0 = w << 6
-            for j in range(min(64, cols_p - c0)):
-                acc |= np.uint64(mask[U(row + c0 + j)] != 0) << np.uint64(j)
-            P[U(base + w)] = acc
-    S_rows = np.empty(rows_p * we, np.uint64)
-    N_rows = np.empty(rows_p * we, np.uint64)
-    W_rows = np.empty(we, np.uint64)
-    s63 = np.uint64(63)
-    s1 = np.uint64(1)
+            n = cols_p - c0
+            if n > 64:
+                n = 64
+            for j in range(n):
+                if mask[U(row + c0 + j)]:
+                    acc |= one << np.uint64(j)
+            work[U(base + w)] = acc
     tail = np.uint64(we * 64 - cols_p)  # unused bits at the end of a row
     for r in range(rows_p):
         up = r * we
         mid = up + we
         dn = mid + we
         for w in range(we):
-            p = P[U(mid + w)]
-            pn = P[U(up + w)]
-            ps = P[U(dn + w)]
+            p = work[U(mid + w)]
+            pn = work[U(up + w)]
+            ps = work[U(dn + w)]
+            nn = nm = ns = zero  # the words after and before, for the carries
+            if w + 1 < we:
+                nn = work[U(up + w + 1)] << s63
+                nm = work[U(mid + w + 1)] << s63
+                ns = work[U(dn + w + 1)] << s63
+            bn = bm = bs = zero
+            if w > 0:
+                bn = work[U(up + w - 1)] >> s63
+                bm = work[U(mid + w - 1)] >> s63
+                bs = work[U(dn + w - 1)] >> s63
             # neighbours east (bit c holds c + 1) and west (bit c holds c - 1)
-            nxt = w + 1 < we
-            prv = w > 0
-            pe = (p >> s1) | ((P[U(mid + w + 1)] << s63) if nxt else np.uint64(0))
-            pw = (p << s1) | ((P[U(mid + w - 1)] >> s63) if prv else np.uint64(0))
-            pne = (pn >> s1) | ((P[U(up + w + 1)] << s63) if nxt else np.uint64(0))
-            pnw = (pn << s1) | ((P[U(up + w - 1)] >> s63) if prv else np.uint64(0))
-            pse = (ps >> s1) | ((P[U(dn + w + 1)] << s63) if nxt else np.uint64(0))
-            psw = (ps << s1) | ((P[U(dn + w - 1)] >> s63) if prv else np.uint64(0))
+            pe = (p >> one) | nm
+            pw = (p << one) | bm
+            pne = (pn >> one) | nn
+            pnw = (pn << one) | bn
+            pse = (ps >> one) | ns
+            psw = (ps << one) | bs
             out[U(r * we + w)] = ~(p & pe) | (p & ps & ~(pw & psw)) | (p & pn & ~(pw & pnw))
-            W_rows[U(w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
-            S_rows[U(r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
-            N_rows[U(r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
+            work[U(o_w + w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
+            work[U(o_s + r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
+            work[U(o_n + r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
         # west: the row mirrored, bit c to bit cols_p - 1 - c
         for w in range(we):
-            x = W_rows[U(we - 1 - w)]  # reverse the bits of the mirrored word
+            x = work[U(o_w + w)]  # reverse the bits of each word
             x = ((x >> np.uint64(1)) & np.uint64(0x5555555555555555)) | ((x & np.uint64(0x5555555555555555)) << np.uint64(1))  # noqa: E501
             x = ((x >> np.uint64(2)) & np.uint64(0x3333333333333333)) | ((x & np.uint64(0x3333333333333333)) << np.uint64(2))  # noqa: E501
             x = ((x >> np.uint64(4)) & np.uint64(0x0F0F0F0F0F0F0F0F)) | ((x & np.uint64(0x0F0F0F0F0F0F0F0F)) << np.uint64(4))  # noqa: E501
             x = ((x >> np.uint64(8)) & np.uint64(0x00FF00FF00FF00FF)) | ((x & np.uint64(0x00FF00FF00FF00FF)) << np.uint64(8))  # noqa: E501
             x = ((x >> np.uint64(16)) & np.uint64(0x0000FFFF0000FFFF)) | ((x & np.uint64(0x0000FFFF0000FFFF)) << np.uint64(16))  # noqa: E501
-            x = (x >> np.uint64(32)) | (x << np.uint64(32))
-            W_rows[U(we - 1 - w)] = x
-        # reversed row: position we * 64 - 1 - c; shift down by the unused tail bits
+            work[U(o_w + w)] = (x >> np.uint64(32)) | (x << np.uint64(32))
+        # the reversed row has bit c at we * 64 - 1 - c: shift it down by the unused tail bits
         for w in range(we):
-            lo = W_rows[U(we - 1 - w)]
-            if tail == 0:
-                v = lo
-            else:
-                hi = W_rows[U(we - 2 - w)] if w + 1 < we else np.uint64(0)
-                v = (lo >> tail) | (hi << (np.uint64(64) - tail))
+            v = work[U(o_w + we - 1 - w)]
+            if tail != zero:
+                hi = work[U(o_w + we - 2 - w)] if w + 1 < we else zero
+                v = (v >> tail) | (hi << (np.uint64(64) - tail))
             out[U(base_w + r * we + w)] = v
-    block = np.empty(64, np.uint64)
+    # south and north: 64 x 64 blocks of rows, transposed into columns
     for b in range(ws):
         for w in range(we):
-            for i in range(64):  # south: rows 64 b + i
-                r = (b << 6) + i
-                block[i] = S_rows[U(r * we + w)] if r < rows_p else np.uint64(0)
-            _transpose64(block)
-            for j in range(min(64, cols_p - (w << 6))):
-                out[U(base_s + ((w << 6) + j) * ws + b)] = block[j]
-            for i in range(64):  # north: mirrored rows, position q = rows_p - 1 - r
-                q = (b << 6) + i
-                block[i] = N_rows[U((rows_p - 1 - q) * we + w)] if q < rows_p else np.uint64(0)
-            _transpose64(block)
-            for j in range(min(64, cols_p - (w << 6))):
-                out[U(base_n + ((w << 6) + j) * ws + b)] = block[j]
-    return out.view(np.int64)
+            for half in range(2):  # south: rows 64 b + i; north: mirrored rows
+                src = o_s if half == 0 else o_n
+                for i in range(64):
+                    q = (b << 6) + i
+                    x = zero
+                    if q < rows_p:
+                        x = work[U(src + (q if half == 0 else rows_p - 1 - q) * we + w)]
+                    work[U(blk + i)] = x
+                # transpose the block (bit j of word i is entry (i, j)) in place
+                j = 32
+                m = np.uint64(0x00000000FFFFFFFF)
+                while j != 0:
+                    sj = np.uint64(j)
+                    k = 0
+                    while k < 64:
+                        t = ((work[U(blk + k)] >> sj) ^ work[U(blk + (k | j))]) & m
+                        work[U(blk + (k | j))] ^= t
+                        work[U(blk + k)] ^= t << sj
+                        k = ((k | j) + 1) & ~j
+                    j >>= 1
+                    m ^= m << np.uint64(j)
+                dst = base_s if half == 0 else base_n
+                n = cols_p - (w << 6)
+                if n > 64:
+                    n = 64
+                for i in range(n):
+                    out[U(dst + ((w << 6) + i) * ws + b)] = work[U(blk + i)]
 
 
 def jps_margin(rows_p, cols_p):
@@ -254,32 +291,7 @@ def jps_margin(rows_p, cols_p):
     return 8 * min(rows_p, cols_p) + 16
 
 
-@njit(**FAST)
-def _heur(r, c, gr, gc, hkind, unit, dunit, unit_f):
-    """The heuristic of cell (r, c) in fixed-point units: octile (2), Euclidean (1) or zero."""
-    dr = abs(r - gr)
-    dc = abs(c - gc)
-    if hkind == 2:
-        if dr < dc:
-            return unit * dc + dunit * dr
-        return unit * dr + dunit * dc
-    if hkind == 1:
-        return np.int64(unit_f * np.sqrt(float(dr * dr + dc * dc)))
-    return np.int64(0)
-
-
-@njit(**FAST)
-def _scan(bits, base, pos):
-    """First set bit at position >= pos of the bit row that starts at word ``base``."""
-    w = base + (pos >> 6)
-    word = bits[U(w)] & (np.int64(-1) << (pos & 63))
-    while word == 0:
-        w += 1
-        word = bits[U(w)]
-    return ((w - base) << 6) + ctz(word)
-
-
-@njit(cache=True, nogil=True)
+@njit(**_OPTS)
 def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                g, parent, state, stamp, hf, hg, hn, sf, sg, sn, buf, resume):
     """JPS from ``start`` to ``goal`` (flat padded indices).
@@ -287,11 +299,13 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     ``mask`` is the no-corner-cutting move mask of
     :func:`safenav._kernel.move_masks`, ``bits`` its :func:`jps_tables`.
     Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
-    diagonal step), ``g`` is ``int64``.  ``buf`` is scratch space for
-    ``3 * jps_margin(rows_p, cols_p)`` int64.  Heap, stack, ``resume`` and
-    the result are as for :func:`safenav._kernel.astar_kernel`, except
-    that the heap and the stack keep ``jps_margin`` free entries; the path
-    holds every cell, the jump points and the cells between them.
+    diagonal step), ``g`` is ``int64``; ``hkind`` 0 searches without a
+    heuristic, any other value with the octile distance (the exact
+    obstacle-free distance).  ``buf`` is scratch space for ``3 *
+    jps_margin(rows_p, cols_p)`` int64.  Heap, stack, ``resume`` and the
+    result are as for :func:`safenav._kernel.astar_kernel`, except that the
+    heap and the stack keep ``jps_margin`` free entries; the path holds every
+    cell, the jump points and the cells between them.
 
     Diagonal jumps use *intermediate pruning* (Harabor & Grastien 2014): a
     diagonal cell whose straight scans find jump points is not put on the
@@ -301,43 +315,26 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     read back from its two end cells when the path is expanded.  Open-list
     entries carry ``(direction of arrival, row, col)`` packed in one int64,
     so an expansion needs no division and no look-up of its parent.
+
+    The whole search is one compiled function (the open list's helpers
+    aside): the straight scan is written once, for both a straight successor
+    and the two components of a diagonal, which keeps the first call's
+    compilation short.
     """
-    margin = 8 * min(rows_p, cols_p) + 16
+    small = rows_p if rows_p < cols_p else cols_p
+    margin = 8 * small + 16  # jps_margin
     cap = hf.shape[0] - margin
     scap = sf.shape[0] - margin
     gr = goal // cols_p
     gc = goal - gr * cols_p
     closed = stamp + 1
-    unit_f = float(unit)
     dunit = diag - unit
+    octile = hkind != 0
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     base_w = rows_p * we
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
-
-    def straight(d, r, c):
-        """Jump from (r, c) in straight direction d: (jump point or -1, distance)."""
-        if d == 1 or d == 3:  # along the row: line r, position c
-            line, x, gline, gx, n, step = r, c, gr, gc, cols_p, 1
-            base = r * we if d == 1 else base_w + r * we
-        else:  # along the column: line c, position r
-            line, x, gline, gx, n, step = c, r, gc, gr, rows_p, cols_p
-            base = base_s + c * ws if d == 2 else base_n + c * ws
-        if d == 1 or d == 2:  # bits in order: the next stop at or after x + 1
-            q = _scan(bits, base, x + 1)
-            k = q - x
-            reached = gline == line and x < gx <= q
-        else:  # mirrored bits: position n - 1 - x, the next stop at or after n - x
-            q = n - 1 - _scan(bits, base, n - x)
-            k = x - q
-            reached = gline == line and q <= gx < x
-        if reached:
-            return goal, abs(gx - x)
-        v = line * cols_p + q if step == 1 else q * cols_p + line  # position q of the line
-        if JUMP_POINT[d, mask[U(v)]]:
-            return v, k
-        return -1, 0
 
     size, ssize, expanded = resume
     if size < 0:
@@ -345,9 +342,13 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         parent[U(start)] = -1
         state[U(start)] = stamp
         sr = start // cols_p
-        hf[0] = _heur(sr, start - sr * cols_p, gr, gc, hkind, unit, dunit, unit_f)
+        sc = start - sr * cols_p
+        adr = abs(sr - gr)
+        adc = abs(sc - gc)
+        h = unit * adc + dunit * adr if adr < adc else unit * adr + dunit * adc
+        hf[0] = h if octile else 0
         hg[0] = 0
-        hn[0] = (np.int64(8) << 60) | (sr << 30) | (start - sr * cols_p)  # (direction, row, col)
+        hn[0] = (np.int64(8) << 60) | (sr << 30) | sc  # (direction, row, col); 8: the start
         size = 1
         ssize = 0
         expanded = 0
@@ -355,7 +356,8 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     status = 0
     while size + ssize > 0:
         if size > cap or ssize > scap:
-            return 2, size, ssize, expanded, np.empty((0, 2), np.int64), 0
+            status = 2
+            break
         pk, gu, size, ssize = open_pop(hf, hg, hn, sf, sg, sn, size, ssize)
         pd = (pk >> 60) & 15  # the entry carries the direction of arrival and the cell's row, col
         ur = (pk >> 30) & 0x3FFFFFFF
@@ -368,63 +370,83 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
         if u == goal:
             status = 1
             break
-        m = mask[U(u)]
-        # successors, collected in buf as (cell, g, f)
+        # successors, collected in buf as (entry, g, f)
         nb = 0
-        dirs = np.int64(SUCC[pd, m] & m)
+        dirs = np.int64(SUCC[pd, mask[U(u)]] & mask[U(u)])
         while dirs:
             d = ctz(dirs)
             dirs &= dirs - 1
-            if d < 4:
-                v, k = straight(d, ur, uc)
-                if v >= 0:
-                    gv = gu + k * unit
-                    vr = ur + DR[d] * k
-                    vc = uc + DC[d] * k
-                    buf[U(nb)] = (d << 60) | (vr << 30) | vc
-                    buf[U(nb + 1)] = gv
-                    buf[U(nb + 2)] = gv + _heur(vr, vc, gr, gc, hkind, unit, dunit, unit_f)
-                    nb += 3
-                continue
+            diagonal = d >= 4
             dr = DR[d]
             dc = DC[d]
-            a = VERT[d]
-            b = HORZ[d]
             step = dr * cols_p + dc
+            a = VERT[d] if diagonal else d  # the straight scans: d itself, or the two
+            b = HORZ[d] if diagonal else d  # components of diagonal d at every cell it reaches
             w = u
             r = ur
             c = uc
             gw = gu
-            while (mask[U(w)] >> d) & 1:
-                w += step
-                r += dr
-                c += dc
-                gw += diag
-                if w == goal:
-                    buf[U(nb)] = (d << 60) | (r << 30) | c
-                    buf[U(nb + 1)] = gw
-                    buf[U(nb + 2)] = gw
-                    nb += 3
-                    break
+            while True:
                 mw = mask[U(w)]
-                if (mw >> a) & 1:
-                    v, k = straight(a, r, c)
-                    if v >= 0:
-                        gv = gw + k * unit
-                        vr = r + DR[a] * k
-                        buf[U(nb)] = (a << 60) | (vr << 30) | c
-                        buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + _heur(vr, c, gr, gc, hkind, unit, dunit, unit_f)
+                if diagonal:
+                    if not (mw >> d) & 1:
+                        break
+                    w += step
+                    r += dr
+                    c += dc
+                    gw += diag
+                    if w == goal:
+                        buf[U(nb)] = (d << 60) | (r << 30) | c
+                        buf[U(nb + 1)] = gw
+                        buf[U(nb + 2)] = gw
                         nb += 3
-                if (mw >> b) & 1:
-                    v, k = straight(b, r, c)
-                    if v >= 0:
-                        gv = gw + k * unit
-                        vc = c + DC[b] * k
-                        buf[U(nb)] = (b << 60) | (r << 30) | vc
-                        buf[U(nb + 1)] = gv
-                        buf[U(nb + 2)] = gv + _heur(r, vc, gr, gc, hkind, unit, dunit, unit_f)
-                        nb += 3
+                        break
+                    mw = mask[U(w)]
+                for t in range(2 if diagonal else 1):
+                    s = a if t == 0 else b
+                    if not (mw >> s) & 1:
+                        continue
+                    # the straight jump from (r, c) in direction s: along a row or a column
+                    horizontal = s == 1 or s == 3
+                    if horizontal:
+                        line, x, gline, gx, n = r, c, gr, gc, cols_p
+                        base = r * we if s == 1 else base_w + r * we
+                    else:
+                        line, x, gline, gx, n = c, r, gc, gr, rows_p
+                        base = base_s + c * ws if s == 2 else base_n + c * ws
+                    forward = s == 1 or s == 2  # bits in order; else mirrored: position n - 1 - x
+                    pos = x + 1 if forward else n - x
+                    wi = base + (pos >> 6)  # the next stop at or after pos: count trailing zeros
+                    word = bits[U(wi)] & (np.int64(-1) << (pos & 63))
+                    while word == 0:
+                        wi += 1
+                        word = bits[U(wi)]
+                    q = ((wi - base) << 6) + ctz(word)
+                    if forward:
+                        k = q - x
+                        reached = gline == line and x < gx <= q
+                    else:
+                        q = n - 1 - q
+                        k = x - q
+                        reached = gline == line and q <= gx < x
+                    if reached:
+                        k = abs(gx - x)
+                    else:
+                        v = line * cols_p + q if horizontal else q * cols_p + line
+                        if not JUMP_POINT[s, mask[U(v)]]:
+                            continue
+                    gv = gw + k * unit
+                    vr = r + DR[s] * k
+                    vc = c + DC[s] * k
+                    adr = abs(vr - gr)
+                    adc = abs(vc - gc)
+                    h = unit * adc + dunit * adr if adr < adc else unit * adr + dunit * adc
+                    buf[U(nb)] = (s << 60) | (vr << 30) | vc
+                    buf[U(nb + 1)] = gv
+                    buf[U(nb + 2)] = gv + h if octile else gv
+                    nb += 3
+                if not diagonal:
+                    break
         for j in range(0, nb, 3):
             pk = buf[U(j)]
             v = ((pk >> 30) & 0x3FFFFFFF) * cols_p + (pk & 0x3FFFFFFF)
@@ -438,62 +460,54 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             parent[U(v)] = u
             state[U(v)] = stamp
             size, ssize = open_push(hf, hg, hn, sf, sg, sn, size, ssize, buf[U(j + 2)], gv, pk)
-    if status == 0:
-        return 0, size, ssize, expanded, np.empty((0, 2), np.int64), 0
-    path, diagonals = _expand_path(parent, start, goal, cols_p)
-    return 1, size, ssize, expanded, path, diagonals
-
-
-@njit(cache=True, nogil=True)
-def _expand_path(parent, start, goal, cols_p):
-    """``(path, diagonals)``: every cell from ``start`` to ``goal`` through the jump
-    points, as ``(n, 2)`` cells of the unpadded grid, and its number of diagonal steps.
-
-    A segment from a jump point ``p`` to its successor ``v`` is a diagonal run
-    of ``min(|dr|, |dc|)`` steps followed by a straight run of the rest (one
-    of the two may be empty).
-    """
-    n = 1
-    v = goal
-    while v != start:
-        p = parent[U(v)]
-        vr = v // cols_p
-        pr = p // cols_p
-        n += max(abs(vr - pr), abs((v - vr * cols_p) - (p - pr * cols_p)))
-        v = p
+    # the path: every cell from start to goal through the jump points.  A segment from
+    # a jump point p to its successor v is a diagonal run of min(|dr|, |dc|) steps
+    # followed by a straight run of the rest (one of the two may be empty).
+    n = 0
+    if status == 1:
+        n = 1
+        v = goal
+        while v != start:
+            p = parent[U(v)]
+            vr = v // cols_p
+            pr = p // cols_p
+            adr = abs(vr - pr)
+            adc = abs((v - vr * cols_p) - (p - pr * cols_p))
+            n += adr if adr > adc else adc
+            v = p
     path = np.empty((n, 2), np.int64)
-    i = n - 1
-    v = goal
-    r = v // cols_p
-    c = v - r * cols_p
-    path[i, 0] = r - 1
-    path[i, 1] = c - 1
     diagonals = 0
-    while v != start:
-        p = parent[U(v)]
-        pr = p // cols_p
-        dr = r - pr
-        dc = c - (p - pr * cols_p)
-        sr = (dr > 0) - (dr < 0)
-        sc = (dc > 0) - (dc < 0)
-        kd = min(abs(dr), abs(dc))
-        ks = max(abs(dr), abs(dc)) - kd
-        if abs(dr) > abs(dc):
-            tr, tc = sr, 0
-        else:
-            tr, tc = 0, sc
-        for _j in range(ks):  # walking back: the straight run first
-            i -= 1
-            r -= tr
-            c -= tc
-            path[i, 0] = r - 1
-            path[i, 1] = c - 1
-        for _j in range(kd):
-            i -= 1
-            r -= sr
-            c -= sc
-            path[i, 0] = r - 1
-            path[i, 1] = c - 1
-        diagonals += kd
-        v = p
-    return path, diagonals
+    if status == 1:
+        i = n - 1
+        v = goal
+        r = v // cols_p
+        c = v - r * cols_p
+        path[i, 0] = r - 1
+        path[i, 1] = c - 1
+        while v != start:
+            p = parent[U(v)]
+            pr = p // cols_p
+            dr = r - pr
+            dc = c - (p - pr * cols_p)
+            sr = 1 if dr > 0 else (-1 if dr < 0 else 0)
+            sc = 1 if dc > 0 else (-1 if dc < 0 else 0)
+            adr = abs(dr)
+            adc = abs(dc)
+            kd = adr if adr < adc else adc
+            tr = sr if adr > adc else 0  # the straight run's step
+            tc = 0 if adr > adc else sc
+            for _j in range((adr if adr > adc else adc) - kd):  # walking back: straight first
+                i -= 1
+                r -= tr
+                c -= tc
+                path[i, 0] = r - 1
+                path[i, 1] = c - 1
+            for _j in range(kd):
+                i -= 1
+                r -= sr
+                c -= sc
+                path[i, 0] = r - 1
+                path[i, 1] = c - 1
+            diagonals += kd
+            v = p
+    return status, size, ssize, expanded, path, diagonals
