@@ -4,9 +4,11 @@
 Usage::
 
     python benchmarks/bench_planners.py [--quick] [--out benchmarks/RESULTS.md]
+    python benchmarks/bench_planners.py --startup-only
 
 ``--quick`` runs a small subsample of everything (about a minute): use it
 while changing code; the full run takes 10-15 minutes on two cores.
+``--startup-only`` runs only part 4 and prints its table (about a minute).
 
 Parts:
 
@@ -483,33 +485,74 @@ STARTUP = textwrap.dedent("""
     print(t1 - t0, t2 - t1, t3 - t2, (t1 - t0) + (t3 - t2), int(numba_loaded), p.method)
 """)
 
+#: Fresh processes per start-up case (the median is reported); every cold run has its own
+#: empty numba cache.
+STARTUP_RUNS = 3
+
 
 def part_startup(args):
-    """Fresh processes on the paper's map: warm numba cache, then an empty one, per method."""
+    """Fresh processes on the paper's map: warm numba cache, then an empty one, per method.
+
+    Returns ``(rows, numba_alone)``: per case the medians of ``STARTUP_RUNS`` fresh
+    processes (times, numba imported, method, and the individual totals), and the time
+    of ``import numba`` alone in a fresh process.
+    """
     def run(method, env=None):
         out = subprocess.run([sys.executable, "-c", STARTUP, method], capture_output=True,
                              text=True, check=True, env=env).stdout.split()
         return (*(float(x) for x in out[:4]), int(out[4]), out[5])
 
+    def row(label, res):
+        return (label, *(statistics.median(r[i] for r in res) for i in range(4)), res[0][4],
+                res[0][5], [r[3] for r in res])
+
     rows = []
-    n = 3 if args.quick else 5
+    n = STARTUP_RUNS
     for method in ("auto", "astar"):
         run(method)  # make sure the cache is warm
-        res = [run(method) for _ in range(n)]
-        rows.append((f"warm cache, `sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`",
-                     *(statistics.median(r[i] for r in res) for i in range(4)), res[0][4],
-                     res[0][5]))
+        rows.append(row(f"warm cache, `sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`",
+                        [run(method) for _ in range(n)]))
     for method in ("auto", "astar"):
-        with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
-            env = dict(os.environ, NUMBA_CACHE_DIR=d)
-            r = run(method, env)
-        rows.append((f"cold cache (empty NUMBA_CACHE_DIR), "
-                     f"`sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`", *r))
+        res = []
+        for _ in range(n):
+            with tempfile.TemporaryDirectory(prefix="numba-cold-") as d:
+                res.append(run(method, dict(os.environ, NUMBA_CACHE_DIR=d)))
+        rows.append(row(f"cold cache (empty NUMBA_CACHE_DIR), "
+                        f"`sn.{'astar' if method == 'astar' else 'shortest_path'}(grid)`", res))
     numba_alone = statistics.median(float(subprocess.run(
         [sys.executable, "-c", "import time; t = time.perf_counter(); import numba; "
          "print(time.perf_counter() - t)"], capture_output=True, text=True, check=True).stdout)
         for _ in range(n))
     return rows, numba_alone
+
+
+def startup_markdown(start, numba_alone):
+    """The start-up section of the results (markdown lines)."""
+    md = ["\n## Start-up (fresh processes, the paper's 50 x 50 map)\n",
+          f"Median of {STARTUP_RUNS} fresh processes per case (every cold run with its own empty "
+          "numba cache); the last column lists each run's total.\n",
+          "| case | `import safenav` s | load the map s (not counted) | first plan s | "
+          "`import safenav` + first plan s | numba imported by `import safenav` | method | runs s |",
+          "|---|---:|---:|---:|---:|---|---|---|"]
+    for label, imp, load, first, total, nb, meth, runs in start:
+        md.append(f"| {label} | {imp:.3f} | {load:.3f} | {first:.3f} | {total:.3f} | "
+                  f"{'yes' if nb else 'no'} | {meth} | {' '.join(f'{x:.2f}' for x in runs)} |")
+    md.append("\nLoading the map (`sn.paper.paper_grid()`) is timed separately and not counted: "
+              "`safenav.paper` imports `safenav.robot`, which imports numba (and numba imports "
+              "scipy), none of which the planning path needs.")
+    warm = max(r[4] for r in start if r[0].startswith("warm"))
+    cold = max(r[4] for r in start if r[0].startswith("cold"))
+    md.append(f"\n* Warm numba cache: at most {warm:.3f} s from `import safenav` to the first "
+              f"plan (goal <= 0.5 s: {_verdict(warm <= 0.5)}); `import numba` alone takes "
+              f"{numba_alone:.3f} s in a fresh process, and `import safenav` does not import it.  "
+              "Most of the first plan is numba setting up its compiler on the first call of any "
+              "kernel (its implementation registries, and `scipy.linalg`, which numba imports to "
+              "look for BLAS), even when every kernel comes from the cache.")
+    md.append(f"* Empty cache (a fresh environment): at most {cold:.3f} s to the first plan "
+              f"(goal <= 3 s: {_verdict(cold <= 3)}); the call compiles only the kernels it runs "
+              "(JPS on a small map: the move masks, the open list and `jps_kernel`; its stop "
+              "bitsets come from numpy) and writes them to the cache.")
+    return md
 
 
 # ------------------------------------------------------------------- report
@@ -545,7 +588,19 @@ def main(argv=None):
                     help="small subsample (about a minute), for trying changes and for CI")
     ap.add_argument("--out", type=Path, default=None,
                     help="write the results (markdown) here, e.g. benchmarks/RESULTS.md")
+    ap.add_argument("--startup-only", action="store_true",
+                    help="run only the start-up part (fresh processes, warm and cold numba "
+                         "cache; about a minute) and print its table")
     args = ap.parse_args(argv)
+    if args.startup_only:
+        if args.out:
+            ap.error("--startup-only prints its table; it does not write --out")
+        load0 = os.getloadavg()
+        start, numba_alone = part_startup(args)
+        load1 = os.getloadavg()
+        log(f"load average {load0[0]:.2f} at the start, {load1[0]:.2f} at the end")
+        log("\n".join(startup_markdown(start, numba_alone)))
+        return
     started = dt.datetime.now().astimezone()
     load0 = os.getloadavg()
     t_all = time.perf_counter()
@@ -680,25 +735,7 @@ def main(argv=None):
               "Rings and discs are dilations of the obstacles on rows packed 64 cells to a uint64 "
               "word (a disc is one centred run of cells per row offset); discs wider than 64 cells "
               "fall back to the distance transform.")
-    md.append("\n## Start-up (fresh processes, the paper's 50 x 50 map)\n")
-    md.append("| case | `import safenav` s | load the map s (not counted) | first plan s | "
-              "`import safenav` + first plan s | numba imported by `import safenav` | method |")
-    md.append("|---|---:|---:|---:|---:|---|---|")
-    for label, imp, load, first, total, nb, meth in start:
-        md.append(f"| {label} | {imp:.3f} | {load:.3f} | {first:.3f} | {total:.3f} | "
-                  f"{'yes' if nb else 'no'} | {meth} |")
-    md.append("\nLoading the map (`sn.paper.paper_grid()`) is timed separately and not counted: "
-              "it imports scipy (through `safenav.inflation`), which has nothing to do with "
-              "planning.")
-    warm = max(r[4] for r in start if r[0].startswith("warm"))
-    cold = max(r[4] for r in start if r[0].startswith("cold"))
-    md.append(f"\n* Warm numba cache: at most {warm:.3f} s from `import safenav` to the first "
-              f"plan (goal <= 0.5 s: {_verdict(warm <= 0.5)}); `import numba` alone takes "
-              f"{numba_alone:.3f} s in a fresh process, and `import safenav` does not import it: "
-              "the first plan does (and loads the kernels it needs from the cache).")
-    md.append(f"* Empty cache (a fresh environment): at most {cold:.3f} s to the first plan "
-              f"(goal <= 3 s: {_verdict(cold <= 3)}); the call compiles only the kernels it runs "
-              "and writes them to the cache.")
+    md += startup_markdown(start, numba_alone)
     text = "\n".join(md) + "\n"
     log(text)
     if args.out:

@@ -136,7 +136,14 @@ STOP = _stop_table()
 _OPTS = {"cache": True, "nogil": True, "error_model": "numpy"}
 
 
-def jps_tables(mask, rows_p, cols_p):
+#: Maps of at most this many padded cells get their stop bitsets from numpy
+#: (:func:`_tables_numpy`, at most about half a millisecond); larger ones from
+#: the compiled :func:`_fill_tables`.  Its compilation (about a second in a fresh
+#: environment) would cost a small map far more than it ever saves.
+NUMPY_TABLE_CELLS = 1 << 15
+
+
+def jps_tables(mask, rows_p, cols_p, *, compiled=None):
     """Per-direction stop bitsets of a padded move mask.
 
     Returns one int64 array: ``rows_p`` rows of ``we = ceil(cols_p / 64)``
@@ -144,15 +151,14 @@ def jps_tables(mask, rows_p, cols_p):
     ``cols_p - 1 - c``), then ``cols_p`` columns of ``ws = ceil(rows_p /
     64)`` words for south (bit ``r``) and north (bit ``rows_p - 1 - r``).  A
     bit is set where a straight scan in that direction must stop: the cell
-    cannot move on (wall ahead, or blocked itself) or has a forced neighbour.
+    cannot move on (wall ahead, or blocked itself) or has a forced neighbour
+    (:data:`STOP`).  Bits past the end of a row or column are never read (a
+    scan always stops at the blocked border), and the two ways of computing
+    the table may leave different values there.
 
-    Computed 64 cells at a time by :func:`_fill_tables`: the cells with a
-    legal move are packed into one bit row per grid row (a cell without one
-    stops every scan, as a blocked cell does), the four stop rules are word
-    operations on a row and its two neighbours (east, for instance, stops
-    where the cell cannot step east, or where a side neighbour is open while
-    the cell diagonally behind it is not), and the south and north rows are
-    turned into columns by 64 x 64 bit transposes.
+    ``compiled`` picks the implementation: ``None`` (default) numpy for maps
+    of at most :data:`NUMPY_TABLE_CELLS` padded cells, the compiled
+    :func:`_fill_tables` for larger ones; ``True`` or ``False`` forces one.
 
     Examples
     --------
@@ -164,7 +170,14 @@ def jps_tables(mask, rows_p, cols_p):
     (dtype('int64'), (16,))
     >>> [int(bits[1]) >> c & 1 for c in range(5)]  # row 1 east: stop at the last free cell
     [1, 0, 0, 1, 1]
+    >>> fast = jps_tables(mask, 3, 5, compiled=True)  # the compiled version, as for large maps
+    >>> [int(fast[1]) >> c & 1 for c in range(5)]
+    [1, 0, 0, 1, 1]
     """
+    if compiled is None:
+        compiled = rows_p * cols_p > NUMPY_TABLE_CELLS
+    if not compiled:
+        return _tables_numpy(mask, rows_p, cols_p)
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     out = np.empty(2 * rows_p * we + 2 * cols_p * ws, np.uint64)
@@ -173,11 +186,37 @@ def jps_tables(mask, rows_p, cols_p):
     return out.view(np.int64)
 
 
+def _packed_rows(plane, words):
+    """The rows of the 0/1 ``uint8`` image ``plane``, ``words`` little-endian uint64 each."""
+    out = np.zeros((plane.shape[0], 8 * words), np.uint8)
+    out[:, :(plane.shape[1] + 7) >> 3] = np.packbits(plane, axis=1, bitorder="little")
+    return out.view(np.uint64).ravel()
+
+
+def _tables_numpy(mask, rows_p, cols_p):
+    """:func:`jps_tables` cell by cell in numpy: :data:`STOP` of every cell, packed."""
+    st = STOP[mask].reshape(rows_p, cols_p)
+    we = (cols_p + 63) >> 6
+    ws = (rows_p + 63) >> 6
+    return np.concatenate([_packed_rows(st & 1, we),
+                           _packed_rows((st[:, ::-1] >> 1) & 1, we),
+                           _packed_rows((st.T >> 2) & 1, ws),
+                           _packed_rows((st.T[:, ::-1] >> 3) & 1, ws)]).view(np.int64)
+
+
 @njit(**_OPTS)
 def _fill_tables(mask, rows_p, cols_p, out, work):
-    """The body of :func:`jps_tables`: fills ``out``, using ``work`` as scratch space
-    (``(3 rows_p + 3) we + 64`` words: the packed rows with an empty row above and
-    below, the south and north rows, one west row, a 64-word block for transposes).
+    """The compiled :func:`jps_tables`, 64 cells at a time: fills ``out``, using
+    ``work`` as scratch space (``(3 rows_p + 3) we + 64`` words: the packed rows with
+    an empty row above and below, the south and north rows, one west row, a
+    64-word block for transposes).
+
+    The cells with a legal move are packed into one bit row per grid row (a
+    cell without one stops every scan, as a blocked cell does), the four stop
+    rules are word operations on a row and its two neighbours (east, for
+    instance, stops where the cell cannot step east, or where a side neighbour
+    is open while the cell diagonally behind it is not), and the south and
+    north rows are turned into columns by 64 x 64 bit transposes.
     """
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
@@ -386,8 +425,9 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             r = ur
             c = uc
             gw = gu
-            while True:
-                mw = mask[U(w)]
+            mw = mask[U(u)]
+            go = True
+            while go:
                 if diagonal:
                     if not (mw >> d) & 1:
                         break
@@ -402,19 +442,21 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         nb += 3
                         break
                     mw = mask[U(w)]
+                else:
+                    go = False
                 for t in range(2 if diagonal else 1):
                     s = a if t == 0 else b
                     if not (mw >> s) & 1:
                         continue
                     # the straight jump from (r, c) in direction s: along a row or a column
-                    horizontal = s == 1 or s == 3
+                    horizontal = (s & 1) == 1
                     if horizontal:
                         line, x, gline, gx, n = r, c, gr, gc, cols_p
                         base = r * we if s == 1 else base_w + r * we
                     else:
                         line, x, gline, gx, n = c, r, gc, gr, rows_p
                         base = base_s + c * ws if s == 2 else base_n + c * ws
-                    forward = s == 1 or s == 2  # bits in order; else mirrored: position n - 1 - x
+                    forward = (s == 1) | (s == 2)  # bits in order; else mirrored: position n - 1 - x
                     pos = x + 1 if forward else n - x
                     wi = base + (pos >> 6)  # the next stop at or after pos: count trailing zeros
                     word = bits[U(wi)] & (np.int64(-1) << (pos & 63))
@@ -423,21 +465,17 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         word = bits[U(wi)]
                     q = ((wi - base) << 6) + ctz(word)
                     if forward:
-                        k = q - x
-                        reached = gline == line and x < gx <= q
+                        reached = (gline == line) & (x < gx) & (gx <= q)
                     else:
                         q = n - 1 - q
-                        k = x - q
-                        reached = gline == line and q <= gx < x
-                    if reached:
-                        k = abs(gx - x)
-                    else:
-                        v = line * cols_p + q if horizontal else q * cols_p + line
-                        if not JUMP_POINT[s, mask[U(v)]]:
-                            continue
-                    gv = gw + k * unit
-                    vr = r + DR[s] * k
-                    vc = c + DC[s] * k
+                        reached = (gline == line) & (q <= gx) & (gx < x)
+                    if reached:  # the goal lies on the way: it is the successor
+                        q = gx
+                    elif not JUMP_POINT[s, mask[U(line * cols_p + q if horizontal else q * cols_p + line)]]:
+                        continue  # a wall ahead, no jump point
+                    gv = gw + (q - x if forward else x - q) * unit
+                    vr = r if horizontal else q
+                    vc = q if horizontal else c
                     adr = abs(vr - gr)
                     adc = abs(vc - gc)
                     h = unit * adc + dunit * adr if adr < adc else unit * adr + dunit * adc
@@ -445,8 +483,6 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     buf[U(nb + 1)] = gv
                     buf[U(nb + 2)] = gv + h if octile else gv
                     nb += 3
-                if not diagonal:
-                    break
         for j in range(0, nb, 3):
             pk = buf[U(j)]
             v = ((pk >> 30) & 0x3FFFFFFF) * cols_p + (pk & 0x3FFFFFFF)

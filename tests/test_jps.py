@@ -267,13 +267,15 @@ def test_expanded_counts_jump_points_and_message_says_so():
 
 
 # -------------------------------------------------------- tables and growth
-def test_stop_bitsets_match_a_cell_by_cell_scan():
+@pytest.mark.parametrize("compiled", [False, True])
+def test_stop_bitsets_match_a_cell_by_cell_scan(compiled):
+    """Both ways of building the bitsets (numpy for small maps, compiled for large ones)."""
     rng = np.random.default_rng(5)
-    for shape in [(1, 1), (1, 70), (70, 1), (13, 130), (131, 7)]:
+    for shape in [(1, 1), (1, 70), (70, 1), (13, 130), (131, 7), (62, 64), (64, 63)]:
         occ = rng.random(shape) < 0.25
         mask = _kernel.move_masks(~occ)
         rows_p, cols_p = shape[0] + 2, shape[1] + 2
-        bits = _jps.jps_tables(mask, rows_p, cols_p)
+        bits = _jps.jps_tables(mask, rows_p, cols_p, compiled=compiled)
         we, ws = (cols_p + 63) // 64, (rows_p + 63) // 64
         m = mask.reshape(rows_p, cols_p)
 
@@ -291,6 +293,20 @@ def test_stop_bitsets_match_a_cell_by_cell_scan():
                        bit(2 * rows_p * we, c, ws, r),
                        bit(2 * rows_p * we + cols_p * ws, c, ws, rows_p - 1 - r)]
                 assert [bool(x) for x in got] == [bool(x) for x in want], (shape, r, c)
+
+
+def test_table_implementation_follows_the_map_size():
+    """Small maps use the numpy bitsets (nothing to compile), large ones the compiled kernel
+    (both match the cell-by-cell rule: test above)."""
+    small = _jps.NUMPY_TABLE_CELLS
+    rng = np.random.default_rng(11)
+    for shape in [(40, 60), (190, 190)]:
+        occ = rng.random(shape) < 0.3
+        mask = _kernel.move_masks(~occ)
+        rows_p, cols_p = shape[0] + 2, shape[1] + 2
+        auto = _jps.jps_tables(mask, rows_p, cols_p)
+        forced = _jps.jps_tables(mask, rows_p, cols_p, compiled=rows_p * cols_p > small)
+        assert np.array_equal(auto, forced)
 
 
 def test_forced_neighbour_tables():
