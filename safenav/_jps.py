@@ -500,50 +500,34 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     # a jump point p to its successor v is a diagonal run of min(|dr|, |dc|) steps
     # followed by a straight run of the rest (one of the two may be empty).
     n = 0
-    if status == 1:
-        n = 1
-        v = goal
-        while v != start:
-            p = parent[U(v)]
-            vr = v // cols_p
-            pr = p // cols_p
-            adr = abs(vr - pr)
-            adc = abs((v - vr * cols_p) - (p - pr * cols_p))
-            n += adr if adr > adc else adc
-            v = p
-    path = np.empty((n, 2), np.int64)
+    v = goal
+    while status == 1 and v != start:
+        p = parent[U(v)]
+        adr = abs(v // cols_p - p // cols_p)
+        adc = abs(v % cols_p - p % cols_p)
+        n += adr if adr > adc else adc
+        v = p
+    path = np.empty((n + 1 if status == 1 else 0, 2), np.int64)
     diagonals = 0
-    if status == 1:
-        i = n - 1
-        v = goal
-        r = v // cols_p
-        c = v - r * cols_p
+    r = goal // cols_p
+    c = goal % cols_p
+    pr = r
+    pc = c
+    v = goal
+    for i in range(path.shape[0] - 1, -1, -1):  # from the goal back, one cell at a time
         path[i, 0] = r - 1
         path[i, 1] = c - 1
-        while v != start:
-            p = parent[U(v)]
-            pr = p // cols_p
-            dr = r - pr
-            dc = c - (p - pr * cols_p)
-            sr = 1 if dr > 0 else (-1 if dr < 0 else 0)
-            sc = 1 if dc > 0 else (-1 if dc < 0 else 0)
-            adr = abs(dr)
-            adc = abs(dc)
-            kd = adr if adr < adc else adc
-            tr = sr if adr > adc else 0  # the straight run's step
-            tc = 0 if adr > adc else sc
-            for _j in range((adr if adr > adc else adc) - kd):  # walking back: straight first
-                i -= 1
-                r -= tr
-                c -= tc
-                path[i, 0] = r - 1
-                path[i, 1] = c - 1
-            for _j in range(kd):
-                i -= 1
-                r -= sr
-                c -= sc
-                path[i, 0] = r - 1
-                path[i, 1] = c - 1
-            diagonals += kd
-            v = p
+        if r == pr and c == pc and i > 0:  # at a jump point: on towards its parent
+            v = parent[U(v)]
+            pr = v // cols_p
+            pc = v % cols_p
+        dr = pr - r
+        dc = pc - c
+        adr = abs(dr)
+        adc = abs(dc)
+        diagonals += (adr == adc) & (adr != 0)  # walking back: straight first, then diagonal
+        if adr >= adc and dr != 0:
+            r += 1 if dr > 0 else -1
+        if adc >= adr and dc != 0:
+            c += 1 if dc > 0 else -1
     return status, size, ssize, expanded, path, diagonals
