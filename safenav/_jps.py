@@ -465,10 +465,10 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         word = bits[U(wi)]
                     q = ((wi - base) << 6) + ctz(word)
                     if forward:
-                        reached = (gline == line) & (x < gx) & (gx <= q)
+                        reached = gline == line and x < gx <= q
                     else:
                         q = n - 1 - q
-                        reached = (gline == line) & (q <= gx) & (gx < x)
+                        reached = gline == line and q <= gx < x
                     if reached:  # the goal lies on the way: it is the successor
                         q = gx
                     elif not JUMP_POINT[s, mask[U(line * cols_p + q if horizontal else q * cols_p + line)]]:
