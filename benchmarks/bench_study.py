@@ -18,7 +18,10 @@ the wall time of a pool run is about CPU / free cores):
 
 Run::
 
-    python benchmarks/bench_study.py --repeats 3 --workers 2 [--big] [--dask]
+    python benchmarks/bench_study.py --repeats 3 --workers 2 [--big] [--dask] [--out FILE]
+
+``--out`` also writes the table as markdown (``bench_planners.py --out`` includes
+``benchmarks/RESULTS-study.md`` in ``RESULTS.md`` when it exists).
 """
 
 import argparse
@@ -26,6 +29,7 @@ import os
 import resource
 import statistics
 import time
+from pathlib import Path
 
 from safenav import study
 
@@ -66,7 +70,10 @@ def main():
     ap.add_argument("--big", action="store_true", help="also the 10,000-map study (once)")
     ap.add_argument("--dask", action="store_true", help="also a dask LocalCluster run")
     ap.add_argument("--skip-serial", action="store_true")
+    ap.add_argument("--out", type=Path, default=None, help="also write the table to this markdown file")
     a = ap.parse_args()
+    t_start = time.perf_counter()
+    load0 = os.getloadavg()[0]
     print(f"cores {len(os.sched_getaffinity(0))}, load average {os.getloadavg()}, "
           f"default_workers() = {study.default_workers()}")
     study.sweep(2, 5, progress=False, executor="serial", **_kw())  # compile / load the numba cache
@@ -91,13 +98,24 @@ def main():
         rows.append(("dask LocalCluster, 100 maps", f"{a.workers} workers (rows equal: {same})", 100,
                      len(df), med, times, float("nan")))
     print(f"load average after: {os.getloadavg()}")
-    print("| study | how | maps | rows | median s | runs (s) | CPU s (median) | CPU ms per map | target |")
-    print("|---|---|---|---|---|---|---|---|---|")
+    flags = " ".join(f for f, on in (("--big", a.big), ("--dask", a.dask), ("--skip-serial", a.skip_serial)) if on)
+    cmd = f"python benchmarks/bench_study.py --repeats {a.repeats} --workers {a.workers} --maps {a.maps} {flags}"
+    lines = ["## The random-map study\n",
+             f"Command: `{cmd.strip()}`; {len(os.sched_getaffinity(0))} cores, load average "
+             f"{load0:.2f} at the start, {os.getloadavg()[0]:.2f} at the end; "
+             f"{time.perf_counter() - t_start:.0f} s.  Wall times depend on the free cores; CPU seconds "
+             "(this process and its finished workers) do not.  Issue 9 measured 23.8 s for the old-size "
+             "study.\n",
+             "| study | how | maps | rows | median s | runs (s) | CPU s (median) | CPU ms per map | target |",
+             "|---|---|---|---|---|---|---|---|---|"]
     for label, how, n, nrows, med, times, cpu in rows:
-        target = {"default study": "<= 10 s on 2 cores", "10x study": "about 60 s"}.get(label, "")
-        print(f"| {label} | {how} | {n} | {nrows} | {med:.1f} | {', '.join(f'{t:.1f}' for t in times)} "
-              f"| {cpu:.1f} | {1000 * cpu / n:.1f} | {target} |")
-
+        target = {("default study", 1000): "<= 10 s on 2 cores", ("10x study", 10000): "about 60 s"}.get((label, n), "")
+        lines.append(f"| {label} | {how} | {n} | {nrows} | {med:.1f} | {', '.join(f'{t:.1f}' for t in times)} "
+                     f"| {cpu:.1f} | {1000 * cpu / n:.1f} | {target} |")
+    text = "\n".join(lines) + "\n"
+    print(text)
+    if a.out is not None:
+        a.out.write_text(text)
 
 if __name__ == "__main__":
     main()

@@ -17,9 +17,11 @@ The layout of the package follows the flow of data, low to high::
     stepwise                  the paper's step-by-step A* (for teaching)
     teaching, animation       lab feedback checks; the animated search
     metrics, robot            path length, clearance, collisions
+    montecarlo                compiled robot geometry and the Monte Carlo of the study
     bottleneck                the largest inflation that still leaves a path
     generators, paper         random maps; the paper's environment and tables
-    study, study_stats        the random-map study; paired statistics and the verdict
+    study, study_maps         the random-map study; one map's draw, settings and rows
+    study_stats               paired statistics and the verdict
     study_plots               the study's figures
     plotting, figures         plot functions; the paper's figures and their writer
     widgets, explorer_view    ipywidgets front-ends; the explorer's model and figure
