@@ -609,7 +609,10 @@ class Planner:
     Work arrays are allocated once per planner and reused by every query:
     17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
     1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
-    when a query needs more and is kept (:attr:`work_bytes`).  The move
+    when a query needs more and is kept (:attr:`work_bytes`).  When a
+    planner is dropped, its work arrays (up to 16 MB, the last four sets)
+    serve the next planner of a map with as many cells, so a loop over
+    maps allocates and clears them once.  The move
     masks and bitsets are computed once per grid and shared by every planner
     of that grid.  A planner answers one query at a time: give each thread
     its own.
