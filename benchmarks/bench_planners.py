@@ -636,7 +636,12 @@ def main(argv=None):
               + "\n")
     md.append("Run `python benchmarks/bench_planners.py --quick` for a one-minute version of the "
               "same tables while trying a change; `benchmarks/bench_openlist.py` measures what the "
-              "shared open list costs against the same A* written inline.\n")
+              "shared open list costs against the same A* written inline.  The sections after the "
+              "start-up table come from the other scripts, each run first with `--out "
+              "benchmarks/RESULTS-<name>.md`: `RESULTS-gaps.md` (written by hand: the targets not "
+              "met and why), `bench_prepare.py` (map preparation against a baseline commit), "
+              "`bench_study.py` (the random-map study) and `bench_explorer.py` (the explorer's "
+              "redraw).\n")
     md.append(textwrap.dedent("""
         ## How it was measured
 
@@ -747,7 +752,8 @@ def main(argv=None):
 
 #: Results of the other benchmark scripts, each written by its own ``--out`` and included
 #: at the end of RESULTS.md (run them before this script).
-OTHER_RESULTS = (("RESULTS-prepare.md", "bench_prepare.py"), ("RESULTS-study.md", "bench_study.py"),
+OTHER_RESULTS = (("RESULTS-gaps.md", "hand"),
+                 ("RESULTS-prepare.md", "bench_prepare.py"), ("RESULTS-study.md", "bench_study.py"),
                  ("RESULTS-explorer.md", "bench_explorer.py"))
 
 
@@ -757,9 +763,10 @@ def _other_results(folder):
     for name, script in OTHER_RESULTS:
         f = folder / name
         if f.is_file():
-            parts.append(f"\n<!-- included from {name}, written by `python benchmarks/{script} --out "
-                         f"benchmarks/{name}` -->\n\n" + f.read_text())
-        else:
+            how = (script if not script.endswith(".py")
+                   else f"`python benchmarks/{script} --out benchmarks/{name}`")
+            parts.append(f"\n<!-- included from {name}, written by {how} -->\n\n" + f.read_text())
+        elif script.endswith(".py"):
             parts.append(f"\n## {script}\n\nNot run: `python benchmarks/{script} --out benchmarks/{name}` "
                          "writes its results here.\n")
     return "".join(parts)
