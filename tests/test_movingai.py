@@ -18,12 +18,13 @@ ROWS = {"dao/arena2.map": 910, "maze/maze512-1-0.map": 12120, "random/random512-
 
 
 @pytest.mark.slow
+@pytest.mark.parametrize("heuristic", ["euclidean", "octile"])
 @pytest.mark.parametrize("name", MAPS)
-def test_every_scenario_row_is_optimal(movingai_dir, name):
+def test_every_scenario_row_is_optimal(movingai_dir, name, heuristic):
     grid = sn.load_map(movingai_dir / name)
     rows = sn.load_scenarios(movingai_dir / (name + ".scen"))
     assert len(rows) == ROWS[name]
-    planner = sn.Planner(grid, method="astar")
+    planner = sn.Planner(grid, method="astar", heuristic=heuristic)
     bad = []
     for row in rows:
         plan = planner.plan(row.start, row.goal)
