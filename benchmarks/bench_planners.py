@@ -15,7 +15,9 @@ Parts:
 1. **Moving AI** -- every one of the 18,820 scenario rows in
    ``../shared/movingai`` (``$SAFENAV_SHARED_DIR/movingai``; skipped with a
    message when absent), and random 50x50 and 512x512 maps (25 % of the
-   cells blocked, seeded, start and goal in the same component).
+   cells blocked, seeded, start and goal in the same component; 100 maps x
+   50 queries at 50x50, the paper's size, so that its medians are steady,
+   and 4 maps x 25 queries at 512x512).
    safenav runs in two modes on every query: a ``Planner`` built once per
    map and asked with ``plan`` ("reused planner"), and the plain calls
    ``sn.shortest_path(grid, start=..., goal=...)`` and ``sn.astar(grid,
@@ -276,7 +278,7 @@ def part_queries(args):
             builds[f"movingai {cat}"] = build
             log(f"  movingai {cat:7s} {name:22s} {n:6d} rows  {time.perf_counter() - t:6.1f} s")
     # random maps
-    for label, size, nmaps, nq, seed0 in (("random 50x50", 50, 20, 25, 100),
+    for label, size, nmaps, nq, seed0 in (("random 50x50", 50, 100, 50, 100),
                                           ("random 512x512", 512, 4, 25, 200)):
         if args.quick:
             nmaps, nq = (4, 10) if size == 50 else (1, 6)
@@ -289,8 +291,8 @@ def part_queries(args):
             idx = list(range(len(queries)))
             sets = {e: idx for e in EVERY}
             if size == 50:
-                sets["pathfinding"] = idx[:5] if args.quick else idx
-                sets["networkx"] = idx[:2] if args.quick else idx[:10]
+                sets["pathfinding"] = idx[:5]
+                sets["networkx"] = idx[:2]
             else:
                 sets["pathfinding"] = idx[:2] if args.quick else idx[:5]
                 sets["networkx"] = [] if args.quick else idx[:2]
