@@ -11,7 +11,8 @@ The layout of the package follows the flow of data, low to high::
     errors, rng, grid         the exceptions, seeded generators, the grid and its codes
     formats                   map files in and out (Moving AI, ROS, images, text)
     inflation, costmap        virtual obstacles (hard rings) and soft costs
-    search                    astar / shortest_path / Planner
+    plan, search              the result of a search; astar / shortest_path / Planner
+    _prepared                 what a search keeps of a map between queries (private)
     _kernel, _jps, _escape    the numba kernels behind search (private)
     _openlist, _moves         their shared open list and move tables (private)
     stepwise                  the paper's step-by-step A* (for teaching)
@@ -75,7 +76,7 @@ _EXPORTS = {
     "astar": "search",
     "shortest_path": "search",
     "Planner": "search",
-    "Plan": "search",
+    "Plan": "plan",
     "paper_astar": "stepwise",
     "PaperSearch": "stepwise",
     "paper_steps": "stepwise",
@@ -115,7 +116,7 @@ _EXPORTS = {
 }
 
 #: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
-_SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "search", "stepwise",
+_SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "plan", "search", "stepwise",
                "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
                "plotting", "figures", "widgets", "explorer_view", "paths", "reproduce", "cli",
                "teaching", "animation", "study_stats", "rng", "montecarlo", "study_maps")

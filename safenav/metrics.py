@@ -22,7 +22,7 @@ def as_path(path, shape=None):
     """``path`` as an ``(n, 2)`` int64 array of in-bounds ``(row, col)`` cells.
 
     Accepts what the library returns where a path is meant: a
-    :class:`~safenav.search.Plan` (or any result with a ``.path``, such as a
+    :class:`~safenav.plan.Plan` (or any result with a ``.path``, such as a
     paper result), an ``(n, 2)`` array, or a sequence of ``(row, col)``
     pairs.  A plan that found no path gives an empty ``(0, 2)`` array.
 
@@ -145,7 +145,7 @@ def clearance(grid, path, *, distance=None):
     ----------
     grid : Grid
     path : Plan, array_like of shape (n, 2), or sequence of (int, int)
-        ``(row, col)`` cells: a :class:`~safenav.search.Plan`, its ``.path``,
+        ``(row, col)`` cells: a :class:`~safenav.plan.Plan`, its ``.path``,
         or a list of pairs.  A plan that found no path gives an empty
         :class:`Clearance` (its ``min`` is NaN).
     distance : ndarray, optional

@@ -340,7 +340,7 @@ def _random_pairs(grid, n, seed):
 
 
 def test_one_call_reuses_the_preparation_and_matches_a_planner():
-    from safenav import search
+    from safenav import _prepared
 
     rng = np.random.default_rng(21)
     g = sn.Grid(rng.random((40, 50)) < 0.25)
@@ -356,7 +356,7 @@ def test_one_call_reuses_the_preparation_and_matches_a_planner():
     for s, t in pairs:
         a, b = sn.shortest_path(g, start=s, goal=t), sn.Planner(g).plan(s, t)
         assert a.method == "jps" and np.array_equal(a.path, b.path)
-    tables = search._tables_of(g)
+    tables = _prepared.tables_of(g)
     kept = dict(tables.searches)
     assert len(kept) == 3  # one per set of options: euclidean A*, octile A*, JPS
     sn.astar(g, start=pairs[0][0], goal=pairs[0][1])
@@ -369,18 +369,18 @@ def test_one_call_memory_goes_with_the_grid():
     import gc
     import weakref
 
-    from safenav import search
+    from safenav import _prepared
 
     g = sn.Grid(np.zeros((30, 30), bool))
     sn.astar(g, start=(0, 0), goal=(29, 29))
     sn.shortest_path(g, start=(0, 0), goal=(29, 29))
-    tables = weakref.ref(search._tables_of(g))
+    tables = weakref.ref(_prepared.tables_of(g))
     gc.collect()  # grids left in cycles by earlier tests go now, not below
-    before = len(search._MAPS)
+    before = len(_prepared.MAPS)
     del g
     gc.collect()
     assert tables() is None
-    assert len(search._MAPS) == before - 1
+    assert len(_prepared.MAPS) == before - 1
 
 
 def test_one_call_from_many_threads_gives_the_serial_answers():
@@ -425,7 +425,7 @@ def test_plan_fields_are_frozen_like_a_dataclass():
 def test_work_arrays_of_a_dropped_planner_serve_the_next_map_correctly():
     """A planner of a new map may take the work arrays (and their stamp) of a dropped one;
     the stale entries they hold from the other map never leak into its answers."""
-    from safenav import search
+    from safenav import _prepared
 
     rng = np.random.default_rng(11)
     grids = [sn.Grid(rng.random((30, 30)) < 0.3) for _ in range(6)]
@@ -434,12 +434,12 @@ def test_work_arrays_of_a_dropped_planner_serve_the_next_map_correctly():
         free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
         queries.append([(free[i], free[j]) for i, j in rng.integers(0, len(free), (15, 2))])
     for method in ("astar", "jps"):
-        search._POOL.clear()
+        _prepared.POOL.clear()
         fresh = []
         for g, qs in zip(grids, queries, strict=True):
             planner = sn.Planner(g, method=method)
             fresh.append(planner.plan_many(qs))
-            search._POOL.clear()  # no reuse: every planner starts on new arrays
+            _prepared.POOL.clear()  # no reuse: every planner starts on new arrays
         seen = set()
         for g, qs, want in zip(grids, queries, fresh, strict=True):
             planner = sn.Planner(g, method=method)
