@@ -226,14 +226,17 @@ class Planner:
         conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic,
                                          weights, on_virtual, method)
         self.grid = grid
-        self.connectivity = conn
-        self.corner_cutting = cc
-        self.heuristic = heuristic
-        self.on_virtual = on_virtual
-        self.weights = w
-        self.method = resolved
         self._search = PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual,
-                               resolved)
+                                      resolved)
+
+    # the options, as validated, read from the prepared search (changing them would not
+    # change the search, so they cannot be set)
+    connectivity = property(lambda self: self._search.connectivity, doc="4 or 8.")
+    corner_cutting = property(lambda self: self._search.corner_cutting, doc="bool.")
+    heuristic = property(lambda self: self._search.heuristic, doc="The heuristic's name.")
+    on_virtual = property(lambda self: self._search.on_virtual, doc='"raise" or "escape".')
+    weights = property(lambda self: self._search.weights, doc="The cell weights (float64), or None.")
+    method = property(lambda self: self._search.method, doc='The algorithm that runs: "astar" or "jps".')
 
     @property
     def work_bytes(self):
