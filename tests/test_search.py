@@ -482,3 +482,13 @@ def test_weighted_cost_is_written_on_first_read_and_pickles_without_the_weights(
     assert p.cost == want and p.cost >= 10.0 * p.length
     one = sn.astar(g, start=s, goal=s, weights=w)
     assert one.cost == 0.0 and one.reason == "start_is_goal"
+
+
+def test_planner_options_are_read_only():
+    g = sn.Grid(np.zeros((4, 4), bool))
+    planner = sn.Planner(g, heuristic="octile", method="astar")
+    assert (planner.method, planner.heuristic, planner.connectivity) == ("astar", "octile", 8)
+    with pytest.raises(AttributeError):
+        planner.heuristic = "zero"  # would not change the prepared search
+    assert planner.plan((0, 0), (3, 3)).expanded == sn.astar(g, start=(0, 0), goal=(3, 3),
+                                                              heuristic="octile").expanded
