@@ -18,4 +18,8 @@ if [ "$(cat "$stamp" 2>/dev/null)" != "$want" ]; then
   echo "$want" > "$stamp"
 fi
 export PATH="$venv/bin:$PATH"
+# this environment, even when another one was active (IPython warns, and the warning fails the
+# tests, when VIRTUAL_ENV names an environment other than the running Python's)
+export VIRTUAL_ENV="$venv"
+unset PYTHONHOME
 cd "$top"
