@@ -1,18 +1,18 @@
 """The A* kernel as it was before the shared open list: heap and tie stack written out inline.
 
 Reference for ``bench_openlist.py`` only (not part of safenav): the same
-algorithm as :func:`safenav._kernel.astar_kernel` on fixed-point keys, with
+algorithm as :func:`safenav.planning._kernel.astar_kernel` on fixed-point keys, with
 the open list's code inlined, so the benchmark can show what calling the
-shared open list (:mod:`safenav._openlist`) costs.
+shared open list (:mod:`safenav.planning._openlist`) costs.
 """
 
 import numpy as np
 from numba import njit
 from numba import uint64 as U
 
-from safenav._kernel import DONE_MOVES, trace_path
-from safenav._moves import DC, DR, ctz
-from safenav._openlist import prefetch
+from safenav.planning._kernel import DONE_MOVES, trace_path
+from safenav.planning._moves import DC, DR, ctz
+from safenav.planning._openlist import prefetch
 
 __all__ = ["astar_inlined"]
 

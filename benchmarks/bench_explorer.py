@@ -16,7 +16,7 @@ For every map, medians over ``--repeats`` redraws (numba compiled and caches war
 * ``widget``: a slider change through the widget (compute + artists + readout), as a user moves it;
 * ``click``: a new start (the classical path and the inflation limits are recomputed too);
 * ``agg draw``: ``fig.canvas.draw()``, the rendering ipympl does in the kernel for each frame;
-* peer ``new figure``: the old static :func:`safenav.widgets.explore` (plan + a new figure),
+* peer ``new figure``: the old static :func:`safenav.interactive.widgets.explore` (plan + a new figure),
   rendered too, measured in the same run: the ratio ``new figure / (widget + agg draw)``.
 
 The 512x512 map is the first map of ``--map`` found in ``../shared/movingai``
@@ -36,8 +36,8 @@ sys.path.insert(0, str(HERE))
 import _movingai
 
 import safenav as sn
-from safenav import widgets
-from safenav.explorer_view import ExplorerModel, ExplorerPlot
+from safenav.interactive import widgets as widgets
+from safenav.interactive.view import ExplorerModel, ExplorerPlot
 
 
 def _median_ms(fn, repeats):

@@ -5,7 +5,7 @@ Usage::
 
     python benchmarks/bench_openlist.py [--quick]
 
-The A* kernel calls the open list of ``safenav._openlist`` (a 4-ary heap and
+The A* kernel calls the open list of ``safenav.planning._openlist`` (a 4-ary heap and
 a tie stack, compiled with ``_nrt=False``); ``_inlined_astar.py`` is the
 kernel as it was with that code written out in place.  Both run on the same
 Moving AI rows with the same work arrays (fixed-point keys, each heuristic),
@@ -29,7 +29,7 @@ import _inlined_astar
 import _movingai
 
 import safenav as sn
-from safenav import _kernel
+from safenav.planning import _kernel as _kernel
 
 
 def run(search, kernel, s, t):

@@ -540,7 +540,7 @@ def startup_markdown(start, numba_alone):
         md.append(f"| {label} | {imp:.3f} | {load:.3f} | {first:.3f} | {total:.3f} | "
                   f"{'yes' if nb else 'no'} | {meth} | {' '.join(f'{x:.2f}' for x in runs)} |")
     md.append("\nLoading the map (`sn.paper.paper_grid()`) is timed separately and not counted: "
-              "`safenav.paper` imports `safenav.robot`, which imports numba (and numba imports "
+              "`safenav.paper` imports `safenav.safety.robot`, which imports numba (and numba imports "
               "scipy), none of which the planning path needs.")
     warm = max(r[4] for r in start if r[0].startswith("warm"))
     cold = max(r[4] for r in start if r[0].startswith("cold"))

@@ -6,31 +6,24 @@ virtual obstacles around every real obstacle, an optimal 8-connected A*
 compiled with numba, path clearance, map formats, and the study and figures
 built on them.
 
-The layout of the package follows the flow of data, low to high::
+The package is built in wings, each a subpackage that imports only the wings
+below it (the layers are import-linter contracts in ``pyproject.toml``,
+checked in CI)::
 
-    errors, rng, grid         the exceptions, seeded generators, the grid and its codes
-    formats                   map files in and out (Moving AI, ROS, images, text)
-    inflation, costmap        virtual obstacles (hard rings) and soft costs
-    plan, search              the result of a search; astar / shortest_path / Planner
-    _prepared                 what a search keeps of a map between queries (private)
-    _kernel, _jps, _escape    the numba kernels behind search (private)
-    _openlist, _moves         their shared open list and move tables (private)
-    stepwise                  the paper's step-by-step A* (for teaching)
-    teaching, animation       lab feedback checks; the animated search
-    metrics, robot            path length, clearance, collisions
-    montecarlo                compiled robot geometry and the Monte Carlo of the study
-    bottleneck                the largest inflation that still leaves a path
-    generators, paper         random maps; the paper's environment and tables
-    study, study_maps         the random-map study; one map's draw, settings and rows
-    study_stats               paired statistics and the verdict
-    study_plots               the study's figures
-    plotting, figures         plot functions; the paper's figures and their writer
-    widgets, explorer_view    ipywidgets front-ends; the explorer's model and figure
-    paths, reproduce, cli     where files live; the main job; the command line
+    cli                       the command line
+    reproduce                 the main job (study tables, notebooks, figures)
+    figures                   the paper's figures and the one writer of figures/
+    interactive               the explorer (ipywidgets)
+    study | teaching          the random-map study; step-through, lab checks, animation
+    plotting | paper          plot functions; the paper's environment and tables
+    safety                    clearance, round robots, collisions, Monte Carlo
+    planning                  Plan, astar / shortest_path / Planner, kernels, bottleneck
+    maps                      Grid, map files, inflation, soft costs, random maps
+    _shared, errors           internals shared by the wings; the exceptions
 
-Names are imported lazily, so ``import safenav`` compiles nothing and does not
-import matplotlib.  The submodules named above (``sn.paper``, ``sn.paths``,
-``sn.figures``, ...) are attributes too, loaded on first use.
+The names below are loaded on first use (``lazy_loader`` with the stub
+``__init__.pyi``), so ``import safenav`` compiles nothing and imports neither
+numba nor matplotlib.
 
 Examples
 --------
@@ -45,96 +38,48 @@ Examples
 
 import importlib as _importlib
 
-__version__ = "0.2.0"
+import lazy_loader as _lazy
 
-_EXPORTS = {
-    # errors
-    "SafenavError": "errors",
-    "MapFormatError": "errors",
-    "InvalidGridError": "errors",
-    "InvalidQueryError": "errors",
-    "MapTooLargeError": "errors",
-    "InvalidOptionError": "errors",
-    # grid
-    "Grid": "grid",
-    "FREE": "grid",
-    "OBSTACLE": "grid",
-    "VIRTUAL": "grid",
-    "START": "grid",
-    "GOAL": "grid",
-    # formats
-    "load_map": "formats",
-    "save_map": "formats",
-    "load_scenarios": "formats",
-    "Scenario": "formats",
-    # inflation and soft costs
-    "inflate": "inflation",
-    "obstacle_distance": "inflation",
-    "soft_costmap": "costmap",
-    "nav2_costs": "costmap",
-    # search
-    "astar": "search",
-    "shortest_path": "search",
-    "Planner": "search",
-    "Plan": "plan",
-    "paper_astar": "stepwise",
-    "PaperSearch": "stepwise",
-    "paper_steps": "stepwise",
-    # metrics and robots
-    "clearance": "metrics",
-    "Clearance": "metrics",
-    "path_length": "metrics",
-    "DiscRobot": "robot",
-    "collides": "robot",
-    "collision_probability": "robot",
-    "CollisionEstimate": "robot",
-    "body_clearance": "robot",
-    "wilson_interval": "robot",
-    "max_safe_inflation": "bottleneck",
-    "max_safe_radius": "bottleneck",
-    "bottleneck_value": "bottleneck",
-    "bottleneck_values": "bottleneck",
-    "InflationLimit": "bottleneck",
-    "RadiusLimit": "bottleneck",
-    # maps and the study
-    "random_map": "generators",
-    "random_queries": "generators",
-    "sweep": "study",
-    "summarize": "study",
-    "run_default_study": "study",
-    # plotting
-    "plot_grid": "plotting",
-    "save_figure": "plotting",
-    "style": "plotting",
-    # widgets
-    "explore": "widgets",
-    "inflation_explorer": "widgets",
-    # teaching: the animated search
-    "animate_search": "animation",
-    "save_animation": "animation",
-    "explorer": "widgets",
+from ._shared.deprecation import MovedModuleFinder as _MovedModuleFinder
+from ._shared.deprecation import warn_moved as _warn_moved
+
+__version__ = "0.3.0"
+
+#: The version that removes the deprecated names below.
+_REMOVAL = "0.4.0"
+
+#: Modules of 0.2 that moved into the wings: old name -> new module.
+_MOVED_MODULES = {
+    "rng": "safenav._shared.rng",
+    "paths": "safenav._shared.paths",
+    "grid": "safenav.maps.grid",
+    "formats": "safenav.maps.formats",
+    "inflation": "safenav.maps.inflation",
+    "costmap": "safenav.maps.costmap",
+    "generators": "safenav.maps.generators",
+    "plan": "safenav.planning.plan",
+    "search": "safenav.planning.search",
+    "bottleneck": "safenav.planning.bottleneck",
+    "metrics": "safenav.safety.metrics",
+    "robot": "safenav.safety.robot",
+    "montecarlo": "safenav.safety.montecarlo",
+    "stepwise": "safenav.teaching.stepwise",
+    "animation": "safenav.teaching.animation",
+    "study_maps": "safenav.study.maps",
+    "study_stats": "safenav.study.stats",
+    "study_plots": "safenav.study.plots",
+    "explorer_view": "safenav.interactive.view",
+    "widgets": "safenav.interactive.widgets",
 }
 
-#: Public submodules, reachable as attributes (``sn.paper``) and loaded on first use.
-_SUBMODULES = ("errors", "grid", "formats", "inflation", "costmap", "plan", "search", "stepwise",
-               "metrics", "robot", "bottleneck", "generators", "paper", "study", "study_plots",
-               "plotting", "figures", "widgets", "explorer_view", "paths", "reproduce", "cli",
-               "teaching", "animation", "study_stats", "rng", "montecarlo", "study_maps")
+_MovedModuleFinder.install({f"{__name__}.{k}": v for k, v in _MOVED_MODULES.items()}, removal=_REMOVAL)
 
-__all__ = sorted(_EXPORTS) + ["__version__"]
+_lazy_getattr, __dir__, __all__ = _lazy.attach_stub(__name__, __file__)
 
 
 def __getattr__(name):
-    if name in _SUBMODULES:
-        value = _importlib.import_module(f".{name}", __name__)
-    else:
-        module = _EXPORTS.get(name)
-        if module is None:
-            raise AttributeError(f"module 'safenav' has no attribute {name!r}")
-        value = getattr(_importlib.import_module(f".{module}", __name__), name)
-    globals()[name] = value
-    return value
-
-
-def __dir__():
-    return sorted((set(globals()) | set(__all__) | set(_SUBMODULES)) - {"_importlib"})
+    moved = _MOVED_MODULES.get(name)
+    if moved is not None:
+        _warn_moved(f"safenav.{name}", moved, removal=_REMOVAL)
+        return _importlib.import_module(moved)
+    return _lazy_getattr(name)

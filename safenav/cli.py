@@ -116,7 +116,7 @@ def _formats(text):
 
 
 def _map_suffixes():
-    from safenav.formats import SUFFIXES
+    from safenav.maps.formats import SUFFIXES
 
     return SUFFIXES
 

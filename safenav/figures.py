@@ -20,9 +20,9 @@ with :func:`safenav.plotting.plot_flowchart`.
 import numpy as np
 
 from . import plotting
-from .grid import Grid
-from .inflation import inflate
-from .paper import (
+from .maps.grid import Grid
+from .maps.inflation import inflate
+from .paper.environment import (
     PAPER_FIG2,
     SECOND_QUERY,
     best_clearance,
@@ -33,7 +33,7 @@ from .paper import (
     plan_with_rings,
 )
 from .plotting import figure_width, style_context
-from .search import astar
+from .planning.search import astar
 
 __all__ = [
     "CLASSICAL",
@@ -111,7 +111,7 @@ def classical_astar_chart():
 
 def fig1(*, width="single", style="safenav"):
     """Fig. 1: flow chart of classical A*; numbers: its executed steps on a tiny map."""
-    from .stepwise import paper_astar
+    from .teaching.stepwise import paper_astar
 
     n, e, _ = classical_astar_chart()
     fig = _flowchart(n, e, extent=(3.5, 3.9), width=width, style=style)
@@ -218,7 +218,7 @@ def fig3(grid=None, *, width="single", style="safenav"):
     is blocked); the paper's literal rule allows it
     (``corner_cutting=True``).
     """
-    from .stepwise import paper_astar
+    from .teaching.stepwise import paper_astar
 
     n, e, regions = safe_astar_chart()
     fig = _flowchart(n, e, regions=regions, extent=(3.5, 6.62), width=width, style=style)
@@ -375,12 +375,12 @@ FIGURES = {
 
 
 def study_figures():
-    """The study's figures, ``{file stem: function}`` (``safenav.study_plots.STUDY_FIGURES``).
+    """The study's figures, ``{file stem: function}`` (``safenav.study.plots.STUDY_FIGURES``).
 
     Each function is called as ``function(width=..., style=...)`` and
     returns a Figure.  Empty when the study module defines none.
     """
-    from . import study_plots
+    from .study import plots as study_plots
 
     return dict(getattr(study_plots, "STUDY_FIGURES", {}))
 
@@ -428,7 +428,7 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
     """
     from pathlib import Path
 
-    from .paths import data_dir, figures_dir
+    from ._shared.paths import data_dir, figures_dir
 
     figure_width(width)
     style_context(style)

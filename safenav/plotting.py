@@ -34,8 +34,8 @@ from pathlib import Path
 import numpy as np
 
 from .errors import InvalidOptionError
-from .grid import require_grid
-from .inflation import obstacle_distance
+from .maps.grid import require_grid
+from .maps.inflation import obstacle_distance
 
 __all__ = [
     "CELL_COLORS",
@@ -199,7 +199,7 @@ def _cell_image(grid, show_virtual):
 
 def _clearance_field(grid, clearance):
     """The field a ``clearance=`` option asks for (centre distances, cells), or None."""
-    from .metrics import Clearance
+    from .safety.metrics import Clearance
 
     if clearance is None or clearance is False:
         return None

@@ -83,7 +83,7 @@ def numbered_notebooks(directory=None):
     ['00_a.ipynb', '01_b.ipynb']
     """
     if directory is None:
-        from .paths import notebooks_dir
+        from ._shared.paths import notebooks_dir
 
         directory = notebooks_dir()
     directory = Path(directory)
@@ -108,7 +108,7 @@ def notebooks_to_run(directory=None):
     ['00_a.ipynb', '01_b.ipynb', 'labs/01_lab.ipynb']
     """
     if directory is None:
-        from .paths import notebooks_dir
+        from ._shared.paths import notebooks_dir
 
         directory = notebooks_dir()
     labs = Path(directory) / "labs"
@@ -216,7 +216,7 @@ def study_tables(*, bars=False):
     what that function returns (the files written), or ``None`` when the
     installed :mod:`safenav.study` has no ``reproduce_tables``.
     """
-    from . import study
+    from .study import run as study
 
     recompute = getattr(study, "reproduce_tables", None)
     if recompute is None:

@@ -3,7 +3,7 @@
 The Moving AI maps are not shipped with safenav.  Every test that needs them
 takes the ``movingai_dir`` fixture (or calls :func:`movingai_or_skip`), so
 there is one place that finds them and one skip message that says how to get
-them.  They are looked up by :func:`safenav.paths.shared_dir`:
+them.  They are looked up by :func:`safenav._shared.paths.shared_dir`:
 ``$SAFENAV_SHARED_DIR/movingai`` or ``../shared/movingai`` beside the checkout.
 """
 
@@ -12,7 +12,7 @@ import math
 import numpy as np
 import pytest
 
-from safenav.paths import project_dir, shared_dir
+from safenav._shared.paths import project_dir, shared_dir
 
 REPO = project_dir()
 

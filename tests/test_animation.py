@@ -1,10 +1,10 @@
-"""safenav.animation: the search history, the animation on a shared frame clock, GIF export."""
+"""safenav.teaching.animation: the search history, the animation on a shared frame clock, GIF export."""
 
 import numpy as np
 import pytest
 
 import safenav as sn
-from safenav import animation
+from safenav.teaching import animation as animation
 from safenav.errors import InvalidOptionError
 
 GRID = sn.Grid.from_codes([[-1, 0, 0, 0, 0],

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.bottleneck import bottleneck_value, max_safe_inflation, max_safe_radius
+from safenav.planning.bottleneck import bottleneck_value, max_safe_inflation, max_safe_radius
 
 
 def _has_path(grid, s, t, **options):
@@ -103,12 +103,12 @@ def test_units_edge_cases_and_values():
 
 @pytest.mark.parametrize("density", [0.1, 0.25, 0.4])
 def test_many_pairs_at_once_give_the_values_of_one_pair_at_a_time(density):
-    from safenav.bottleneck import bottleneck_values
+    from safenav.planning.bottleneck import bottleneck_values
 
     rng = np.random.default_rng(int(density * 100))
     checked = 0
     for seed in range(40):
-        g = sn.generators.random_map(seed=seed, density=density)
+        g = sn.maps.generators.random_map(seed=seed, density=density)
         free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
         blocked = [tuple(int(x) for x in c) for c in np.argwhere(g.occupied)]
         pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), (6, 2))]
@@ -125,7 +125,7 @@ def test_many_pairs_at_once_give_the_values_of_one_pair_at_a_time(density):
 
 
 def test_many_pairs_edge_cases():
-    from safenav.bottleneck import bottleneck_values
+    from safenav.planning.bottleneck import bottleneck_values
 
     empty = sn.Grid(np.zeros((3, 4), bool))
     assert bottleneck_values(empty, [((0, 0), (2, 3))]).tolist() == [math.inf]

@@ -29,7 +29,7 @@ from pathlib import Path
 
 import pytest
 
-from safenav.explorer_view import axes_rect
+from safenav.interactive.view import axes_rect
 
 REPO = Path(__file__).resolve().parents[1]
 NOTEBOOK = REPO / "notebooks" / "07_explorer.ipynb"

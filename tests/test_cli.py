@@ -46,7 +46,7 @@ def in_tmp(tmp_path, monkeypatch):
 
 # --------------------------------------------------------------- help texts
 def test_plan_help_lists_every_suffix_the_loader_takes(capsys):
-    from safenav.formats import SUFFIXES
+    from safenav.maps.formats import SUFFIXES
 
     code, out, _ = run(capsys, "plan", "--help")
     assert code == 0
@@ -362,7 +362,7 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
 
     folder = tiny_notebooks(tmp_path / "nbs")
     events = []
-    monkeypatch.setattr(study, "reproduce_tables",
+    monkeypatch.setattr(study.run, "reproduce_tables",
                         lambda *, progress: events.append(("study", progress)) or [], raising=False)
     result = reproduce.reproduce(directory=folder, figures=False, bars=True,
                                  progress=lambda m: events.append(m))
@@ -397,7 +397,7 @@ def test_reproduce_command_passes_its_flags(capsys, monkeypatch, tmp_path):
 def test_reproduce_without_study_tables_says_so(monkeypatch, tmp_path):
     from safenav import reproduce, study
 
-    monkeypatch.delattr(study, "reproduce_tables", raising=False)
+    monkeypatch.delattr(study.run, "reproduce_tables", raising=False)
     events = []
     result = reproduce.reproduce(directory=tiny_notebooks(tmp_path / "nbs"), notebooks=False,
                                  figures=False, progress=events.append)

@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.costmap import (
+from safenav.maps.costmap import (
     INSCRIBED,
     LETHAL,
     MAX_NON_OBSTACLE,

@@ -9,7 +9,7 @@ from matplotlib.figure import Figure
 
 import safenav as sn
 from safenav import figures, paper
-from safenav.paths import data_dir, figures_dir
+from safenav._shared.paths import data_dir, figures_dir
 
 COLUMNS = ["layers", "found", "length", "length_m", "clear_min", "clear_min_m", "clear_mean",
            "clear_mean_m", "adjacent", "expanded", "gap"]
@@ -287,15 +287,15 @@ def test_fig3_states_the_diagonal_rule_and_the_loop():
 def test_citation_file():
     import yaml
 
-    from safenav.paths import project_dir
+    from safenav._shared.paths import project_dir
 
     cff = yaml.safe_load((project_dir() / "CITATION.cff").read_text(encoding="utf-8"))
     assert cff["cff-version"] == "1.2.0" and cff["type"] == "software"
     assert cff["version"] == sn.__version__ and cff["license"] == "MIT"
     (paper_ref,) = cff["references"]
     assert paper_ref["title"] == "Safe Navigation of Mobile Robot Using A* Algorithm"
-    text = (sn.paths.shared_dir() / "paper" / "safe-navigation-astar.txt").read_text() \
-        if sn.paths.shared_dir() else None
+    text = (sn._shared.paths.shared_dir() / "paper" / "safe-navigation-astar.txt").read_text() \
+        if sn._shared.paths.shared_dir() else None
     if text is not None:
         assert paper_ref["title"] in text
 
@@ -469,7 +469,7 @@ def test_greyscale_lightness_of_overlapping_marks(tmp_path):
 
 # ------------------------------------------------------------ widget, reproduce, CLI
 def test_explore_and_widget(grid):
-    from safenav import widgets
+    from safenav.interactive import widgets as widgets
 
     fig, numbers = widgets.explore(grid, 2)
     assert isinstance(fig, Figure) and numbers.loc["k=2", "gap"] == "B"

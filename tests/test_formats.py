@@ -1,4 +1,4 @@
-"""Tests of safenav.formats: every reader and writer, the real Moving AI files, fuzzing."""
+"""Tests of safenav.maps.formats: every reader and writer, the real Moving AI files, fuzzing."""
 
 import io
 import os
@@ -13,7 +13,7 @@ from PIL import Image
 import safenav as sn
 from safenav.errors import InvalidGridError, InvalidOptionError, MapFormatError
 from conftest import movingai_location, movingai_or_skip
-from safenav.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
+from safenav.maps.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
 
 MOVINGAI = movingai_location()
 
@@ -60,7 +60,7 @@ def coded():
 def test_exports_and_lazy_import():
     assert sn.load_map is load_map and sn.save_map is save_map
     assert sn.load_scenarios is load_scenarios and sn.Scenario is Scenario
-    import safenav.formats as f
+    import safenav.maps.formats as f
     assert set(f.__all__) >= {"load_map", "save_map", "load_scenarios", "Scenario"}
     assert set(SUFFIXES) == {".map", ".yaml", ".yml", ".png", ".pgm", ".npy", ".txt", ".csv",
                              ".codes"}
@@ -600,7 +600,7 @@ def test_image_corrupt(tmp_path, name, content, words):
 
 def test_image_huge_size_refused_before_decoding(tmp_path, monkeypatch):
     # under Pillow's bomb limit but over what check_size allows on a machine with 1 MB
-    monkeypatch.setattr(sn.grid, "_available_memory", lambda: 1 << 20)
+    monkeypatch.setattr(sn.maps.grid, "_available_memory", lambda: 1 << 20)
     p = write(tmp_path / "big.pgm", b"P5 4000 4000 255\n" + bytes(100))
     with pytest.raises(MapFormatError) as e:
         load_map(p)

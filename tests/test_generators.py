@@ -7,7 +7,7 @@ import pytest
 from scipy import ndimage
 
 import safenav as sn
-from safenav.generators import SHAPES, free_region, random_map, random_queries
+from safenav.maps.generators import SHAPES, free_region, random_map, random_queries
 
 
 def _digest(grid):
@@ -41,7 +41,8 @@ def test_seed_sequence_and_rng_are_accepted():
     with pytest.raises(TypeError, match="rng"):
         random_map(rng=3)
     # one implementation, importable from both places (robot uses the low-level one)
-    from safenav import generators, rng
+    from safenav.maps import generators as generators
+    from safenav._shared import rng as rng
 
     assert generators.as_rng is rng.as_rng
 

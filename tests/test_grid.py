@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.grid import check_size
+from safenav.maps.grid import check_size
 
 
 def test_from_codes_round_trip():

@@ -19,9 +19,9 @@ from PIL import Image
 
 import safenav as sn
 from safenav.errors import InvalidOptionError, MapFormatError
-from safenav.formats import MAX_CELLS, SUFFIXES, load_map
-from safenav.formats.image import image_samples, luminance
-from safenav.formats.ros import map_server_occupancy
+from safenav.maps.formats import MAX_CELLS, SUFFIXES, load_map
+from safenav.maps.formats.image import image_samples, luminance
+from safenav.maps.formats.ros import map_server_occupancy
 
 ROS_YAML = ("image: {image}\nresolution: {resolution}\norigin: {origin}\nnegate: {negate}\n"
             "occupied_thresh: {occ}\nfree_thresh: {free}\n")

@@ -114,7 +114,7 @@ def test_inflation_argument_types(kwargs, fragment):
 
 
 def test_check_metric_is_public():
-    from safenav.inflation import METRICS, check_metric
+    from safenav.maps.inflation import METRICS, check_metric
 
     assert all(check_metric(m) == m for m in METRICS)
     with pytest.raises(sn.InvalidOptionError):
@@ -144,8 +144,8 @@ def test_inflation_beyond_the_map_is_clamped_and_fast(shape, kwargs):
 
 @pytest.mark.timeout(20)
 def test_radius_conversion_never_overflows():
-    from safenav.grid import RESOLUTION_RANGE
-    from safenav.inflation import radius_to_cells
+    from safenav.maps.grid import RESOLUTION_RANGE
+    from safenav.maps.inflation import radius_to_cells
 
     lo, hi = RESOLUTION_RANGE
     g = sn.Grid.from_codes(FIG2_IN, resolution=lo)

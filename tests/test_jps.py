@@ -1,4 +1,4 @@
-"""Jump point search (safenav._jps) against A* and the Moving AI optima.
+"""Jump point search (safenav.planning._jps) against A* and the Moving AI optima.
 
 JPS must give the optimal length of A* (8-connected, sqrt 2 diagonals, no
 corner cutting) on every query, and a path with the same semantics: every
@@ -17,7 +17,8 @@ import pytest
 
 import safenav as sn
 from conftest import assert_valid_path, movingai_location, movingai_or_skip
-from safenav import _jps, _kernel
+from safenav.planning import _jps as _jps
+from safenav.planning import _kernel as _kernel
 
 SQ2 = math.sqrt(2.0)
 MOVINGAI = movingai_location()

@@ -1,10 +1,10 @@
-"""The A* kernel's shortcuts (safenav._kernel): skipped moves, prefetching, entry layout."""
+"""The A* kernel's shortcuts (safenav.planning._kernel): skipped moves, prefetching, entry layout."""
 
 import numpy as np
 import pytest
 
-from safenav import _kernel
-from safenav._moves import DC, DR
+from safenav.planning import _kernel as _kernel
+from safenav.planning._moves import DC, DR
 
 
 def test_done_moves_are_the_moves_back_and_to_the_parents_one_step_cells():

@@ -50,7 +50,7 @@ def test_every_metric_accepts_what_the_library_returns():
     values = [sn.clearance(g, f).values.tolist() for f in forms]
     assert all(v == values[0] for v in values) and len(values[0]) == len(plan.path)
     assert [sn.path_length(f) for f in forms] == pytest.approx([plan.length] * len(forms))
-    assert sn.metrics.as_path(plan).dtype == np.int64
+    assert sn.safety.metrics.as_path(plan).dtype == np.int64
     # and through metrics.as_path, the robot functions too
     assert sn.body_clearance(g, plan) == sn.body_clearance(g, plan.path)
 

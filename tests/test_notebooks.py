@@ -16,7 +16,7 @@ import re
 
 import pytest
 
-from safenav.paths import notebooks_dir
+from safenav._shared.paths import notebooks_dir
 from safenav.reproduce import numbered_notebooks
 
 NOTEBOOKS = numbered_notebooks()

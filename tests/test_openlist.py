@@ -1,4 +1,4 @@
-"""The shared open list (safenav._openlist) against Python's heapq, and the kernels that use it."""
+"""The shared open list (safenav.planning._openlist) against Python's heapq, and the kernels that use it."""
 
 import heapq
 
@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav import _openlist
+from safenav.planning import _openlist as _openlist
 
 
 def _run(ops, dtype):

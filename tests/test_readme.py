@@ -34,7 +34,7 @@ def checkout_copy(tmp_path):
     work = tmp_path / "checkout"
     work.mkdir()
     (work / "data").symlink_to(REPO / "data", target_is_directory=True)
-    shared = sn.paths.shared_dir()
+    shared = sn._shared.paths.shared_dir()
     if shared is not None:
         (tmp_path / "shared").symlink_to(shared, target_is_directory=True)
     return work
@@ -102,16 +102,17 @@ def test_python_versions_are_stated_alike_in_readme_and_environment():
 
 
 # --------------------------------------------------------- what help() names
-def test_every_submodule_the_package_docs_name_is_an_attribute():
+def test_every_wing_the_package_docs_name_is_an_attribute():
     doc = sn.__doc__
-    layout = doc[doc.index("low to high::"):doc.index("Names are imported lazily")]
-    first_column = [line.strip().split("  ")[0] for line in layout.splitlines()[1:] if line.strip()]
+    layout = doc[doc.index("below it"):doc.index("The names below are loaded")]
+    first_column = [line.strip().split("  ")[0] for line in layout.splitlines()[3:] if line.strip()]
     named = set(re.findall(r"\b(_?[a-z][a-z_]+)\b", " ".join(first_column)))
     public = {n for n in named if not n.startswith("_")}
-    assert {"paths", "paper", "figures", "reproduce", "metrics", "formats"} <= public
+    assert {"maps", "planning", "safety", "paper", "study", "teaching", "interactive", "figures", "cli"} <= public
     for name in sorted(public):
         module = getattr(sn, name)
         assert module.__name__ == f"safenav.{name}"
+        assert name in sn.__all__
 
 
 def test_dir_lists_no_stray_helpers():
@@ -120,16 +121,15 @@ def test_dir_lists_no_stray_helpers():
     for name in names:
         value = getattr(sn, name)              # every listed name resolves, and is safenav's own
         if not name.startswith("_"):
-            assert name in sn.__all__ or name in sn._SUBMODULES or \
-                getattr(value, "__name__", "") == f"safenav.{name}", name
-    assert "paths" in names and sn.paths.shared_dir.__module__ == "safenav.paths"
+            assert name in sn.__all__, name
+            assert getattr(value, "__module__", getattr(value, "__name__", "safenav")).startswith("safenav"), name
 
 
-def test_submodules_are_attributes_in_a_fresh_interpreter():
-    """Nothing imported them first: ``sn.paths`` works from ``import safenav`` alone."""
+def test_wings_are_attributes_in_a_fresh_interpreter():
+    """Nothing imported them first: ``sn.planning.search`` works from ``import safenav`` alone."""
     code = ("import safenav as sn\n"
-            "print(sn.paths.__name__, sn.paper.__name__, sn.cli.__name__, 'import_module' in dir(sn))\n")
+            "print(sn.planning.search.__name__, sn.paper.__name__, sn.cli.__name__, 'import_module' in dir(sn))\n")
     done = subprocess.run([sys.executable, "-c", code], check=False, capture_output=True, text=True,
                           timeout=120)
     assert done.returncode == 0, done.stderr
-    assert done.stdout.split() == ["safenav.paths", "safenav.paper", "safenav.cli", "False"]
+    assert done.stdout.split() == ["safenav.planning.search", "safenav.paper", "safenav.cli", "False"]

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.montecarlo import polyline_clearance, segment_square_distance
-from safenav.robot import (
+from safenav.safety.montecarlo import polyline_clearance, segment_square_distance
+from safenav.safety.robot import (
     CONTACT_TOL,
     body_clearance,
     noisy_clearances,
@@ -108,7 +108,7 @@ def test_no_obstacles_and_validation():
         sn.DiscRobot()
     with pytest.raises(TypeError, match="exactly one"):
         sn.DiscRobot(radius_m=0.1, radius_cells=2)
-    from safenav.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
+    from safenav.safety.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
 
     g5 = g.replace(resolution=0.05)
     assert TURTLEBOT3_BURGER.in_cells(g5) == pytest.approx(2.1)

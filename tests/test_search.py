@@ -340,7 +340,7 @@ def _random_pairs(grid, n, seed):
 
 
 def test_one_call_reuses_the_preparation_and_matches_a_planner():
-    from safenav import _prepared
+    from safenav.planning import _prepared as _prepared
 
     rng = np.random.default_rng(21)
     g = sn.Grid(rng.random((40, 50)) < 0.25)
@@ -369,7 +369,7 @@ def test_one_call_memory_goes_with_the_grid():
     import gc
     import weakref
 
-    from safenav import _prepared
+    from safenav.planning import _prepared as _prepared
 
     g = sn.Grid(np.zeros((30, 30), bool))
     sn.astar(g, start=(0, 0), goal=(29, 29))
@@ -425,7 +425,7 @@ def test_plan_fields_are_frozen_like_a_dataclass():
 def test_work_arrays_of_a_dropped_planner_serve_the_next_map_correctly():
     """A planner of a new map may take the work arrays (and their stamp) of a dropped one;
     the stale entries they hold from the other map never leak into its answers."""
-    from safenav import _prepared
+    from safenav.planning import _prepared as _prepared
 
     rng = np.random.default_rng(11)
     grids = [sn.Grid(rng.random((30, 30)) < 0.3) for _ in range(6)]

@@ -1,4 +1,4 @@
-"""The paper's step-by-step A* (safenav.stepwise) against hand-made grids and sn.astar."""
+"""The paper's step-by-step A* (safenav.teaching.stepwise) against hand-made grids and sn.astar."""
 
 import itertools
 import math
@@ -8,7 +8,7 @@ import pytest
 
 import safenav as sn
 from safenav.errors import InvalidOptionError, InvalidQueryError
-from safenav.stepwise import (
+from safenav.teaching.stepwise import (
     NEIGHBOURS,
     PaperSearch,
     backtrack,

@@ -9,7 +9,7 @@ import pytest
 
 import safenav as sn
 from safenav import study
-from safenav.study import summarize, sweep
+from safenav.study.run import summarize, sweep
 
 SMALL = dict(shape=(24, 24), density=0.2, layers=(0, 1, 2), cc_layers=(0, 1), radii_cells=(1.5,),
              soft=(1.0,), robot_radii_cells=(0.5, 1.0), sigmas_cells=(0.0, 0.2, 0.5), n_samples=16,
@@ -77,7 +77,7 @@ def test_rows_match_a_direct_plan(serial):
     plan = sn.astar(sn.inflate(grid, layers=1), s, t)  # the study's planner
     assert plan.length == pytest.approx(row.length) and plan.expanded == row.expanded
     assert sn.clearance(grid, plan.path).min == pytest.approx(row.min_clearance)
-    from safenav.robot import body_clearance
+    from safenav.safety.robot import body_clearance
 
     assert body_clearance(grid, plan.path) == pytest.approx(row.body_clearance)
     cc = serial[(serial.method == "rings_1_cc") & (serial.map_id == row.map_id) & (serial.query_id == row.query_id)]
@@ -184,7 +184,7 @@ def test_summarize(serial):
 
 
 def test_reduction_is_a_ratio_with_a_map_clustered_bootstrap():
-    from safenav.study_stats import reduction
+    from safenav.study.stats import reduction
 
     rng = np.random.default_rng(0)
     maps = np.repeat(np.arange(40), 5)
@@ -206,7 +206,7 @@ def test_reduction_is_a_ratio_with_a_map_clustered_bootstrap():
 
 
 def test_paired_and_sensitivity_tables(serial):
-    from safenav import study_stats
+    from safenav.study import stats as study_stats
 
     pt = study_stats.paired_table(serial, n_boot=100)
     assert set(pt["method"]) == {"classical", "classical_far", "classical_near", "classical_cc", "rings_1",
@@ -236,7 +236,7 @@ def test_paired_and_sensitivity_tables(serial):
 def test_run_default_study_writes_and_reloads(tmp_path, monkeypatch):
     small = dict(study.DEFAULT_STUDY, n_maps=3, queries_per_map=2, shape=(24, 24), min_distance=10.0,
                  layers=(0, 1), cc_layers=(), radii_cells=(1.0,), soft=(1.0,), n_samples=8)
-    monkeypatch.setattr(study, "DEFAULT_STUDY", small)
+    monkeypatch.setattr(study.run, "DEFAULT_STUDY", small)
     path = tmp_path / "study_default.csv.gz"
     a = study.run_default_study(path=path, executor="serial", progress=False)
     assert path.is_file() and (tmp_path / "study_default_meta.csv").is_file()
@@ -245,19 +245,19 @@ def test_run_default_study_writes_and_reloads(tmp_path, monkeypatch):
     def no_sweep(*a, **k):
         raise AssertionError("the cached file should have been used")
 
-    monkeypatch.setattr(study, "sweep", no_sweep)
+    monkeypatch.setattr(study.run, "sweep", no_sweep)
     b = study.run_default_study(path=path, executor="serial", progress=False)
     pd.testing.assert_frame_equal(a, b)
     assert len(a) == 3 * 2 * 6 and a["length"].round(4).equals(a["length"]) and "time_s" not in a
     monkeypatch.undo()
-    monkeypatch.setattr(study, "DEFAULT_STUDY", small)
+    monkeypatch.setattr(study.run, "DEFAULT_STUDY", small)
     study.run_default_study(path=path, executor="serial", progress=False, force=True)
     assert path.read_bytes() == data  # recomputed: identical bytes
 
 
 def test_committed_table_equals_what_the_code_computes():
     """The first maps of data/study_default.csv.gz, recomputed now, give the same rows."""
-    from safenav.paths import data_dir
+    from safenav._shared.paths import data_dir
 
     committed = pd.read_csv(data_dir() / study.DEFAULT_STUDY_FILE, nrows=3 * 5 * 26)
     p = study.DEFAULT_STUDY
@@ -277,7 +277,8 @@ def test_committed_table_equals_what_the_code_computes():
 
 
 def test_plots_return_figures(serial):
-    from safenav import study_plots, study_stats
+    from safenav.study import plots as study_plots
+    from safenav.study import stats as study_stats
 
     t = summarize(serial)
     for fn in (study_plots.plot_tradeoff, study_plots.plot_success):
@@ -299,7 +300,7 @@ def test_plots_return_figures(serial):
 def test_study_figures_from_the_committed_tables():
     import matplotlib as mpl
 
-    from safenav import study_plots
+    from safenav.study import plots as study_plots
 
     assert set(study_plots.STUDY_FIGURES) == {"study_tradeoff", "study_success", "study_collisions",
                                               "study_sensitivity", "study_robots"}

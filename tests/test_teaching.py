@@ -10,7 +10,7 @@ import pytest
 import safenav as sn
 from safenav import teaching
 from safenav.errors import InvalidOptionError
-from safenav.teaching import FeedbackError
+from safenav.teaching.checks import FeedbackError
 
 
 def stub(*args):

@@ -10,8 +10,8 @@ import pytest
 from matplotlib.backend_bases import MouseButton, MouseEvent
 
 import safenav as sn
-from safenav import widgets
-from safenav.explorer_view import (
+from safenav.interactive import widgets as widgets
+from safenav.interactive.view import (
     ExplorerModel,
     ExplorerPlot,
     axes_rect,
@@ -56,7 +56,8 @@ def test_model_limits_and_closing(paper):
     snap = m.compute(shape="rings", amount=4)
     assert not snap.found and snap.plan.reason == "no_path"
     assert snap.limit == (3, 4)
-    assert snap.radius_limit_m == pytest.approx(sn.bottleneck.max_safe_radius(paper, paper.start, paper.goal).radius_m)
+    limit = sn.planning.bottleneck.max_safe_radius(paper, paper.start, paper.goal)
+    assert snap.radius_limit_m == pytest.approx(limit.radius_m)
     text = snap.text()
     assert "no path (no_path)" in text and "k = 3 rings (k = 4 closes the way)" in text
     inside = m.compute(shape="rings", amount=5)
@@ -122,7 +123,7 @@ def test_plot_updates_artists_in_place(paper):
 def test_axes_rect_keeps_cells_square():
     for shape in ((50, 50), (20, 80), (512, 512), (300, 100)):
         x, y, w, h = axes_rect(shape)
-        fw, fh = sn.explorer_view.FIGSIZE
+        fw, fh = sn.interactive.view.FIGSIZE
         assert (w * fw) / (h * fh) == pytest.approx(shape[1] / shape[0])
         assert 0 <= x and x + w <= 1 and 0 <= y and y + h <= 1
 

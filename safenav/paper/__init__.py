@@ -1,0 +1,8 @@
+"""The paper's environment, its queries and the tables behind its figures.
+
+Names are loaded on first use (``lazy_loader``); ``__init__.pyi`` lists them.
+"""
+
+import lazy_loader as _lazy
+
+__getattr__, __dir__, __all__ = _lazy.attach_stub(__name__, __file__)

@@ -1,0 +1,363 @@
+"""What a search keeps of a map between queries (private to :mod:`safenav.planning.search`).
+
+* :class:`MapTables` -- per grid, the same for every query: the legal-move
+  masks per ``(connectivity, corner_cutting)``, the JPS bitsets, the escape
+  search's classes and distances, and the one-call searches per set of
+  options; found with :func:`tables_of`, kept while the grid's arrays live.
+* :class:`PreparedSearch` -- a map prepared for one set of options, with
+  its kernel and work arrays; ``plan`` answers one query.
+* :class:`WorkArrays` -- ``g``, ``parent``, ``state``, the open list and the
+  generation ``stamp``; a dropped search's arrays serve the next search of a
+  map with as many cells (:func:`take_work`, :func:`give_back`).
+"""
+
+import functools
+import threading
+import weakref
+
+import numpy as np
+
+from ..errors import InvalidQueryError
+from .plan import EMPTY_PATH, Plan, found_plan
+
+__all__ = ["MapTables", "PreparedSearch", "WorkArrays", "tables_of", "take_work", "give_back",
+           "fixed_point_units", "grown", "MAPS", "POOL"]
+
+_INF = float("inf")
+_SQRT2 = float(np.sqrt(2.0))
+_ONE = np.ones(1)
+
+
+# ------------------------------------------------------------ per-map memo
+class MapTables:
+    """What a search needs of one map and is the same for every query: the
+    legal-move masks per ``(connectivity, corner_cutting)``, the JPS bitsets,
+    the escape search's classes and distances, and the one-call searches per
+    set of options.  Holds no reference to the grid or its arrays (it is kept
+    alive by them, see :func:`tables_of`).
+    """
+
+    def __init__(self, occ, virt):
+        self.occ = weakref.ref(occ)
+        self.virt = weakref.ref(virt)
+        rows, cols = occ.shape
+        self.rows_p, self.cols_p = rows + 2, cols + 2
+        self.masks = {}
+        self.bits = None
+        self.escape = None  # (cls, dist) for the escape search
+        self.rings = None
+        self.searches = {}  # option key -> PreparedSearch, for astar() and shortest_path()
+        self.lock = threading.Lock()
+
+    def mask(self, grid, connectivity, corner_cutting):
+        key = (connectivity, corner_cutting)
+        m = self.masks.get(key)
+        if m is None:
+            from . import _kernel
+
+            m = self.masks.setdefault(key, _kernel.layer_masks(
+                grid.occupied, grid.virtual, connectivity=connectivity,
+                corner_cutting=corner_cutting))
+        return m
+
+    def jps_bits(self, grid):
+        if self.bits is None:
+            from . import _jps
+
+            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p)
+        return self.bits
+
+
+MAPS = {}
+_MAPS_LOCK = threading.RLock()
+
+
+def _forget(key, tables):
+    with _MAPS_LOCK:
+        if MAPS.get(key) is tables:
+            del MAPS[key]
+
+
+def tables_of(grid):
+    """The :class:`MapTables` of ``grid``, made on first use.
+
+    Kept in a module dictionary keyed by the identity of the grid's two
+    read-only layers (``occupied`` and ``virtual``; a :class:`Grid` never
+    shares them with another grid, and cannot carry attributes or weak
+    references itself), and dropped by a weakref finalizer when either layer
+    is garbage-collected, so the memory goes with the grid.
+    """
+    occ, virt = grid.occupied, grid.virtual
+    key = (id(occ), id(virt))
+    t = MAPS.get(key)
+    if t is not None and t.occ() is occ and t.virt() is virt:
+        return t
+    with _MAPS_LOCK:
+        t = MAPS.get(key)
+        if t is None or t.occ() is not occ or t.virt() is not virt:
+            t = MAPS[key] = MapTables(occ, virt)
+            for layer in (occ, virt):
+                weakref.finalize(layer, _forget, key, t).atexit = False
+    return t
+
+
+# ------------------------------------------------------------------ search
+class PreparedSearch:
+    """A prepared search: options, map tables and work arrays, without the grid.
+
+    :class:`Planner` wraps one; :func:`astar` and :func:`shortest_path`
+    keep one per set of options with the map's tables.  Not for two threads
+    at once (``lock`` guards the one-call searches).
+    """
+
+    def __init__(self, grid, tables, connectivity, corner_cutting, heuristic, weights,
+                 on_virtual, method):
+        self.tables = tables
+        self.connectivity = connectivity
+        self.corner_cutting = corner_cutting
+        self.heuristic = heuristic
+        self.on_virtual = on_virtual
+        self.weights = weights
+        self.method = method
+        self.lock = threading.Lock()
+        rows_p, cols_p = tables.rows_p, tables.cols_p
+        self.rows_p, self.cols_p = rows_p, cols_p
+        from . import _kernel
+
+        self.kernel = _kernel
+        hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
+              "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
+        # JPS searches with the octile heuristic (the exact obstacle-free distance: the same
+        # optimal length, far fewer expansions) unless asked for none at all
+        if method == "jps":
+            self.hkind = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
+        else:
+            self.hkind = hk[heuristic]
+        self.mask = tables.mask(grid, connectivity, corner_cutting)
+        n = rows_p * cols_p
+        if weights is None:
+            self.w = _ONE
+            self.unit, self.diag = fixed_point_units(n, rows_p + cols_p)
+            key = np.int64
+        else:
+            wp = np.ones((rows_p, cols_p))
+            wp[1:-1, 1:-1] = weights
+            self.w = wp.ravel()
+            self.unit, self.diag = 1.0, _SQRT2
+            key = np.float64
+        margin = 16  # free entries the kernel keeps for one expansion's pushes
+        self.bits = self.buf = None
+        if method == "jps":
+            from . import _jps
+
+            self.jps = _jps
+            self.bits = tables.jps_bits(grid)
+            margin = _jps.jps_margin(rows_p, cols_p)
+            self.buf = np.empty(3 * margin, np.int64)
+        self.work = take_work(n, key, rows_p + cols_p, margin)
+
+    def __del__(self):
+        work = getattr(self, "work", None)
+        if work is not None and give_back is not None:  # None: the interpreter is shutting down
+            give_back(work)
+
+    def work_bytes(self):
+        w = self.work
+        arrays = [self.mask, w.g, w.parent, w.state, *w.heap, *w.stack]
+        if self.bits is not None:
+            arrays += [self.bits, self.buf]
+        return int(sum(a.nbytes for a in arrays))
+
+    def end(self, grid, cell, what):
+        """``(cell, flat index, has a legal move)`` of a start or goal; raises for a bad one."""
+        if type(cell) is tuple and len(cell) == 2:
+            r, c = cell
+            if (type(r) is int and type(c) is int and 0 <= r < self.rows_p - 2
+                    and 0 <= c < self.cols_p - 2):
+                flat = (r + 1) * self.cols_p + c + 1
+                if self.mask[flat]:  # a legal move: free and not virtual
+                    return cell, flat, True
+        if cell is None:
+            cell = grid.start if what == "start" else grid.goal
+        cell = grid.check_endpoint(cell, what)
+        if grid.virtual[cell] and self.on_virtual == "raise":
+            ring = self.ring_of(grid, cell)
+            plural = "s" if ring != 1 else ""
+            where = f" (ring {ring}: {ring} cell{plural} from the nearest real obstacle)" if ring else ""
+            lies = "the robot starts" if what == "start" else "the goal lies"
+            raise InvalidQueryError(
+                f"{what} {cell} is on a virtual obstacle{where}: {lies} inside the "
+                "inflation zone. Use fewer layers, a smaller radius, or on_virtual='escape'."
+            )
+        flat = (cell[0] + 1) * self.cols_p + cell[1] + 1
+        return cell, flat, bool(self.mask[flat])
+
+    def ring_of(self, grid, cell):
+        t = self.tables
+        if t.rings is None:
+            from ..maps.inflation import obstacle_distance
+
+            t.rings = obstacle_distance(grid, metric="chebyshev")
+        d = t.rings[cell]
+        return int(d) if np.isfinite(d) else None
+
+    def plan(self, grid, start, goal):
+        start, s, s_moves = self.end(grid, start, "start")
+        goal, t, t_moves = self.end(grid, goal, "goal")
+        if s == t:
+            path = np.array([start], dtype=np.int64)
+            return self.result(grid, True, 0, path, 0, start, goal, self.method, "start_is_goal")
+        mask = self.mask
+        if not (s_moves and t_moves):
+            if self.on_virtual == "escape" and (grid.virtual[start] or grid.virtual[goal]):
+                return self.escape(grid, s, t, start, goal)
+            # an end with no legal move
+            return self.result(grid, False, 0, None, 0, start, goal, self.method)
+        work = self.work
+        work.stamp += 2
+        if work.stamp >= 2**31 - 4:
+            work.state[:] = 0
+            work.stamp = 2
+        resume = (-1, 0, 0)
+        while True:
+            hf, hg, hn = work.heap
+            sf, sg, sn = work.stack
+            if self.method == "jps":
+                status, size, ssize, expanded, path, diagonals = self.jps.jps_kernel(
+                    mask, self.bits, self.rows_p, self.cols_p, s, t, self.hkind, self.unit,
+                    self.diag, work.g, work.parent, work.state, work.stamp,
+                    hf, hg, hn, sf, sg, sn, self.buf, resume)
+            else:
+                status, size, ssize, expanded, path, diagonals = self.kernel.astar_kernel(
+                    mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,
+                    self.unit, self.diag, work.g, work.parent, work.state, work.stamp,
+                    hf, hg, hn, sf, sg, sn, resume)
+            if status != 2:
+                break
+            # the open list is full: enlarge it, keep its entries, carry on
+            work.heap = grown(work.heap, size)
+            work.stack = grown(work.stack, ssize)
+            resume = (size, ssize, expanded)
+        return self.result(grid, status == 1, expanded, path, diagonals, start, goal, self.method)
+
+    def escape(self, grid, s, t, start, goal):
+        tables = self.tables
+        if tables.escape is None:
+            from ..maps.inflation import obstacle_distance
+
+            rows_p, cols_p = self.rows_p, self.cols_p
+            cls = np.zeros((rows_p, cols_p), np.uint8)
+            cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
+            dist = np.zeros((rows_p, cols_p))
+            dist[1:-1, 1:-1] = obstacle_distance(grid, metric="euclidean")
+            tables.escape = (cls.ravel(), dist.ravel())
+        from ._escape import escape_kernel
+
+        cls, dist = tables.escape
+        found, expanded, flat = escape_kernel(
+            cls, dist, self.w, self.weights is not None, self.cols_p, self.connectivity,
+            self.corner_cutting, s, t, self.heuristic != "zero")
+        path = diagonals = None
+        if found:
+            rr, cc = np.divmod(flat, self.cols_p)
+            path = np.stack([rr - 1, cc - 1], axis=1).astype(np.int64)
+            diagonals = int(((rr[1:] != rr[:-1]) & (cc[1:] != cc[:-1])).sum())
+        return self.result(grid, found, expanded, path, diagonals, start, goal, "astar")
+
+    def result(self, grid, found, expanded, path, diagonals, start, goal, method, reason="found"):
+        if not found:
+            what = "jump point" if method == "jps" else "cell"
+            n = int(expanded)
+            blockers = "real and virtual obstacles" if grid.virtual.any() else "obstacles"
+            msg = (f"no path exists from {start} to {goal}: the search used up every cell "
+                   f"reachable from the start ({n} {what}{'' if n == 1 else 's'} expanded) "
+                   f"without reaching the goal; {blockers} close off every route")
+            return Plan(False, EMPTY_PATH, _INF, _INF, _INF, n, "no_path", msg, start, goal,
+                        method, 0)
+        res = grid.resolution
+        length = (len(path) - 1 - diagonals) + diagonals * _SQRT2
+        escaped = 0
+        if self.on_virtual == "escape":
+            escaped = int(grid.virtual[path[:, 0], path[:, 1]].sum())
+        path.setflags(write=False)
+        return found_plan(path, length, length * res, int(expanded), reason, start, goal, method,
+                          escaped, self.weights)
+
+
+@functools.lru_cache(maxsize=1024)
+def fixed_point_units(n_cells, span):
+    """:func:`safenav.planning._kernel.fixed_point_units`, remembered (a study prepares many maps of one size)."""
+    from . import _kernel
+
+    return _kernel.fixed_point_units(n_cells, span)
+
+
+class WorkArrays:
+    """The arrays one search writes, and the generation ``stamp`` that says which of their
+    entries are valid (see :mod:`safenav.planning._kernel`): ``g``, ``parent``, ``state`` per padded
+    cell and the open list's heap and tie stack, which grow when a query needs more.
+    """
+
+    __slots__ = ("n", "key", "g", "parent", "state", "stamp", "heap", "stack")
+
+    def __init__(self, n, key, span, margin):
+        self.n, self.key = n, key
+        self.g = np.empty(n, key)
+        self.parent = np.empty(n, np.int32 if n < 2**31 - 1 else np.int64)
+        self.state = np.zeros(n, np.int32)
+        self.stamp = 0
+        cap = max(1024, 4 * span) + margin
+        self.heap = [np.empty(cap, key), np.empty(cap, key), np.empty(cap, np.int64)]
+        self.stack = [np.empty(256 + margin, key), np.empty(256 + margin, key),
+                      np.empty(256 + margin, np.int64)]
+
+    def fits(self, span, margin):
+        return (self.heap[0].shape[0] >= max(1024, 4 * span) + margin
+                and self.stack[0].shape[0] >= 256 + margin)
+
+    def nbytes(self):
+        return sum(a.nbytes for a in (self.g, self.parent, self.state, *self.heap, *self.stack))
+
+
+#: Work arrays of searches that were dropped, kept for the next search of a map with as
+#: many cells (a study or a loop over maps prepares one planner per map): ``state`` needs
+#: no clearing, because the arrays keep their ``stamp``.  At most _POOL_SETS sets of at
+#: most _POOL_SET_BYTES each.  No lock: :meth:`PreparedSearch.__del__` may run inside any
+#: allocation (a garbage collection), so the pool only uses list operations that are
+#: atomic (``append``, ``pop``, ``remove`` of an object without ``__eq__``).
+POOL = []
+_POOL_SETS = 4
+_POOL_SET_BYTES = 16 << 20
+
+
+def take_work(n, key, span, margin):
+    """Work arrays for ``n`` padded cells and keys of type ``key``: pooled ones if any fit."""
+    for w in reversed(POOL[:]):
+        if w.n == n and w.key is key and w.fits(span, margin):
+            try:
+                POOL.remove(w)
+            except ValueError:  # another thread took it first
+                continue
+            return w
+    return WorkArrays(n, key, span, margin)
+
+
+def give_back(work):
+    """Keep ``work`` for a later search (the newest _POOL_SETS sets are kept)."""
+    if work.nbytes() <= _POOL_SET_BYTES:
+        POOL.append(work)
+        while len(POOL) > _POOL_SETS:
+            try:
+                POOL.pop(0)
+            except IndexError:
+                break
+
+
+def grown(arrays, keep):
+    """The open-list arrays ``arrays`` at twice their size, first ``keep`` entries kept."""
+    out = []
+    for a in arrays:
+        b = np.empty(2 * a.shape[0], a.dtype)
+        b[:keep] = a[:keep]
+        out.append(b)
+    return out

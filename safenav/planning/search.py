@@ -1,0 +1,375 @@
+"""Optimal grid search: :func:`astar`, :func:`shortest_path` and :class:`Planner`.
+
+The search is the paper's A*: 8-connected moves, a straight step costing 1
+and a diagonal step sqrt(2) (the paper's 10 and 14.14 in its own units), the
+Euclidean distance to the goal as heuristic, and the path read back from the
+goal by following each cell's predecessor.  Virtual cells (code 2) are
+blocked like real obstacles.
+
+Two rules the paper leaves open are fixed here, and documented because they
+change paths:
+
+* **Corner cutting.**  By default (``corner_cutting=False``) a diagonal step
+  needs both orthogonally adjacent cells free: a robot that is not a point
+  cannot squeeze between two obstacles that touch at a corner.  The paper's
+  literal rule checks only the target cell (``corner_cutting=True``).
+* **Ties.**  Among open cells of equal ``F = G + H`` the one with the larger
+  ``G`` (nearer the goal) is expanded first; cells equal in both are taken
+  last-in first-out while they sit on the tie stack and otherwise in the
+  heap's (deterministic) order, so a query always gives the same path.
+  :mod:`safenav.teaching.stepwise` uses pure LIFO among such ties and can pick
+  another path of the same cost exactly then.
+  Unweighted searches compute ``F`` exactly (fixed-point integers), so cells
+  whose ``F`` is mathematically equal are ties.
+
+Three front doors, named for what they run:
+
+* :func:`astar` always runs the paper's A* (``Plan.expanded`` counts the
+  cells A* expands, the tie rule above picks among equally short paths).
+* :func:`shortest_path` picks the fastest optimal method for the options
+  (``method="auto"``): unweighted 8-connected searches without corner
+  cutting run **jump point search** (:mod:`safenav.planning._jps`), the same optimal
+  length as A* with far fewer cells touched, but among equally short paths
+  it may return another one, and ``Plan.expanded`` counts jump points.
+* :class:`Planner` prepares a map once for many queries, with the same
+  ``method`` choice.
+
+``Plan.method`` always says which algorithm ran.
+
+The kernels are compiled by numba on first use (cached on disk afterwards);
+``import safenav`` and ``import safenav.planning.search`` import neither them nor
+numba, and a call compiles only the kernel it runs.  A :class:`Planner`
+prepares a map once (legal-move masks, JPS bitsets, work arrays) and answers
+many queries on it.  :func:`astar` and :func:`shortest_path` prepare a map
+only on their first call with it: the legal-move masks and bitsets are kept
+with the grid's (immutable) arrays, and the work arrays with them per set of
+options, and are dropped when the grid is, so calling them in a loop on one
+grid costs about what a reused :class:`Planner` does.
+"""
+
+import numpy as np
+
+from ._prepared import PreparedSearch, tables_of
+from ..errors import InvalidOptionError, check_choice
+from ..maps.grid import Grid, check_size, require_grid
+from .plan import PAPER_COST_SCALE, Plan
+
+__all__ = ["Plan", "Planner", "astar", "shortest_path", "HEURISTICS", "METHODS", "PAPER_COST_SCALE"]
+
+#: Heuristics accepted by :class:`Planner`.
+HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
+#: Search methods accepted by :class:`Planner`.
+METHODS = ("auto", "astar", "jps")
+
+_ON_VIRTUAL = ("raise", "escape")
+
+
+def _check_weights(weights, shape):
+    if weights is None:
+        return None
+    w = np.asarray(weights, dtype=np.float64)
+    if w.shape != shape:
+        raise InvalidOptionError(f"weights has shape {w.shape}, the grid has {shape}")
+    bad = ~np.isfinite(w) | (w < 1.0)
+    if bad.any():
+        r, c = np.argwhere(bad)[0]
+        raise InvalidOptionError(
+            f"weights must be finite and >= 1 (they multiply the step cost); cell ({r}, {c}) is {w[r, c]!r}"
+        )
+    return w
+
+
+def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
+    """Validated options: ``(connectivity, corner_cutting, weights, method)``, the method resolved."""
+    require_grid(grid)
+    if connectivity not in (4, 8) or isinstance(connectivity, bool):
+        raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
+    check_choice(heuristic, HEURISTICS, "heuristic")
+    if heuristic == "manhattan" and connectivity == 8:
+        raise InvalidOptionError("the manhattan heuristic overestimates on an 8-connected grid; "
+                                 "use connectivity=4 or the euclidean/octile heuristic")
+    check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
+    check_choice(method, METHODS, "method")
+    weights = _check_weights(weights, grid.shape)
+    why = []
+    if connectivity != 8:
+        why.append("connectivity=4 (JPS needs the 8-connected grid)")
+    if corner_cutting:
+        why.append("corner_cutting=True (this JPS's pruning rules assume a diagonal needs "
+                   "both orthogonal neighbours free)")
+    if weights is not None:
+        why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
+    if method == "jps" and why:
+        raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
+                                 + ". Use method='astar' or method='auto'.")
+    resolved = "astar" if method == "astar" or why else "jps"
+    rows, cols = grid.shape
+    check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=18)
+    return int(connectivity), bool(corner_cutting), weights, resolved
+
+
+def _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
+    conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic, weights,
+                                     on_virtual, method)
+    return PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual, resolved)
+
+
+def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights, on_virtual,
+              method):
+    """One query through the search kept with ``grid`` for these options (made on first use)."""
+    if weights is not None or not isinstance(grid, Grid):
+        return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
+                           method).plan(grid, start, goal)
+    tables = tables_of(grid)
+    key = (connectivity, corner_cutting, heuristic, on_virtual, method)
+    try:
+        search = tables.searches.get(key)
+    except TypeError:  # an unhashable option value: let the validation name it
+        search = None
+        key = None
+    if search is None:
+        search = _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
+                             method)
+        if key is not None and type(connectivity) is int and type(corner_cutting) is bool:
+            search = tables.searches.setdefault(key, search)
+    if not search.lock.acquire(blocking=False):  # in use by another thread: a private one
+        return _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
+                           method).plan(grid, start, goal)
+    try:
+        return search.plan(grid, start, goal)
+    finally:
+        search.lock.release()
+
+
+class Planner:
+    """A prepared map that answers shortest-path queries.
+
+    Parameters
+    ----------
+    grid : Grid
+        The map; real and virtual obstacles are blocked.
+    connectivity : {8, 4}
+        Moves allowed: the eight king moves (default) or the four straight.
+    corner_cutting : bool
+        Allow a diagonal step past an obstacle corner (the paper's literal
+        rule).  Default False: both orthogonal neighbours must be free.
+    heuristic : {"euclidean", "octile", "manhattan", "zero"}
+        ``"euclidean"`` is the paper's ``H``; ``"octile"`` is the exact
+        obstacle-free distance on an 8-connected grid and expands fewer
+        cells; ``"manhattan"`` only with ``connectivity=4``; ``"zero"`` turns
+        A* into Dijkstra's algorithm.  All give optimal lengths.  JPS
+        always uses the octile heuristic (``"zero"`` excepted): every
+        consistent heuristic gives the same optimal length, only the choice
+        among equally short paths and the number of expansions change.
+    weights : array_like of float, optional
+        Per-cell factors >= 1: entering cell ``v`` costs the step length
+        times ``weights[v]`` (soft, costmap-style inflation).
+    on_virtual : {"raise", "escape"}
+        What to do when the start or goal lies on a virtual cell.
+        ``"raise"`` (default) raises :class:`InvalidQueryError` naming the
+        cell and its ring; ``"escape"`` lets the path cross virtual cells,
+        moving strictly away from the nearest real obstacle after the start
+        and strictly towards it before the goal (never along a zone, so a
+        passage the rings closed stays closed; see :mod:`safenav.planning._escape`),
+        but only in the stretch that leaves the start and the stretch that
+        enters the goal (``Plan.escaped`` counts them).
+    method : {"auto", "astar", "jps"}
+        The algorithm.  ``"astar"`` is the paper's A* with exactly the
+        options given (the ``expanded`` counts and the tie rule of the
+        paper).  ``"jps"`` is jump point search (:mod:`safenav.planning._jps`): the
+        same optimal lengths, much faster on open maps; only for unweighted
+        8-connected grids without corner cutting.  ``"auto"`` (default) uses
+        JPS when it is valid for the options and A* otherwise; ``Plan.method``
+        says which ran.  A query that has to escape from a virtual cell
+        (``on_virtual="escape"``) always runs the escape A*.
+
+    Notes
+    -----
+    Unweighted searches use exact fixed-point integer costs: a straight step
+    costs ``q`` units and a diagonal ``p``, ``p / q`` a convergent of sqrt 2
+    with ``q`` about ``2**40`` (:func:`safenav.planning._kernel.fixed_point_units`).
+    Sums of steps are exact, two different path lengths compare as the real
+    numbers do, and the octile and (on straight and diagonal lines)
+    Euclidean heuristics are exact too, so ``F`` values that are
+    mathematically equal are equal and the tie rule applies to real ties.
+    Weighted searches use float64.  ``Plan.length`` is always the sum of the
+    path's steps.
+
+    Work arrays are allocated once per planner and reused by every query:
+    17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
+    1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
+    when a query needs more and is kept (:attr:`work_bytes`).  When a
+    planner is dropped, its work arrays (up to 16 MB, the last four sets)
+    serve the next planner of a map with as many cells, so a loop over
+    maps allocates and clears them once.  The move
+    masks and bitsets are computed once per grid and shared by every planner
+    of that grid.  A planner answers one query at a time: give each thread
+    its own.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[0, 0, 0, 0],
+    ...                            [0, 1, 1, 0],
+    ...                            [0, 0, 0, 0]])
+    >>> planner = sn.Planner(grid)
+    >>> [round(p.length, 3) for p in planner.plan_many([((0, 0), (2, 3)), ((2, 0), (0, 3))])]
+    [5.0, 5.0]
+    >>> planner.method
+    'jps'
+    >>> sn.Planner(grid, corner_cutting=True).method
+    'astar'
+    """
+
+    def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
+                 weights=None, on_virtual="raise", method="auto"):
+        conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic,
+                                         weights, on_virtual, method)
+        self.grid = grid
+        self._search = PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual,
+                                      resolved)
+
+    # the options, as validated, read from the prepared search (changing them would not
+    # change the search, so they cannot be set)
+    connectivity = property(lambda self: self._search.connectivity, doc="4 or 8.")
+    corner_cutting = property(lambda self: self._search.corner_cutting, doc="bool.")
+    heuristic = property(lambda self: self._search.heuristic, doc="The heuristic's name.")
+    on_virtual = property(lambda self: self._search.on_virtual, doc='"raise" or "escape".')
+    weights = property(lambda self: self._search.weights, doc="The cell weights (float64), or None.")
+    method = property(lambda self: self._search.method, doc='The algorithm that runs: "astar" or "jps".')
+
+    @property
+    def work_bytes(self):
+        """Bytes held by this planner's work arrays (mask, g, parent, state, open list, bitsets)."""
+        return self._search.work_bytes()
+
+    def plan(self, start=None, goal=None):
+        """Search one path.
+
+        Parameters
+        ----------
+        start, goal : (int, int), optional
+            ``(row, col)``; default the grid's own start and goal (codes -1
+            and -2).
+
+        Returns
+        -------
+        Plan
+
+        Raises
+        ------
+        InvalidQueryError
+            For a start or goal that is missing, outside the grid, on a real
+            obstacle, or on a virtual cell with ``on_virtual="raise"``.
+        """
+        return self._search.plan(self.grid, start, goal)
+
+    def plan_many(self, pairs):
+        """Answer many ``(start, goal)`` queries on this map, reusing its work arrays."""
+        search, grid = self._search, self.grid
+        return [search.plan(grid, s, g) for s, g in pairs]
+
+
+def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
+          heuristic="euclidean", weights=None, on_virtual="raise", method=None):
+    """Shortest path on ``grid`` with A*, the paper's planner.
+
+    Always A* (``Plan.method == "astar"``), whatever faster method
+    :func:`shortest_path` would pick, so ``Plan.expanded`` counts the cells
+    the paper's search expands.
+
+    Parameters
+    ----------
+    grid : Grid
+        Real and virtual obstacles are blocked.
+    start, goal : (int, int), optional
+        ``(row, col)``; default ``grid.start`` and ``grid.goal``.
+    connectivity, corner_cutting, heuristic, weights, on_virtual
+        As for :class:`Planner`.
+    method : None
+        Not an option of this function (it always runs A*); kept only so
+        that old calls such as ``astar(grid, method="jps")`` fail with a
+        message naming :func:`shortest_path` instead of silently running A*.
+
+    Returns
+    -------
+    Plan
+
+    Raises
+    ------
+    TypeError
+        ``grid`` is not a :class:`Grid`.
+    InvalidOptionError
+        An option value is not accepted (``method="jps"`` among them).
+    InvalidQueryError
+        A start or goal is missing, outside, on a real obstacle, or on a
+        virtual cell with ``on_virtual="raise"``.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[-1, 0, 0],
+    ...                            [ 1, 1, 0],
+    ...                            [-2, 0, 0]])
+    >>> plan = sn.astar(grid)
+    >>> plan.path.tolist()
+    [[0, 0], [0, 1], [0, 2], [1, 2], [2, 2], [2, 1], [2, 0]]
+    >>> plan.length, plan.cost, plan.reason, plan.method
+    (6.0, 60.0, 'found', 'astar')
+
+    With the paper's literal rule the path squeezes past the corners:
+
+    >>> round(sn.astar(grid, corner_cutting=True).length, 4)
+    4.8284
+    >>> grid2 = sn.Grid.from_codes([[-1, 1, -2]])
+    >>> p = sn.astar(grid2)
+    >>> p.found, p.reason, p.path.shape
+    (False, 'no_path', (0, 2))
+    """
+    if method not in (None, "astar"):
+        raise InvalidOptionError(
+            f"sn.astar always runs A* and takes no method (got method={method!r}); "
+            f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
+    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+                     on_virtual, "astar")
+
+
+def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
+                  corner_cutting=False, heuristic="euclidean", weights=None, on_virtual="raise"):
+    """Shortest path on ``grid`` by the fastest optimal method for the options.
+
+    The front door for planning: ``method="auto"`` runs jump point search
+    on unweighted 8-connected grids without corner cutting and A*
+    otherwise; both give the optimal length, ``Plan.method`` says which
+    ran.  Use :func:`astar` for the paper's algorithm (its expansion counts
+    and tie rule) and :class:`Planner` for many queries on one map.
+
+    Parameters
+    ----------
+    grid : Grid
+        Real and virtual obstacles are blocked.
+    start, goal : (int, int), optional
+        ``(row, col)``; default ``grid.start`` and ``grid.goal``.
+    method : {"auto", "astar", "jps"}
+        As for :class:`Planner`.
+    connectivity, corner_cutting, heuristic, weights, on_virtual
+        As for :class:`Planner`.
+
+    Returns
+    -------
+    Plan
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[-1, 0, 0, 0],
+    ...                            [ 0, 1, 1, 0],
+    ...                            [ 0, 0, 0, -2]])
+    >>> plan = sn.shortest_path(grid)
+    >>> plan.method, round(plan.length, 4)
+    ('jps', 5.0)
+    >>> sn.shortest_path(grid, corner_cutting=True).method
+    'astar'
+    """
+    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+                     on_virtual, method)

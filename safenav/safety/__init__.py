@@ -1,0 +1,9 @@
+"""Safety: path length and clearance, a round robot's body clearance and collisions, and the Monte
+Carlo of lateral tracking noise.
+
+Names are loaded on first use (``lazy_loader``); ``__init__.pyi`` lists them.
+"""
+
+import lazy_loader as _lazy
+
+__getattr__, __dir__, __all__ = _lazy.attach_stub(__name__, __file__)

@@ -1,0 +1,510 @@
+"""The random-map study: does inflation buy safety, and at what price.
+
+:func:`sweep` draws random maps (:func:`safenav.random_map`), random queries
+on each, and plans every query with every *setting*:
+
+``classical``
+    A* on the bare map (``k = 0``), the kernel's own tie rule.
+``classical_far`` / ``classical_near``
+    The same shortest length, but among equally short paths the one a
+    clearance-seeking (``far``) or clearance-avoiding (``near``) tie-break
+    picks: per-cell weights ``1 + 1e-6 * f(d)`` with ``f = 1 / d**2`` or
+    ``d / (d + 1)`` (``d`` the centre distance to the nearest obstacle); the
+    perturbation is far below the smallest difference between two path
+    lengths on these maps, and every such path is checked to have the
+    classical length.  They bracket the classical baseline, so that no
+    conclusion hinges on which of several shortest paths A* returns.
+``rings_<k>``
+    The paper's virtual obstacles: ``k`` Chebyshev rings.
+``classical_cc`` / ``rings_<k>_cc``
+    The same with the paper's literal move rule: diagonal steps may cut an
+    obstacle corner (``corner_cutting=True``); their ``length_ratio`` is
+    against ``classical_cc`` (when planned).
+``radius_<r>``
+    A Euclidean disc of radius ``r`` cells around every obstacle cell.
+``soft_<c>``
+    Nav2-style soft cost (:func:`safenav.soft_costmap`) with cost scaling
+    factor ``c`` per cell, inscribed radius ``soft_inscribed_cells`` (blocked,
+    as Nav2 does) and weight ``1 + soft_alpha * cost / 252``.
+
+Every found path is followed by disc robots of each radius in
+``robot_radii_cells`` under lateral tracking noise of each ``sigmas_cells``
+(:mod:`safenav.safety.robot`; **contact is a collision**: body gap ``<= 1e-9``
+cells).  Column ``pcoll_s<sigma>_r<r>`` is the fraction of ``n_samples``
+noisy runs that collide; for ``sigma = 0`` it is the deterministic 0/1.  All
+sigmas of one path share one block of standard normal draws (common random
+numbers), so the sweep over sigma is smooth.
+
+Queries are *strict*: both endpoints are drawn at least
+``max(layers, radii) + 1`` king moves from any obstacle
+(``endpoint_clearance``), so no tested zone covers them and a failure always
+means a closed passage; a map that admits no such query is redrawn (column
+``redraws``).  Each map is seeded from ``(seed, map_id)`` alone, so the rows
+do not depend on the executor or the chunking.
+
+The rows of one map come from :func:`safenav.study.maps.map_rows` (one
+planner per setting, and one compiled call of
+:func:`safenav.safety.montecarlo.path_statistics` for the clearances and the whole
+sigma x radius Monte Carlo of every path of the map); :func:`sweep` runs
+chunks of maps on an executor, caches them and assembles the table.
+The statistics (paired comparisons, bootstrap intervals, the sensitivity
+table and the verdict) are in :mod:`safenav.study.stats`;
+:func:`reproduce_tables` recomputes every committed study table.
+
+Examples
+--------
+>>> import safenav as sn
+>>> df = sn.sweep(2, 2, layers=(0, 1), radii_cells=(), soft=(), cc_layers=(), tie_breaks=False,
+...               progress=False, executor="serial")
+>>> sorted(df["method"].unique()), len(df)
+(['classical', 'rings_1'], 8)
+"""
+
+import hashlib
+import json
+import math
+import numbers
+import os
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from .. import __version__
+from ..errors import InvalidOptionError
+from .maps import COLUMNS, chunk_rows, pcoll_column
+
+__all__ = [
+    "COLUMNS",
+    "DEFAULT_STUDY",
+    "DEFAULT_STUDY_FILE",
+    "ROBOT_STUDY",
+    "TABLES",
+    "default_workers",
+    "pcoll_column",
+    "reproduce_tables",
+    "robot_study",
+    "run_default_study",
+    "study_key",
+    "summarize",
+    "sweep",
+]
+
+#: Parameters of the default study (:func:`run_default_study`).
+DEFAULT_STUDY = dict(
+    n_maps=1000, queries_per_map=5, shape=(50, 50), density=0.2, min_distance=25.0,
+    endpoint_clearance=None, layers=(0, 1, 2, 3, 4, 5), cc_layers=(0, 1, 2),
+    radii_cells=(1.0, 1.5, 2.0, 2.5), soft=(0.5, 1.0, 2.0), soft_alpha=10.0,
+    soft_inscribed_cells=0.5, robot_radii_cells=(0.3, 0.5, 1.0, 1.5, 2.0),
+    sigmas_cells=(0.0, 0.05, 0.1, 0.2, 0.3, 0.5), n_samples=32, tie_breaks=True,
+    planner_method="astar", seed=0,
+)
+#: The cached result of the default study, in ``safenav._shared.paths.data_dir()``.
+DEFAULT_STUDY_FILE = "study_default.csv.gz"
+#: Every committed study table, as written by :func:`reproduce_tables`.
+TABLES = ("study_default.csv.gz", "study_default_meta.csv", "study_summary.csv",
+          "study_paired.csv", "study_sensitivity.csv", "study_robots.csv")
+_CACHE_FORMAT = 2
+_OLD = {"radii": "radii_cells", "robot_radii": "robot_radii_cells", "sigma": "sigmas_cells",
+        "soft_inscribed": "soft_inscribed_cells"}
+
+def _int(v, name, lo=0):
+    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Integral):
+        raise TypeError(f"{name} must be an int >= {lo}, got {v!r}")
+    if v < lo:
+        raise InvalidOptionError(f"{name} must be an int >= {lo}, got {v!r}")
+    return int(v)
+
+
+def _floats(values, name, *, zero=False):
+    out = []
+    for v in values:
+        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
+            raise TypeError(f"{name} must hold numbers, got {v!r}")
+        if not math.isfinite(v) or v < 0 or (v == 0 and not zero):
+            raise InvalidOptionError(f"{name} must hold finite numbers {'>=' if zero else '>'} 0, got {v!r}")
+        out.append(float(v))
+    return tuple(sorted(set(out)))
+
+
+def _params(n_maps, queries_per_map, **kw):
+    p = dict(DEFAULT_STUDY)
+    p.update(kw, n_maps=n_maps, queries_per_map=queries_per_map)
+    p["shape"] = tuple(int(v) for v in p["shape"])
+    for name in ("layers", "cc_layers"):
+        ks = [_int(k, name) for k in p[name]]
+        p[name] = tuple(sorted(set(ks) | ({0} if name == "layers" else set())))
+    for name in ("radii_cells", "soft", "robot_radii_cells"):
+        p[name] = _floats(p[name], name)
+    p["sigmas_cells"] = _floats(p["sigmas_cells"], "sigmas_cells", zero=True)
+    if p["endpoint_clearance"] is None:  # endpoints outside every zone tested
+        p["endpoint_clearance"] = int(max(max(p["layers"] + p["cc_layers"]),
+                                          math.ceil(max(p["radii_cells"], default=0.0)),
+                                          math.ceil(p["soft_inscribed_cells"]))) + 1
+    for name in ("n_maps", "queries_per_map", "endpoint_clearance", "n_samples", "seed"):
+        p[name] = _int(p[name], name)
+    for name in ("density", "min_distance", "soft_alpha", "soft_inscribed_cells"):
+        p[name] = float(p[name])
+    p["tie_breaks"] = bool(p["tie_breaks"])
+    from ..errors import check_choice
+    from ..planning.search import METHODS
+
+    check_choice(p["planner_method"], METHODS, "planner_method")
+    return p
+
+
+def study_key(params):
+    """Hash of everything that determines a sweep's rows except ``n_maps``."""
+    keyed = {k: v for k, v in params.items() if k != "n_maps"}
+    blob = json.dumps([keyed, __version__, _CACHE_FORMAT], sort_keys=True, default=list)
+    return hashlib.sha256(blob.encode()).hexdigest()[:16]
+
+
+# ------------------------------------------------------------- cache
+def _chunk_path(directory, lo, hi):
+    return directory / f"maps_{lo:06d}_{hi:06d}.npz"
+
+
+def _save_chunk(path, data):
+    tmp = path.with_name(path.name + f".tmp{os.getpid()}")
+    with open(tmp, "wb") as fh:
+        np.savez_compressed(fh, **data)
+    os.replace(tmp, path)  # atomic: a chunk file is complete or absent
+
+
+def _load_chunk(path):
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            return {k: z[k] for k in z.files}
+    except (OSError, ValueError, EOFError):  # a damaged file is recomputed
+        return None
+
+
+def default_workers():
+    """Worker processes a sweep uses by default: several when more than one core is free.
+
+    Free cores are ``len(os.sched_getaffinity(0))`` minus the 1-minute load
+    average.  More than one free: that many processes rounded (at least 2,
+    at most the cores); otherwise 1 (the sweep runs in this process).
+    """
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        n = os.cpu_count() or 1
+    try:
+        busy = os.getloadavg()[0]
+    except OSError:  # pragma: no cover
+        busy = 0.0
+    free = n - busy
+    return min(n, max(2, round(free))) if free > 1 and n > 1 else 1
+
+
+# ------------------------------------------------------------- sweep
+def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers=range(6),
+          cc_layers=DEFAULT_STUDY["cc_layers"], radii_cells=DEFAULT_STUDY["radii_cells"],
+          soft=DEFAULT_STUDY["soft"], robot_radii_cells=DEFAULT_STUDY["robot_radii_cells"],
+          sigmas_cells=DEFAULT_STUDY["sigmas_cells"], n_samples=DEFAULT_STUDY["n_samples"],
+          min_distance=DEFAULT_STUDY["min_distance"], endpoint_clearance=None,
+          soft_alpha=DEFAULT_STUDY["soft_alpha"], soft_inscribed_cells=DEFAULT_STUDY["soft_inscribed_cells"],
+          tie_breaks=True, planner_method="astar", seed=0, executor=None, workers=None,
+          progress=True, cache_dir=None, resume=True, chunk_size=25, **old):
+    """Plan random queries on random maps with every setting; one row per map x query x setting.
+
+    Parameters
+    ----------
+    n_maps, queries_per_map : int
+    shape, density
+        Passed to :func:`safenav.random_map` (with a border).
+    layers : iterable of int
+        Ring counts (``0``, the classical planner, is always included).
+    cc_layers : iterable of int
+        Ring counts also planned with corner cutting (``0``: ``classical_cc``).
+    radii_cells : iterable of float
+        Euclidean inflation radii in cells.
+    soft : iterable of float
+        Cost scaling factors (per cell) of the soft-cost settings.
+    robot_radii_cells, sigmas_cells : iterable of float
+        Robot radii and lateral noise levels, in cells, of the
+        ``pcoll_s<sigma>_r<r>`` columns (``sigma = 0``: deterministic).
+    n_samples : int
+        Noisy runs per path and sigma.
+    min_distance, endpoint_clearance
+        Passed to :func:`safenav.random_queries` (``min_clearance``); the
+        default clearance keeps the endpoints outside every tested zone.
+    soft_alpha, soft_inscribed_cells
+        Weight scale and inscribed radius (cells) of the soft settings.
+    tie_breaks : bool
+        Add ``classical_far`` and ``classical_near``.
+    planner_method : str
+        ``Planner(method=...)`` for unweighted settings without corner
+        cutting.  ``"astar"`` (default) keeps the paths, and so the
+        clearances, those of the paper's A*.
+    seed : int
+        Map ``m`` is drawn from ``SeedSequence(seed, spawn_key=(m,))``.
+    executor : concurrent.futures.Executor or "serial" or None
+        Where chunks run.  Any Executor works, e.g. a dask
+        ``client.get_executor()``.  None: a ``ProcessPoolExecutor`` of
+        ``workers`` processes when there are more than two chunks, else this
+        process.
+    workers : int, optional
+        Processes for ``executor=None``; default :func:`default_workers`.
+    progress : bool
+        Show a tqdm bar over chunks.
+    cache_dir : path-like, optional
+        Keep each finished chunk there (``<cache_dir>/sweep-<key>/``), and
+        reuse those already there.
+    resume : bool
+        Reuse cached chunks (default); False recomputes and overwrites them.
+    chunk_size : int
+        Maps per task.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns :data:`COLUMNS` plus ``pcoll_s<sigma>_r<r>``; ``df.attrs``
+        holds ``params``, ``key``, ``computed_chunks`` and ``cached_chunks``.
+        Rows are in map, setting, query order, whatever the executor; only
+        ``time_s`` varies between runs.
+    """
+    if old:
+        name = next(iter(old))
+        hint = _OLD.get(name)
+        raise TypeError(f"sweep() got an unexpected keyword argument {name!r}"
+                        + (f"; use {hint}= (in cells)" if hint else ""))
+    p = _params(n_maps, queries_per_map, shape=shape, density=density, layers=layers,
+                cc_layers=cc_layers, radii_cells=radii_cells, soft=soft,
+                robot_radii_cells=robot_radii_cells, sigmas_cells=sigmas_cells, n_samples=n_samples,
+                min_distance=min_distance, endpoint_clearance=endpoint_clearance,
+                soft_alpha=soft_alpha, soft_inscribed_cells=soft_inscribed_cells,
+                tie_breaks=tie_breaks, planner_method=planner_method, seed=seed)
+    chunk_size = _int(chunk_size, "chunk_size", 1)
+    if not (executor is None or isinstance(executor, Executor) or hasattr(executor, "submit")):
+        if not (isinstance(executor, str) and executor == "serial"):
+            raise InvalidOptionError(f"executor must be None, 'serial' or a concurrent.futures.Executor, "
+                                     f"got {executor!r}")
+    workers = default_workers() if workers is None else _int(workers, "workers", 1)
+    key = study_key(p)
+    chunks = [(lo, min(lo + chunk_size, p["n_maps"])) for lo in range(0, p["n_maps"], chunk_size)]
+    directory = None
+    if cache_dir is not None:
+        directory = Path(cache_dir) / f"sweep-{key}"
+        directory.mkdir(parents=True, exist_ok=True)
+    results, todo = {}, []
+    for c in chunks:
+        data = None
+        if resume and directory is not None and _chunk_path(directory, *c).is_file():
+            data = _load_chunk(_chunk_path(directory, *c))
+        if data is None:
+            todo.append(c)
+        else:
+            results[c] = data
+    from tqdm.auto import tqdm
+
+    bar = tqdm(total=len(chunks), initial=len(results), disable=not progress, unit="chunk",
+               desc=f"sweep {p['n_maps']} maps")
+
+    def done(c, data):
+        if directory is not None:
+            _save_chunk(_chunk_path(directory, *c), data)
+        results[c] = data
+        bar.update(1)
+
+    own = None
+    try:
+        if executor is None and len(todo) > 2 and workers > 1:
+            executor = own = ProcessPoolExecutor(max_workers=workers)
+        if executor is None or isinstance(executor, str) or not todo:
+            for c in todo:
+                done(c, chunk_rows(p, *c))
+        else:
+            futures = {executor.submit(chunk_rows, p, *c): c for c in todo}
+            try:
+                for f in as_completed(futures):
+                    done(futures[f], f.result())
+            except BaseException:
+                for f in futures:
+                    f.cancel()
+                raise
+    finally:
+        bar.close()
+        if own is not None:
+            own.shutdown(cancel_futures=True)
+    frames = [pd.DataFrame(results[c]) for c in chunks if c in results]
+    df = pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(columns=list(COLUMNS))
+    for col in ("method", "family", "reason"):
+        df[col] = df[col].astype(str)
+    for col in ("found", "corner_cutting"):
+        df[col] = df[col].astype(bool)
+    df.attrs.update(params=p, key=key, computed_chunks=len(todo), cached_chunks=len(chunks) - len(todo))
+    return df
+
+
+def summarize(df, **kw):
+    """Publication table of a sweep, one row per setting: see :func:`safenav.study.stats.summarize`."""
+    from .stats import summarize as _summarize
+
+    return _summarize(df, **kw)
+
+
+# ------------------------------------------------------------- tables
+def _write_rows(df, path):
+    """Write a sweep as CSV (floats to 4 decimals, no timings) byte-reproducibly; return it re-read."""
+    out = df.drop(columns=[c for c in ("time_s",) if c in df.columns])
+    floats = out.select_dtypes("float").columns
+    out[floats] = out[floats].round(4)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    tmp = path.with_name(path.name + ".tmp")
+    out.to_csv(tmp, index=False, compression={"method": "gzip", "mtime": 0} if path.suffix == ".gz" else None)
+    os.replace(tmp, path)
+    return pd.read_csv(path)
+
+
+def _write_table(table, path):
+    table = table.copy()
+    floats = table.select_dtypes("float").columns
+    table[floats] = table[floats].round(4)
+    tmp = path.with_name(path.name + ".tmp")
+    table.to_csv(tmp, index=False)
+    os.replace(tmp, path)
+    return path
+
+
+def run_default_study(*, force=False, executor=None, workers=None, progress=True, path=None,
+                      cache_dir=None):
+    """Load, or compute and write, the default study (:data:`DEFAULT_STUDY`).
+
+    The result is kept as ``data/study_default.csv.gz`` (floats rounded to 4
+    decimals, no timing column, so that regenerating the file gives
+    identical bytes) with its parameters and key beside it in
+    ``data/study_default_meta.csv``; a file whose key no longer matches the
+    code's parameters is recomputed.  The DataFrame returned is always the
+    one read back from the file, so a fresh and a cached call agree exactly.
+
+    Parameters
+    ----------
+    force : bool
+        Recompute (ignoring any chunk cache) even when the file is current.
+        :func:`reproduce_tables` always does.
+    executor, workers, progress
+        As for :func:`sweep`.
+    path : path-like, optional
+        Where to keep the CSV; default ``safenav._shared.paths.data_dir() / DEFAULT_STUDY_FILE``.
+    cache_dir : path-like, optional
+        Chunk cache for an interrupted computation (none by default).
+
+    Returns
+    -------
+    pandas.DataFrame
+    """
+    from .._shared.paths import data_dir
+
+    path = Path(path) if path is not None else data_dir() / DEFAULT_STUDY_FILE
+    meta_path = path.with_name(path.name.split(".")[0] + "_meta.csv")
+    params = _params(**dict(DEFAULT_STUDY))
+    key = study_key(params)
+    current = False
+    if path.is_file() and meta_path.is_file() and not force:
+        meta = pd.read_csv(meta_path, dtype=str, keep_default_na=False)
+        current = dict(zip(meta["name"], meta["value"], strict=False)).get("key") == key
+    if current:
+        df = pd.read_csv(path)
+    else:
+        kw = {k: v for k, v in params.items() if k not in ("n_maps", "queries_per_map")}
+        df = sweep(params["n_maps"], params["queries_per_map"], executor=executor, workers=workers,
+                   progress=progress, resume=not force, cache_dir=cache_dir, **kw)
+        df = _write_rows(df, path)
+        rows = [("key", key), ("safenav", __version__)] + [(k, json.dumps(v)) for k, v in params.items()]
+        pd.DataFrame(rows, columns=["name", "value"]).to_csv(meta_path, index=False)
+    df.attrs.update(params=params, key=key)
+    return df
+
+
+#: Parameters of the metric robot study (:func:`robot_study`): TurtleBot3 on 0.05 m cells.
+ROBOT_STUDY = dict(n_maps=200, queries_per_map=5, shape=(100, 100), density=0.1, resolution_m=0.05,
+                   margin_m=0.05, sigmas_m=(0.0, 0.02, 0.05), n_samples=32, seed=1)
+
+
+def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=ROBOT_STUDY["queries_per_map"],
+                shape=ROBOT_STUDY["shape"], density=ROBOT_STUDY["density"],
+                resolution_m=ROBOT_STUDY["resolution_m"], margin_m=ROBOT_STUDY["margin_m"],
+                sigmas_m=ROBOT_STUDY["sigmas_m"], n_samples=ROBOT_STUDY["n_samples"],
+                seed=ROBOT_STUDY["seed"], executor=None, workers=None, progress=True):
+    """Real robot sizes in metres: Euclidean inflation by radius plus margin against the paper's rings.
+
+    One sweep on maps of ``resolution_m`` metres per cell plans, for every
+    robot, the classical path, ``k`` rings for ``k = 1 ..
+    ceil((r + margin) / resolution)`` and Euclidean inflation by the radius
+    alone and by the radius plus ``margin_m`` (what a Nav2 costmap's
+    inscribed/inflation radius does), and follows each path with that
+    robot under lateral noise ``sigmas_m``.
+
+    Parameters
+    ----------
+    robots : sequence of DiscRobot, optional
+        Default TurtleBot3 Burger (0.105 m) and Waffle (0.22 m).
+    n_maps, queries_per_map, shape, density, n_samples, seed, executor, workers, progress
+        As for :func:`sweep` (``shape`` in cells).
+    resolution_m, margin_m : float
+        Metres per cell; safety margin added to the radius.
+    sigmas_m : sequence of float
+        Lateral tracking noise in metres.
+
+    Returns
+    -------
+    (pandas.DataFrame, pandas.DataFrame)
+        The sweep rows, and the table of :func:`safenav.study.stats.robot_table`.
+    """
+    from ..safety.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
+    from .stats import robot_table
+
+    robots = (TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE) if robots is None else tuple(robots)
+    res = float(_floats([resolution_m], "resolution_m")[0])
+    margin = _floats([margin_m], "margin_m", zero=True)[0]
+    sig = _floats(sigmas_m, "sigmas_m", zero=True)
+    r_cells = [round(rb.radius_m / res, 9) if rb.radius_m is not None else rb.radius_cells for rb in robots]
+    infl = sorted({round(r + margin / res, 9) for r in r_cells} | set(r_cells))
+    top = int(math.ceil(max(infl) - 1e-9))
+    df = sweep(n_maps, queries_per_map, shape=shape, density=density, layers=range(top + 1),
+               cc_layers=(), radii_cells=infl, soft=(), robot_radii_cells=r_cells,
+               sigmas_cells=[round(s / res, 9) for s in sig], n_samples=n_samples,
+               min_distance=min(shape) / 2, tie_breaks=True, seed=seed, executor=executor,
+               workers=workers, progress=progress)
+    return df, robot_table(df, robots=robots, resolution_m=res, margin_m=margin, sigmas_m=sig)
+
+
+def reproduce_tables(*, progress=True, directory=None, executor=None, workers=None):
+    """Recompute every committed study table in ``data/``, deterministically.
+
+    Runs the default study from scratch (no cache), then writes its summary,
+    the paired comparison, the sensitivity sweep and the robot study (see
+    :data:`TABLES`).  Two runs write identical bytes.
+
+    Parameters
+    ----------
+    progress : bool
+        Show progress bars.
+    directory : path-like, optional
+        Default ``safenav._shared.paths.data_dir()``.
+    executor, workers
+        As for :func:`sweep`.
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files written, in the order of :data:`TABLES`.
+    """
+    from . import stats as study_stats
+    from .._shared.paths import data_dir
+
+    d = Path(directory) if directory is not None else data_dir()
+    d.mkdir(parents=True, exist_ok=True)
+    df = run_default_study(force=True, executor=executor, workers=workers, progress=progress,
+                           path=d / DEFAULT_STUDY_FILE)
+    out = [d / TABLES[0], d / TABLES[1]]
+    out.append(_write_table(study_stats.summarize(df), d / "study_summary.csv"))
+    out.append(_write_table(study_stats.paired_table(df), d / "study_paired.csv"))
+    out.append(_write_table(study_stats.sensitivity_table(df), d / "study_sensitivity.csv"))
+    _, robots = robot_study(executor=executor, workers=workers, progress=progress)
+    out.append(_write_table(robots, d / "study_robots.csv"))
+    return out

@@ -1,0 +1,384 @@
+"""The search, frame by frame: an animation of the paper's A*.
+
+:func:`search_history` runs :class:`safenav.teaching.stepwise.PaperSearch` once and
+keeps, for every cell, the pick at which it was placed on the open list and
+the pick at which it was closed, so the state after any number of picks is
+one array expression (:meth:`SearchHistory.state`).  :func:`animate_search`
+draws it as a :class:`matplotlib.animation.FuncAnimation`: closed cells
+(expanded, Step 7) in sky blue, the open list in yellow, the current node
+``S_k`` ringed in orange, and the path once the goal is picked.  Several maps
+(the classical search and the safe one with ``k`` rings, say) are drawn side
+by side **on the same frame clock**: frame ``i`` shows every panel after the
+same number of picks, so the panels show which search finishes first.
+
+In a notebook the animation shows itself as HTML and JavaScript
+(:meth:`matplotlib.animation.Animation.to_jshtml`, frames embedded as PNG);
+:func:`save_animation` writes a GIF with Pillow.  Keep the embedded output
+small with ``max_frames`` (or ``stride``) and a low ``dpi``.  (This module
+imports matplotlib; ``import safenav`` loads it only on first use.)
+"""
+
+import hashlib
+import math
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+from matplotlib.animation import FuncAnimation
+
+from ..errors import InvalidOptionError
+from ..maps.grid import require_grid
+from ..maps.inflation import inflate
+from .stepwise import PaperResult, PaperSearch
+
+__all__ = [
+    "CLOSED",
+    "CLOSED_COLOR",
+    "CURRENT_COLOR",
+    "FREE",
+    "OBSTACLE",
+    "OPEN",
+    "OPEN_COLOR",
+    "VIRTUAL",
+    "SearchAnimation",
+    "SearchHistory",
+    "animate_search",
+    "save_animation",
+    "search_history",
+]
+
+#: Cell states of :meth:`SearchHistory.state`.
+FREE, OBSTACLE, VIRTUAL, OPEN, CLOSED = 0, 1, 2, 3, 4
+OPEN_COLOR = "#F0E442"      # Okabe-Ito yellow
+CLOSED_COLOR = "#56B4E9"    # Okabe-Ito sky blue
+CURRENT_COLOR = "#E69F00"   # Okabe-Ito orange
+
+
+@dataclass(frozen=True)
+class SearchHistory:
+    """Every pick of one search, as arrays.
+
+    Attributes
+    ----------
+    grid : Grid
+    picks : ndarray of int, shape (n, 2)
+        ``S_1 .. S_n`` in the order of Step 7.
+    opened_at : ndarray of int, the grid's shape
+        The pick after which a cell was first on the open list (0 for the
+        start), -1 for a cell never opened.
+    closed_at : ndarray of int
+        The pick that closed it (1 for the start), -1 for a cell never picked.
+    result : PaperResult
+    """
+
+    grid: object = field(repr=False)
+    picks: np.ndarray = field(repr=False)
+    opened_at: np.ndarray = field(repr=False)
+    closed_at: np.ndarray = field(repr=False)
+    result: PaperResult
+
+    @property
+    def n(self):
+        """The number of picks."""
+        return len(self.picks)
+
+    def state(self, k):
+        """The cells after ``k`` picks: FREE, OBSTACLE, VIRTUAL, OPEN or CLOSED.
+
+        Examples
+        --------
+        >>> import safenav as sn
+        >>> h = search_history(sn.Grid.from_codes([[-1, 0, 0, -2]]))
+        >>> h.state(0).tolist(), h.state(2).tolist()
+        ([[3, 0, 0, 0]], [[4, 4, 3, 0]])
+        """
+        k = min(max(int(k), 0), self.n)
+        g = self.grid
+        out = np.where(g.occupied, OBSTACLE, np.where(g.virtual, VIRTUAL, FREE))
+        out[(self.opened_at >= 0) & (self.opened_at <= k)] = OPEN
+        out[(self.closed_at >= 1) & (self.closed_at <= k)] = CLOSED
+        return out
+
+
+def search_history(grid, start=None, goal=None, *, corner_cutting=False, heuristic="euclidean"):
+    """Run the paper's search on ``grid`` and keep when each cell was opened and closed.
+
+    Parameters are those of :class:`safenav.teaching.stepwise.PaperSearch`.
+
+    Returns
+    -------
+    SearchHistory
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> h = search_history(sn.Grid.from_codes([[-1, 0, 0], [1, 1, 0], [-2, 0, 0]]))
+    >>> h.n, h.result.cost, h.closed_at.tolist()
+    (7, 60.0, [[1, 2, 3], [-1, -1, 4], [7, 6, 5]])
+    """
+    search = PaperSearch(grid, start, goal, corner_cutting=corner_cutting, heuristic=heuristic,
+                         detail=False)
+    opened = np.full(grid.shape, -1, np.int64)
+    closed = np.full(grid.shape, -1, np.int64)
+    opened[search.start] = 0
+    picks = []
+    for s in search:
+        picks.append(s.node)
+        closed[s.node] = s.k
+        for q in s.added:
+            opened[q] = s.k
+    picks = np.array(picks, dtype=np.int64).reshape(-1, 2)
+    return SearchHistory(grid, picks, opened, closed, search.result())
+
+
+class SearchAnimation(FuncAnimation):
+    """A :class:`~matplotlib.animation.FuncAnimation` that shows itself in a notebook.
+
+    Made by :func:`animate_search`.
+
+    Attributes
+    ----------
+    histories : list of SearchHistory
+        One per panel.
+    frame_picks : list of int
+        The number of picks shown by each frame.
+    """
+
+    def to_jshtml(self, fps=None, embed_frames=True, default_mode=None):
+        """:meth:`matplotlib.animation.Animation.to_jshtml` with a reproducible element id.
+
+        matplotlib names the page's elements with a random ``uuid4``; here
+        the id is a hash of the page itself, so re-executing a notebook gives
+        identical bytes.
+        """
+        html = super().to_jshtml(fps=fps, embed_frames=embed_frames, default_mode=default_mode)
+        for old in set(re.findall(r"_anim_img([0-9a-f]{32})", html)):
+            stable = hashlib.sha1(html.replace(old, "").encode("utf-8")).hexdigest()[:32]
+            html = html.replace(old, stable)
+        return html
+
+    def _repr_html_(self):
+        return self.to_jshtml()
+
+    def __repr__(self):
+        panels = len(getattr(self, "histories", ()))
+        return (f"<SearchAnimation: {panels} panel{'s' * (panels != 1)}, "
+                f"{len(getattr(self, 'frame_picks', ()))} frames>")
+
+    @property
+    def figure(self):
+        """The :class:`matplotlib.figure.Figure` the frames are drawn on."""
+        return self._fig
+
+    def frame(self, i):
+        """Draw frame ``i`` (negative counts from the end) and return the figure."""
+        n = len(self.frame_picks)
+        if not -n <= i < n:
+            raise InvalidOptionError(f"frame {i} out of range: the animation has {n} frames")
+        self._func(i % n)
+        return self._fig
+
+
+def _panels(grid, layers, titles):
+    if layers is None:
+        grids, default = [grid], ["search"]
+    else:
+        ks = [layers] if np.ndim(layers) == 0 else list(layers)
+        if not ks:
+            raise InvalidOptionError("layers must be a number of rings or a non-empty sequence of them")
+        grids = [inflate(grid, layers=k) for k in ks]
+        default = [("classical A*" if k == 0 else f"safe A*, k = {k}") for k in ks]
+    if titles is None:
+        return grids, default
+    titles = list(titles)
+    if len(titles) != len(grids):
+        raise InvalidOptionError(f"{len(grids)} panels but {len(titles)} titles")
+    return grids, titles
+
+
+def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=False,
+                   heuristic="euclidean", max_frames=40, stride=None, hold=3, interval=250,
+                   dpi=60, size=None, titles=None):
+    """Animate the paper's A* on ``grid``: expansions, open and closed lists, the path.
+
+    Parameters
+    ----------
+    grid : Grid
+    start, goal : (int, int), optional
+        Default the grid's own.
+    layers : int or sequence of int, optional
+        Rings of virtual obstacles (``sn.inflate(grid, layers=k)``); a
+        sequence draws one panel per entry side by side on the same frame
+        clock, e.g. ``(0, 2)`` for the classical and the safe search.
+        Default: one panel, the grid as it is.
+    corner_cutting, heuristic
+        As for :class:`safenav.teaching.stepwise.PaperSearch`.
+    max_frames : int
+        Frames of the search (the last one included); ignored with ``stride``.
+    stride : int, optional
+        Picks per frame (default: enough for ``max_frames``).
+    hold : int
+        Extra frames at the end showing the paths.
+    interval : int
+        Milliseconds per frame.
+    dpi : int
+        Resolution of the frames (low keeps notebooks small).
+    size : (float, float), optional
+        Figure size in inches (default 3.2 inches per panel, 3.4 high).
+    titles : sequence of str, optional
+        One per panel.
+
+    Returns
+    -------
+    SearchAnimation
+        A :class:`matplotlib.animation.FuncAnimation`; in a notebook it shows
+        itself (``_repr_html_`` is ``to_jshtml()``).  ``.histories`` holds
+        the :class:`SearchHistory` of each panel.
+
+    Raises
+    ------
+    InvalidOptionError
+        For a non-positive ``max_frames``, ``stride``, ``interval`` or
+        ``dpi``, a negative ``hold``, or titles that do not match the panels.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 1, 1, 0],
+    ...                         [0, 0, 0, 0, 0], [0, 0, 0, 0, -2]])
+    >>> anim = animate_search(g, layers=(0, 1), max_frames=5)
+    >>> anim.frame_picks, [h.n for h in anim.histories]
+    ([0, 4, 8, 12, 13, 13, 13, 13], [13, 13])
+    >>> html = anim.to_jshtml()
+    """
+    require_grid(grid)
+    for name, value, low in (("max_frames", max_frames, 1), ("interval", interval, 1),
+                             ("dpi", dpi, 1), ("hold", hold, 0)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+            raise InvalidOptionError(f"{name} must be a whole number >= {low}, got {value!r}")
+    if stride is not None and (isinstance(stride, bool) or not isinstance(stride, (int, np.integer))
+                               or stride < 1):
+        raise InvalidOptionError(f"stride must be a whole number >= 1, got {stride!r}")
+    grids, titles = _panels(grid, layers, titles)
+    start = grid.start if start is None else start
+    goal = grid.goal if goal is None else goal
+    hists = [search_history(g, start, goal, corner_cutting=corner_cutting, heuristic=heuristic)
+             for g in grids]
+    n_max = max(h.n for h in hists)
+    if stride is None:
+        stride = max(1, math.ceil(n_max / max(max_frames - 1, 1)))
+    picks = list(range(0, n_max, stride)) + [n_max]
+    picks += [n_max] * hold
+
+    from matplotlib.colors import to_rgba
+
+    from ..plotting import figure_legend, new_figure, plot_grid
+
+    w, h = size or (3.2 * len(grids), 3.4)
+    fig, axes = new_figure(w, h, ncols=len(grids), squeeze=False)
+    fig.set_dpi(dpi)
+    axes = list(axes.ravel())
+    colours = np.zeros((5, 4))
+    colours[OPEN] = to_rgba(OPEN_COLOR, 0.85)
+    colours[CLOSED] = to_rgba(CLOSED_COLOR, 0.75)
+    artists = []
+    for ax, g, hist, title in zip(axes, grids, hists, titles, strict=False):
+        plot_grid(g, ax=ax, legend=False, title=title)
+        rows, cols = g.shape
+        overlay = ax.imshow(colours[hist.state(0)], extent=(-0.5, cols - 0.5, rows - 0.5, -0.5),
+                            interpolation="nearest", zorder=2)
+        (current,) = ax.plot([], [], "o", markersize=7, markerfacecolor="none",
+                             markeredgecolor=CURRENT_COLOR, markeredgewidth=1.6, zorder=6)
+        (line,) = ax.plot([], [], color="#0072B2", linewidth=1.6, zorder=4)
+        artists.append((ax, overlay, current, line, title))
+    axes[0].plot([], [], "s", color=OPEN_COLOR, markersize=5, label="open list")
+    axes[0].plot([], [], "s", color=CLOSED_COLOR, markersize=5, label="closed (expanded)")
+    axes[0].plot([], [], "o", markerfacecolor="none", markeredgecolor=CURRENT_COLOR,
+                 label="current node $S_k$")
+    axes[0].plot([], [], color="#0072B2", label="path")
+    figure_legend(fig, ncol=4)
+
+    def draw(i):
+        t = picks[i]
+        for (ax, overlay, current, line, title), hist in zip(artists, hists, strict=False):
+            k = min(t, hist.n)
+            overlay.set_data(colours[hist.state(k)])
+            if 0 < k and t <= hist.n:
+                r, c = hist.picks[k - 1]
+                current.set_data([c], [r])
+            else:
+                current.set_data([], [])
+            res = hist.result
+            if t >= hist.n:
+                p = res.path
+                line.set_data(p[:, 1], p[:, 0])
+                ax.set_title(f"{title}\n" + (f"path {res.length:.1f} cells, {hist.n} picks"
+                                             if res.found else f"no path, {hist.n} picks"))
+            else:
+                line.set_data([], [])
+                ax.set_title(f"{title}\npick {k} of {hist.n}")
+        return []
+
+    draw(0)
+    # lay the figure out once (the titles keep two lines), then keep it: a constrained
+    # layout recomputed for every frame would double the time to render the animation
+    fig.draw_without_rendering()
+    fig.set_layout_engine("none")
+    anim = SearchAnimation(fig, draw, frames=len(picks), interval=interval, blit=False,
+                                   repeat=True)
+    # a pyplot-free figure is never shown by a GUI event loop: the animation is rendered by
+    # to_jshtml() or save_animation(), so matplotlib's "deleted without rendering" warning
+    # would only be noise
+    anim._draw_was_started = True
+    anim.histories = hists
+    anim.frame_picks = picks
+    anim.dpi = dpi
+    anim.interval_ms = interval
+    return anim
+
+
+def save_animation(anim, path, *, fps=None, dpi=None):
+    """Write an animation of :func:`animate_search` as a GIF (Pillow) or an HTML page.
+
+    Parameters
+    ----------
+    anim : matplotlib.animation.Animation
+    path : str or Path
+        Ending in ``.gif`` (Pillow) or ``.html`` (the ``to_jshtml`` page).
+    fps : float, optional
+        Frames per second (default: from the animation's interval).
+    dpi : int, optional
+        Default the animation's own.
+
+    Returns
+    -------
+    pathlib.Path
+
+    Examples
+    --------
+    >>> import safenav as sn, tempfile, pathlib
+    >>> anim = animate_search(sn.Grid.from_codes([[-1, 0, -2]]), max_frames=2, hold=0)
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     out = save_animation(anim, pathlib.Path(d) / "search.gif")
+    ...     out.suffix, out.stat().st_size > 0
+    ('.gif', True)
+    """
+    from matplotlib.animation import Animation
+
+    if not isinstance(anim, Animation):
+        raise TypeError(f"expected a matplotlib animation (from animate_search), got {type(anim).__name__}")
+    path = Path(path)
+    suffix = path.suffix.lower()
+    if suffix not in (".gif", ".html"):
+        raise InvalidOptionError(f"cannot write {path.name!r}: save_animation writes .gif (with "
+                                 "Pillow) or .html files")
+    dpi = dpi or getattr(anim, "dpi", 60)
+    if suffix == ".html":
+        path.write_text(anim.to_jshtml(fps=fps), encoding="utf-8")
+        return path
+    from matplotlib.animation import PillowWriter
+
+    fps = fps or 1000.0 / getattr(anim, "interval_ms", 250)
+    anim.save(path, writer=PillowWriter(fps=fps), dpi=dpi)
+    return path
