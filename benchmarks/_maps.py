@@ -11,14 +11,23 @@ moves (no corner cutting) two cells are connected exactly when they are
 (cross-shaped) structure.
 """
 
+import itertools
 import math
 
 import numpy as np
 from scipy import ndimage
 from scipy.sparse import csr_matrix
 
-__all__ = ["random_noise", "random_clutter", "building", "largest_component", "random_queries",
-           "corner_query", "grid_csr", "SQ2"]
+__all__ = [
+    "SQ2",
+    "building",
+    "corner_query",
+    "grid_csr",
+    "largest_component",
+    "random_clutter",
+    "random_noise",
+    "random_queries",
+]
 
 SQ2 = math.sqrt(2.0)
 
@@ -109,12 +118,12 @@ def building(size, seed=0, *, wall=2, door=4, corridor=8):
     ycuts = [0] + [b for _, b, _ in ybands] + [size]
     xcuts = [0] + [b for _, b, _ in xbands] + [size]
     for a, b, is_corr in ybands:  # horizontal walls: doors along x
-        for x0, x1 in zip(xcuts[:-1], xcuts[1:], strict=False):
+        for x0, x1 in itertools.pairwise(xcuts):
             if x1 - x0 > door + 4 and (is_corr or rng.random() < 0.8):
                 d = int(rng.integers(x0 + 2, x1 - door - 1))
                 occ[a:b, d:d + door] = False
     for a, b, is_corr in xbands:  # vertical walls: doors along y
-        for y0, y1 in zip(ycuts[:-1], ycuts[1:], strict=False):
+        for y0, y1 in itertools.pairwise(ycuts):
             if y1 - y0 > door + 4 and (is_corr or rng.random() < 0.8):
                 d = int(rng.integers(y0 + 2, y1 - door - 1))
                 occ[d:d + door, a:b] = False

@@ -60,10 +60,10 @@ import numpy as np
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE))
 
-import _maps  # noqa: E402
-import _movingai  # noqa: E402
+import _maps
+import _movingai
 
-import safenav as sn  # noqa: E402
+import safenav as sn
 
 SQ2 = math.sqrt(2.0)
 CHUNK = 50
@@ -96,7 +96,7 @@ def length_under_our_rules(path, occ):
     if occ[p[:, 0], p[:, 1]].any():
         return None
     d = np.diff(p, axis=0)
-    if len(d) and np.abs(d).max() > 1 or (len(d) and (np.abs(d).sum(axis=1) == 0).any()):
+    if (len(d) and np.abs(d).max() > 1) or (len(d) and (np.abs(d).sum(axis=1) == 0).any()):
         return None
     diag = np.abs(d).sum(axis=1) == 2
     if diag.any():
@@ -609,7 +609,7 @@ def main(argv=None):
     log(f"safenav benchmark ({'quick' if args.quick else 'full'}), {os.cpu_count()} CPUs, "
         f"load {load0[0]:.2f}")
     log("part 1: queries")
-    results, notes, builds = part_queries(args)
+    results, notes, _builds = part_queries(args)
     lines, summary = table(results)
     mlines, mvals = by_map_type(results)
     olines, oworst = one_call_vs_planner(results)

@@ -6,12 +6,12 @@ callers who do not care about the details.
 """
 
 __all__ = [
-    "SafenavError",
-    "MapFormatError",
     "InvalidGridError",
-    "InvalidQueryError",
-    "MapTooLargeError",
     "InvalidOptionError",
+    "InvalidQueryError",
+    "MapFormatError",
+    "MapTooLargeError",
+    "SafenavError",
     "check_choice",
 ]
 

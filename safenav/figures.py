@@ -32,8 +32,8 @@ from .paper.environment import (
     path_numbers,
     plan_with_rings,
 )
-from .plotting import figure_width, style_context
 from .planning.search import astar
+from .plotting import figure_width, style_context
 
 __all__ = [
     "CLASSICAL",

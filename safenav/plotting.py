@@ -187,7 +187,7 @@ def _as_path(p):
 
 
 def _cell_image(grid, show_virtual):
-    rgb = np.empty(grid.shape + (3,))
+    rgb = np.empty((*grid.shape, 3))
     from matplotlib.colors import to_rgb
 
     rgb[:] = to_rgb(CELL_COLORS["free"])

@@ -4,8 +4,8 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.teaching import animation as animation
 from safenav.errors import InvalidOptionError
+from safenav.teaching import animation as animation
 
 GRID = sn.Grid.from_codes([[-1, 0, 0, 0, 0],
                            [0, 0, 0, 0, 0],

@@ -71,7 +71,7 @@ def test_euclidean_radius_is_the_critical_radius():
         assert not _has_path(_disc(g, w), s, t)
         # the Euclidean and Chebyshev fields give the same answer for k rings under their metric
         k = _k_star(g, s, t, metric="euclidean")
-        assert k == (int(math.ceil(w - 1e-9)) - 1)
+        assert k == (math.ceil(w - 1e-9) - 1)
 
 
 def test_units_edge_cases_and_values():

@@ -118,7 +118,7 @@ class Server:
         self.port, self.token = port, token
         self.base = f"http://127.0.0.1:{port}"
         self.log = log
-        self._out = open(log, "wb")  # noqa: SIM115 (closed in stop())
+        self._out = open(log, "wb")
         self.proc = subprocess.Popen(argv, cwd=cwd, env=env, stdout=self._out, stderr=subprocess.STDOUT,
                                      stdin=subprocess.DEVNULL, start_new_session=True)
 

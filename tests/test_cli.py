@@ -112,7 +112,7 @@ BAD = [
 ]
 
 
-@pytest.mark.parametrize("argv, words", BAD, ids=[" ".join(map(str, a[0]))[-40:] for a in BAD])
+@pytest.mark.parametrize(("argv", "words"), BAD, ids=[" ".join(map(str, a[0]))[-40:] for a in BAD])
 def test_every_user_error_is_one_line_with_status_2(capsys, argv, words):
     code, out, err = run(capsys, *argv)
     assert code == 2
@@ -122,7 +122,7 @@ def test_every_user_error_is_one_line_with_status_2(capsys, argv, words):
     assert out == "", "a user error must be found before any work is done"
 
 
-@pytest.mark.parametrize("name, text, words", [
+@pytest.mark.parametrize(("name", "text", "words"), [
     ("bad.yaml", "image: nothere.pgm\nresolution: 0.05\n", "bad.yaml: key 'origin' is missing"),
     ("bad.csv", "1,2,x\n", "bad.csv, line 1: non-integer token 'x'"),
     ("empty.map", "", "empty.map"),
@@ -181,7 +181,7 @@ def test_cli_words():
     assert cli.cli_words('with on_virtual="raise"') == "with --on-virtual raise"
 
 
-@pytest.mark.parametrize("door, layers, opens", [({3}, 1, 0), ({2, 3, 4}, 2, 1), ({1, 2, 3, 4, 5}, 3, 2)])
+@pytest.mark.parametrize(("door", "layers", "opens"), [({3}, 1, 0), ({2, 3, 4}, 2, 1), ({1, 2, 3, 4, 5}, 3, 2)])
 def test_no_path_says_the_rings_closed_it_and_which_k_opens_it(capsys, tmp_path, door, layers, opens):
     path = wall_map(tmp_path, door)
     grid = sn.load_map(path)

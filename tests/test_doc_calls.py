@@ -85,7 +85,7 @@ def test_the_scan_sees_the_calls_it_checks():
     assert "inflate" in CALLABLES and "radius_m" in CALLABLES["inflate"]
 
 
-@pytest.mark.parametrize("where,text", list(_texts()), ids=lambda v: v if len(v) < 80 else "")
+@pytest.mark.parametrize(("where", "text"), list(_texts()), ids=lambda v: v if len(v) < 80 else "")
 def test_documented_calls_use_real_keywords(where, text):
     bad = []
     for m in CALL.finditer(text):

@@ -477,7 +477,7 @@ def test_explore_and_widget(grid):
     assert numbers.loc["k=6", "gap"] == "start/goal inside rings"
     _, disc = widgets.explore(grid, 1, mode="disc")
     assert disc.loc["r=1", "found"]
-    with pytest.raises(ValueError):
+    with pytest.raises(sn.InvalidOptionError, match="mode"):
         widgets.explore(grid, 1, mode="oval")
     box = widgets.inflation_explorer(grid, max_layers=4)
     (slider, toggle), out = box.children[0].children, box.children[-1]
@@ -521,6 +521,6 @@ def test_execute_notebook(tmp_path):
     nb.cells.append(nbformat.v4.new_code_cell("1 / 0"))
     nbformat.write(nb, path)
     before = path.read_bytes()
-    with pytest.raises(NotebookFailed, match="00_t.ipynb: a cell raised ZeroDivisionError"):
+    with pytest.raises(NotebookFailed, match=r"00_t\.ipynb: a cell raised ZeroDivisionError"):
         execute_notebook(path, timeout=120)
     assert path.read_bytes() == before                             # a failed run writes nothing

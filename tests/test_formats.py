@@ -6,13 +6,13 @@ from pathlib import Path
 
 import numpy as np
 import pytest
+from conftest import movingai_location, movingai_or_skip
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
 import safenav as sn
 from safenav.errors import InvalidGridError, InvalidOptionError, MapFormatError
-from conftest import movingai_location, movingai_or_skip
 from safenav.maps.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
 
 MOVINGAI = movingai_location()
@@ -213,7 +213,7 @@ MAP_ERRORS = [
 ]
 
 
-@pytest.mark.parametrize("text,line,words", MAP_ERRORS)
+@pytest.mark.parametrize(("text", "line", "words"), MAP_ERRORS)
 def test_movingai_errors(tmp_path, text, line, words):
     p = write(tmp_path / "bad.map", text)
     with pytest.raises(MapFormatError) as e:
@@ -229,7 +229,7 @@ def test_movingai_crlf_errors_count_lines(tmp_path):
     assert_error(e, p, 6, "'?'", "column 2")
 
 
-@pytest.mark.parametrize("h,w", [(10**9, 10**9), (10**6, 10**7), (10**400, 1)],
+@pytest.mark.parametrize(("h", "w"), [(10**9, 10**9), (10**6, 10**7), (10**400, 1)],
                          ids=["1e9x1e9", "1e6x1e7", "1e400x1"])
 def test_movingai_absurd_header_refused_up_front(tmp_path, h, w):
     p = write(tmp_path / "huge.map", f"type octile\nheight {h}\nwidth {w}\nmap\n...\n")
@@ -297,7 +297,7 @@ SCEN_ERRORS = [
 ]
 
 
-@pytest.mark.parametrize("text,line,words", SCEN_ERRORS)
+@pytest.mark.parametrize(("text", "line", "words"), SCEN_ERRORS)
 def test_scenario_errors(tmp_path, text, line, words):
     p = write(tmp_path / "bad.scen", text)
     with pytest.raises(MapFormatError) as e:
@@ -388,7 +388,7 @@ def test_ros_round_trip(tmp_path, suffix):
     assert np.array_equal(back.occupied, occ)
 
 
-@pytest.mark.parametrize("res,origin", [(1e-5, (1e-7, -2.5e20, 3.141592653589793)),
+@pytest.mark.parametrize(("res", "origin"), [(1e-5, (1e-7, -2.5e20, 3.141592653589793)),
                                         (0.1 + 0.2, (0.0, 0.0, 0.0))])
 def test_ros_round_trip_awkward_floats(tmp_path, res, origin):
     g = sn.Grid([[0, 1]], resolution=res, origin=origin)
@@ -435,7 +435,7 @@ YAML_ERRORS = [
 ]
 
 
-@pytest.mark.parametrize("text,line,words", YAML_ERRORS)
+@pytest.mark.parametrize(("text", "line", "words"), YAML_ERRORS)
 def test_ros_bad_yaml(tmp_path, text, line, words):
     write(tmp_path / "m.pgm", png_bytes([[0]], "PPM"))
     p = write(tmp_path / "m.yaml", text)
@@ -472,7 +472,7 @@ def test_ros_missing_key(tmp_path, key):
 
 
 # (key, bad value, line of the key in ROS_YAML + extra)
-@pytest.mark.parametrize("key,value,line", [
+@pytest.mark.parametrize(("key", "value", "line"), [
     ("image", "[1, 2]", 1), ("image", "''", 1), ("image", "42", 1),
     ("resolution", "fine", 2), ("resolution", "-0.05", 2), ("resolution", "0", 2),
     ("resolution", "true", 2), ("resolution", ".nan", 2),
@@ -524,7 +524,7 @@ def test_ros_not_utf8(tmp_path):
 
 # ---------------------------------------------------------------- images
 
-@pytest.mark.parametrize("fmt,suffix", [("PNG", ".png"), ("PPM", ".pgm")])
+@pytest.mark.parametrize(("fmt", "suffix"), [("PNG", ".png"), ("PPM", ".pgm")])
 def test_image_tiny(tmp_path, fmt, suffix):
     p = write(tmp_path / f"m{suffix}", png_bytes([[0, 127, 128], [255, 30, 200]], fmt))
     g = load_map(p)
@@ -576,7 +576,7 @@ def test_image_write_virtual(tmp_path, coded):
     assert back.occupied.tolist() == coded.blocked.tolist()
 
 
-@pytest.mark.parametrize("name,content,words", [
+@pytest.mark.parametrize(("name", "content", "words"), [
     ("e.png", b"", ["PNG"]),
     ("t.png", b"hello, this is text", ["PNG"]),
     ("j.png", png_bytes([[0, 255]], "PPM"), ["PNG"]),          # a PGM named .png
@@ -672,7 +672,7 @@ CODES_ERRORS = [
 ]
 
 
-@pytest.mark.parametrize("text,line,words", CODES_ERRORS)
+@pytest.mark.parametrize(("text", "line", "words"), CODES_ERRORS)
 def test_codes_errors(tmp_path, text, line, words):
     p = write(tmp_path / "bad.txt", text)
     with pytest.raises(MapFormatError) as e:
@@ -745,7 +745,7 @@ def raw_npy(header):
     return NPY_HEADER + len(header).to_bytes(2, "little") + header
 
 
-@pytest.mark.parametrize("content,words", [
+@pytest.mark.parametrize(("content", "words"), [
     (b"", ["not a readable .npy"]),
     (b"just text", ["not a readable .npy"]),
     (npy_bytes(np.zeros((2, 2, 2), np.int8)), ["2-D", "(2, 2, 2)"]),
@@ -914,10 +914,12 @@ def check_loads_or_map_format_error(path, load=load_map):
     try:
         out = load(path)
     except MapFormatError as exc:
-        assert str(path) in str(exc)
-        return None
-    assert isinstance(out, (sn.Grid, list))
-    return out
+        message = str(exc)
+    else:
+        assert isinstance(out, (sn.Grid, list))
+        return out
+    assert str(path) in message
+    return None
 
 
 def test_fuzz_seeds_are_valid(fuzzdir):

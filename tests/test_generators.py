@@ -41,8 +41,8 @@ def test_seed_sequence_and_rng_are_accepted():
     with pytest.raises(TypeError, match="rng"):
         random_map(rng=3)
     # one implementation, importable from both places (robot uses the low-level one)
-    from safenav.maps import generators as generators
     from safenav._shared import rng as rng
+    from safenav.maps import generators as generators
 
     assert generators.as_rng is rng.as_rng
 
@@ -88,7 +88,7 @@ def test_shapes_look_different():
     assert not np.array_equal(rect, diag)
 
 
-@pytest.mark.parametrize("kwargs, match", [
+@pytest.mark.parametrize(("kwargs", "match"), [
     (dict(shape=(2, 10)), "at least 3"),
     (dict(shape=(10,)), "rows, cols"),
     (dict(shape=(10.0, 10)), "integers"),

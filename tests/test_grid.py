@@ -19,7 +19,7 @@ def test_from_codes_round_trip():
 
 def test_layers_are_read_only_and_grid_immutable():
     g = sn.Grid.from_codes([[0, 1]])
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="read-only"):
         g.occupied[0, 0] = True
     with pytest.raises(AttributeError):
         g.start = (0, 0)
@@ -30,7 +30,7 @@ def test_bool_and_float_codes():
     assert sn.Grid.from_codes(np.array([[1.0, -1.0]])).start == (0, 1)
 
 
-@pytest.mark.parametrize("codes, fragment", [
+@pytest.mark.parametrize(("codes", "fragment"), [
     ([[0, 3]], "code 3 at cell (0, 1)"),
     ([[0, 0.5]], "code 0.5 at cell (0, 1) is not an integer"),
     ([[0, np.nan]], "cell (0, 1) is not an integer"),
@@ -48,7 +48,7 @@ def test_bad_codes(codes, fragment):
     assert isinstance(err.value, ValueError) and isinstance(err.value, sn.SafenavError)
 
 
-@pytest.mark.parametrize("kwargs, fragment", [
+@pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(resolution=0), "resolution"),
     (dict(resolution=float("nan")), "resolution"),
     (dict(resolution="x"), "resolution"),
@@ -126,7 +126,7 @@ def test_occupancy_layer_and_weights():
     g = sn.Grid([[0, 0, 1]], occupancy=[[0, 40, 100]], resolution="0.05")
     assert g.occupancy.dtype == np.int8 and g.occupancy.tolist() == [[0, 40, 100]]
     assert g.resolution == 0.05
-    with pytest.raises(ValueError):
+    with pytest.raises(ValueError, match="read-only"):
         g.occupancy[0, 0] = 5
     assert g.replace(start=(0, 0)).occupancy.tolist() == [[0, 40, 100]]
     assert g == sn.Grid([[0, 0, 1]], resolution=0.05)  # == ignores the annotation

@@ -183,7 +183,7 @@ def test_billion_laughs_in_every_key(tmp_path, key):
 
 
 @pytest.mark.timeout(20)
-@pytest.mark.parametrize("key,field", [("resolution", "resolution"), ("occupied_thresh", "occ"),
+@pytest.mark.parametrize(("key", "field"), [("resolution", "resolution"), ("occupied_thresh", "occ"),
                                        ("free_thresh", "free"), ("negate", "negate")])
 @pytest.mark.parametrize("digits", [400, 5000])
 def test_huge_integers_are_map_format_errors(tmp_path, key, field, digits):
@@ -229,7 +229,7 @@ def test_codes_header_resolution_outside_the_range(tmp_path):
 
 
 @pytest.mark.timeout(20)
-@pytest.mark.parametrize("text,value", [('"0.05"', 0.05), ("5e-2", 0.05), ("'5E-2'", 0.05),
+@pytest.mark.parametrize(("text", "value"), [('"0.05"', 0.05), ("5e-2", 0.05), ("'5E-2'", 0.05),
                                         ("0.05", 0.05), ('"+0.5"', 0.5), ("'1'", 1.0), ('".5"', 0.5),
                                         ('"0.05 "', 0.05)])
 def test_numeric_strings_are_numbers(tmp_path, text, value):
@@ -249,7 +249,7 @@ def test_non_numeric_strings_are_refused(tmp_path, text):
 
 
 @pytest.mark.timeout(20)
-@pytest.mark.parametrize("text,negate", [("0", False), ("1", True), ("true", True), ("false", False),
+@pytest.mark.parametrize(("text", "negate"), [("0", False), ("1", True), ("true", True), ("false", False),
                                          ('"true"', True), ("'0'", False), ("yes", True)])
 def test_negate_forms(tmp_path, text, negate):
     pgm(tmp_path, [[0, 254]])
@@ -335,7 +335,7 @@ def _expected_samples(a16):
     return (np.asarray(a16, np.uint32) >> 8).astype(np.uint8)
 
 
-@pytest.mark.parametrize("color_type,bands", [(0, "L"), (2, "RGB"), (4, "LA"), (6, "RGBA")])
+@pytest.mark.parametrize(("color_type", "bands"), [(0, "L"), (2, "RGB"), (4, "LA"), (6, "RGBA")])
 def test_sixteen_bit_samples_keep_their_high_byte_in_every_mode(tmp_path, color_type, bands):
     rng = np.random.default_rng(14)
     channels = len(bands)
@@ -446,7 +446,7 @@ THRESHOLDS = [(0.65, 0.196), (0.65, 0.2), (0.6, 0.25), (1.0, 0.0), (0.9, 0.1), (
 
 @pytest.mark.parametrize("mode", ["trinary", "scale", "raw"])
 @pytest.mark.parametrize("negate", [False, True])
-@pytest.mark.parametrize("rule,cell", [("ros1", ros1_cell), ("nav2", nav2_cell)])
+@pytest.mark.parametrize(("rule", "cell"), [("ros1", ros1_cell), ("nav2", nav2_cell)])
 def test_every_grey_level_matches_the_cited_formula(mode, negate, rule, cell):
     grey = np.arange(256, dtype=np.uint8)[None, :]
     for occ_t, free_t in THRESHOLDS:
@@ -460,7 +460,7 @@ def test_every_grey_level_matches_the_cited_formula(mode, negate, rule, cell):
 
 @pytest.mark.parametrize("bands", ["LA", "RGB", "RGBA"])
 @pytest.mark.parametrize("mode", ["trinary", "scale", "raw"])
-@pytest.mark.parametrize("rule,cell", [("ros1", ros1_cell), ("nav2", nav2_cell)])
+@pytest.mark.parametrize(("rule", "cell"), [("ros1", ros1_cell), ("nav2", nav2_cell)])
 def test_colour_and_alpha_pixels_match_the_cited_formula(bands, mode, rule, cell):
     rng = np.random.default_rng(len(bands) + len(mode))
     pix = rng.integers(0, 256, size=(40, 50, len(bands)), dtype=np.uint8)

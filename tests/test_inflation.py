@@ -80,7 +80,7 @@ def test_no_obstacles():
     assert np.isinf(sn.obstacle_distance(g)).all()
 
 
-@pytest.mark.parametrize("kwargs, fragment", [
+@pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(layers=-1), ">= 0"),
     (dict(layers=-10**400), ">= 0"),
     (dict(layers=1.5), "whole number"),
@@ -98,7 +98,7 @@ def test_bad_inflation_arguments(kwargs, fragment):
     assert fragment in str(err.value)
 
 
-@pytest.mark.parametrize("kwargs, fragment", [
+@pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(layers="2"), "number"),
     (dict(layers=True), "number"),
     (dict(radius_m="0.3"), "number"),

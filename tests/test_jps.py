@@ -14,9 +14,9 @@ import os
 
 import numpy as np
 import pytest
+from conftest import assert_valid_path, movingai_location, movingai_or_skip
 
 import safenav as sn
-from conftest import assert_valid_path, movingai_location, movingai_or_skip
 from safenav.planning import _jps as _jps
 from safenav.planning import _kernel as _kernel
 
@@ -223,7 +223,7 @@ def test_auto_picks_jps_only_when_valid():
     assert sn.shortest_path(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
 
 
-@pytest.mark.parametrize("kwargs, fragment", [
+@pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(corner_cutting=True), "corner_cutting"),
     (dict(connectivity=4), "connectivity"),
     (dict(weights=np.ones((3, 3))), "weights"),

@@ -62,7 +62,7 @@ def test_every_skipped_move_leads_to_a_cell_no_cheaper_through_the_expanded_cell
             continue
         s, t = (tuple(int(x) for x in free[j]) for j in rng.integers(0, len(free), size=2))
         hkind = [_kernel.H_EUCLIDEAN, _kernel.H_OCTILE, _kernel.H_ZERO][i % 3]
-        status, _, _, mask, g, parent, state, unit, diag, cols_p = _search(
+        _status, _, _, mask, g, parent, state, unit, diag, cols_p = _search(
             occ, s, t, hkind, connectivity=4 if i % 5 == 0 else 8, corner_cutting=i % 3 == 0)
         off = DR * cols_p + DC
         start = (s[0] + 1) * cols_p + s[1] + 1
@@ -89,7 +89,7 @@ def test_weighted_search_skips_only_the_move_back():
     w[0, 2] = 4.0  # entering the corner straight from its neighbour costs more ...
     w[1, 2] = 1.0
     # from (1, 1) the corner (0, 2) costs sqrt 2 * 4; via (1, 2) it costs 1 + 4
-    status, expanded, path, *_ = _search(occ, (1, 1), (0, 2), _kernel.H_ZERO, weights=w)
+    status, _expanded, path, *_ = _search(occ, (1, 1), (0, 2), _kernel.H_ZERO, weights=w)
     assert status == 1
     assert [tuple(map(int, c)) for c in path] == [(1, 1), (1, 2), (0, 2)]
 
@@ -103,6 +103,6 @@ def test_the_kernel_gives_the_same_answers_for_every_heuristic():
         s, t = (tuple(int(x) for x in free[j]) for j in rng.integers(0, len(free), size=2))
         costs = {}
         for hk in (_kernel.H_ZERO, _kernel.H_OCTILE, _kernel.H_EUCLIDEAN):
-            status, _, path, _, g, *_rest, cols_p = _search(occ, s, t, hk)
+            status, _, _path, _, g, *_rest, cols_p = _search(occ, s, t, hk)
             costs[hk] = (status, int(g[(t[0] + 1) * cols_p + t[1] + 1]) if status == 1 else None)
         assert len(set(costs.values())) == 1

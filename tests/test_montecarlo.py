@@ -10,7 +10,7 @@ from safenav.safety.robot import CONTACT_TOL, noisy_polyline_clearances, polylin
 
 def test_pairwise_sum_is_numpys_summation():
     rng = np.random.default_rng(3)
-    for n in list(range(0, 300)) + [511, 1000, 4097]:
+    for n in [*list(range(0, 300)), 511, 1000, 4097]:
         a = rng.standard_normal(n) * 10 ** rng.uniform(-3, 3, n)
         assert pairwise_sum(a) == np.add.reduce(a), n  # exactly, not approximately
         if n:
@@ -122,6 +122,6 @@ def test_stable_argsort_is_numpys_stable_order():
     from safenav.safety.montecarlo import stable_argsort
 
     rng = np.random.default_rng(5)
-    for n in list(range(0, 70)) + [127, 128, 129, 1000]:
+    for n in [*list(range(0, 70)), 127, 128, 129, 1000]:
         for v in (rng.random(n), rng.integers(0, 4, n).astype(float)):  # many ties in the second
             assert np.array_equal(stable_argsort(v), np.argsort(v, kind="stable")), n

@@ -11,7 +11,7 @@ import safenav as sn
 from safenav import plotting
 
 
-@pytest.fixture()
+@pytest.fixture
 def grid():
     return sn.inflate(sn.Grid.from_codes([[-1, 0, 0, 0, 0, 0],
                                           [0, 0, 0, 0, 0, 0],
@@ -119,7 +119,7 @@ def test_clearance_accepts_the_objects_the_library_returns(grid):
     ic = plotting.plot_grid(grid, clearance=field).axes[0].get_images()[0].get_array()
     assert np.array_equal(ic, ia)
     other = sn.Grid(grid.occupied, resolution=0.1)
-    with pytest.raises(sn.InvalidOptionError, match="0.1 m per cell"):
+    with pytest.raises(sn.InvalidOptionError, match=r"0\.1 m per cell"):
         plotting.plot_grid(grid, clearance=sn.clearance(other, plan.path))
     with pytest.raises(sn.InvalidOptionError, match="shape"):
         plotting.plot_grid(grid, clearance=np.zeros((2, 2)))

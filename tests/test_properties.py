@@ -1,12 +1,12 @@
 """Property tests (hypothesis) of the search and the inflation."""
 
 import numpy as np
+from conftest import assert_valid_path
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from hypothesis.extra.numpy import arrays
 
 import safenav as sn
-from conftest import assert_valid_path
 
 SQ2 = np.sqrt(2.0)
 

@@ -71,7 +71,7 @@ def test_the_readme_has_command_line_examples():
     assert len(EXAMPLES) >= 3 and all(c.startswith("safenav ") for c, _ in EXAMPLES)
 
 
-@pytest.mark.parametrize("command, expected", EXAMPLES, ids=[c[:60] for c, _ in EXAMPLES])
+@pytest.mark.parametrize(("command", "expected"), EXAMPLES, ids=[c[:60] for c, _ in EXAMPLES])
 def test_command_line_examples_print_what_the_readme_shows(capsys, monkeypatch, checkout_copy,
                                                            command, expected):
     if "movingai" in command:

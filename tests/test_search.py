@@ -1,10 +1,10 @@
 import numpy as np
 import pytest
+from conftest import assert_valid_path, grid_from_text
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 import safenav as sn
-from conftest import grid_from_text, assert_valid_path
 
 SQ2 = np.sqrt(2.0)
 
@@ -124,7 +124,7 @@ def test_weights_change_the_route_not_the_length_units():
     assert p2.cost == pytest.approx(10 * (3 + 3))
 
 
-@pytest.mark.parametrize("weights, fragment", [
+@pytest.mark.parametrize(("weights", "fragment"), [
     (np.full((2, 5), 0.5), ">= 1"),
     (np.full((2, 5), np.nan), "finite"),
     (np.ones((3, 3)), "shape"),
@@ -147,7 +147,7 @@ def test_tie_breaking_is_deterministic_and_prefers_larger_g():
 
 
 # ---------------------------------------------------------------- bad queries
-@pytest.mark.parametrize("start, goal, fragment", [
+@pytest.mark.parametrize(("start", "goal", "fragment"), [
     ((0, 9), (0, 0), "outside the grid"),
     ((-1, 0), (0, 0), "outside the grid"),
     ((0, 2), (0, 0), "real obstacle"),
@@ -168,7 +168,7 @@ def test_missing_start_or_goal():
         sn.astar(g, goal=(0, 1))
 
 
-@pytest.mark.parametrize("kwargs, fragment", [
+@pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(connectivity=6), "connectivity"),
     (dict(heuristic="chebyshev"), "heuristic"),
     (dict(heuristic="manhattan"), "overestimates"),
@@ -189,7 +189,7 @@ def test_astar_always_runs_astar_and_refuses_another_method():
 
 
 def test_not_a_grid_is_a_type_error():
-    with pytest.raises(TypeError, match="safenav.Grid"):
+    with pytest.raises(TypeError, match=r"safenav\.Grid"):
         sn.astar([[0, 0]])
 
 

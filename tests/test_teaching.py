@@ -66,14 +66,14 @@ def test_check_costs():
            r"pick 2: you picked \(3, 1\), but Step 7 picks \(2, 1\): its F = 58\.86 is the "
            r"smallest on the open list \(yours has F = 60\.00\)")
     # H in cells, not in the paper's units
-    bad = [RIGHT[0], ((2, 1), 14.14, 4.47, 18.61)] + RIGHT[2:]
+    bad = [RIGHT[0], ((2, 1), 14.14, 4.47, 18.61), *RIGHT[2:]]
     _fails(lambda: teaching.check_costs(bad),
            r"pick 2, node \(2, 1\): your H = 4\.47, but H = 44\.72 \(10 x the distance 4\.472 "
            r"to the goal \(0, 5\)\)")
     # a diagonal counted as a straight step
-    bad = [RIGHT[0], ((2, 1), 10.0, 44.72, 54.72)] + RIGHT[2:]
+    bad = [RIGHT[0], ((2, 1), 10.0, 44.72, 54.72), *RIGHT[2:]]
     _fails(lambda: teaching.check_costs(bad), r"your G = 10\.0, but G = 14\.14 \(G of prev \(3, 0\)")
-    bad = RIGHT[:3] + [((2, 2), 24.14, 36.06, 70.0)]
+    bad = [*RIGHT[:3], ((2, 2), 24.14, 36.06, 70.0)]
     _fails(lambda: teaching.check_costs(bad), r"pick 4, node \(2, 2\): your F = 70\.0 is not G \+ H")
     _fails(lambda: teaching.check_costs([]), r"you gave 0 picks; give the first 4")
     _fails(lambda: teaching.check_costs([((9, 9), 0, 0, 0)] * 4), r"pick 1: you picked \(9, 9\)")

@@ -3,36 +3,59 @@
 """
 from . import interactive, view, widgets
 from .view import (
-    ExplorerModel as ExplorerModel,
-    ExplorerPlot as ExplorerPlot,
     FIGSIZE as FIGSIZE,
+)
+from .view import (
     SHAPES as SHAPES,
+)
+from .view import (
+    ExplorerModel as ExplorerModel,
+)
+from .view import (
+    ExplorerPlot as ExplorerPlot,
+)
+from .view import (
     Snapshot as Snapshot,
+)
+from .view import (
     axes_rect as axes_rect,
+)
+from .view import (
     inflate_disc as inflate_disc,
+)
+from .view import (
     inflation_limit as inflation_limit,
 )
 from .widgets import (
-    Explorer as Explorer,
     MAP_FAMILIES as MAP_FAMILIES,
+)
+from .widgets import (
     MODES as MODES,
+)
+from .widgets import (
+    Explorer as Explorer,
+)
+from .widgets import (
     explore as explore,
+)
+from .widgets import (
     explorer as explorer,
+)
+from .widgets import (
     explorer_figure as explorer_figure,
+)
+from .widgets import (
     inflation_explorer as inflation_explorer,
 )
 
 __all__ = [
-    "interactive",
-    "view",
-    "widgets",
-    "Explorer",
-    "ExplorerModel",
-    "ExplorerPlot",
     "FIGSIZE",
     "MAP_FAMILIES",
     "MODES",
     "SHAPES",
+    "Explorer",
+    "ExplorerModel",
+    "ExplorerPlot",
     "Snapshot",
     "axes_rect",
     "explore",
@@ -41,4 +64,7 @@ __all__ = [
     "inflate_disc",
     "inflation_explorer",
     "inflation_limit",
+    "interactive",
+    "view",
+    "widgets",
 ]

@@ -359,8 +359,8 @@ class ExplorerModel:
         """
         from ..maps.inflation import inflate
         from ..paper.environment import not_searched, path_numbers
-        from ..safety.robot import DiscRobot, body_clearance, collides
         from ..planning.search import astar
+        from ..safety.robot import DiscRobot, body_clearance, collides
 
         check_choice(shape, tuple(SHAPES), "shape")
         if isinstance(amount, bool) or not isinstance(amount, (int, np.integer)) or amount < 0:
@@ -489,7 +489,7 @@ class ExplorerPlot:
         if show_heat:
             rgb = model.heat().copy()
         else:
-            rgb = np.full(g.shape + (3,), 255, np.uint8)
+            rgb = np.full((*g.shape, 3), 255, np.uint8)
         red = np.array(to_rgb(CELL_COLORS["virtual"])) * 255
         if show_virtual:
             if snap.weights is not None:

@@ -15,9 +15,9 @@ for a number of rings) and :func:`inflation_explorer` its slider.
 ipywidgets and ipympl are imported only when a widget is built.
 """
 
-from ..errors import InvalidQueryError
-from .view import inflate_disc
+from ..errors import InvalidQueryError, check_choice
 from ..maps.inflation import inflate
+from .view import inflate_disc
 
 __all__ = [
     "MAP_FAMILIES",
@@ -72,8 +72,7 @@ def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=N
     from ..paper.environment import not_searched, numbers_table, path_numbers
     from ..planning.search import astar
 
-    if mode not in MODES:
-        raise ValueError(f"mode must be one of {tuple(MODES)}, got {mode!r}")
+    check_choice(mode, tuple(MODES), "mode")
     if mode == "rings":
         inflated = inflate(grid, layers=layers)
         label = f"k={layers}"
@@ -191,8 +190,8 @@ def explorer_figure(grid=None, *, shape="rings", amount=1, robot_radius_m=None, 
     >>> print(text.splitlines()[1][:40])
     no path (no_path): no path exists from (
     """
-    from .view import ExplorerModel, ExplorerPlot
     from ..paper.environment import paper_grid
+    from .view import ExplorerModel, ExplorerPlot
 
     model = ExplorerModel(paper_grid() if grid is None else grid, corner_cutting=corner_cutting)
     snap = model.compute(shape=shape, amount=amount, robot_radius_m=robot_radius_m,
@@ -260,8 +259,8 @@ class Explorer:
                  robot_radius_m=None, corner_cutting=False, interactive=True):
         import ipywidgets as w
 
-        from .view import SHAPES, ExplorerModel, ExplorerPlot
         from ..paper.environment import paper_grid
+        from .view import SHAPES, ExplorerModel, ExplorerPlot
 
         self.corner_cutting = corner_cutting
         self.message = ""

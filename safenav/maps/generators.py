@@ -29,9 +29,9 @@ import numbers
 import numpy as np
 from scipy import ndimage
 
+from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from .grid import Grid, check_size, require_grid
-from .._shared.rng import as_rng
 
 __all__ = ["SHAPES", "as_rng", "free_region", "random_map", "random_queries"]
 

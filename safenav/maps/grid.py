@@ -259,7 +259,7 @@ class Grid:
         except (TypeError, ValueError):
             raise InvalidGridError(f"origin must be (x, y, yaw), got {origin!r}") from None
         if len(org) == 2:
-            org = org + (0.0,)
+            org = (*org, 0.0)
         if len(org) != 3 or not all(np.isfinite(org)):
             raise InvalidGridError(f"origin must be three finite numbers (x, y, yaw), got {origin!r}")
         object.__setattr__(self, "occupied", occ)

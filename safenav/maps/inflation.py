@@ -223,13 +223,13 @@ def _ring_mask(occ, k, metric):
     fall back to the Euclidean distance transform.
     """
     if metric == "chebyshev":
-        n = int(math.floor(k))
+        n = math.floor(k)
         if n == 0:
             return occ.copy()
         bits = _pack_rows(occ)
         return _unpack_rows(_dilate_rows(_dilate_cols(bits, n), n), occ.shape[1])
     # Euclidean: the same test as on the distance transform, sqrt(dx^2 + dy^2) <= k + 1e-9
-    n = int(math.floor(k + 1e-9))
+    n = math.floor(k + 1e-9)
     if n > 64:
         from scipy import ndimage
 

@@ -16,9 +16,9 @@ import numpy as np
 
 from ..maps.grid import Grid
 from ..maps.inflation import inflate, obstacle_distance
+from ..planning.search import astar
 from ..safety.metrics import clearance
 from ..safety.robot import body_clearance
-from ..planning.search import astar
 
 __all__ = [
     "GAPS",
@@ -133,8 +133,8 @@ def paper_grid():
     >>> paper_grid() == paper_environment()
     True
     """
-    from ..maps.formats import load_map
     from .._shared.paths import data_dir
+    from ..maps.formats import load_map
 
     return load_map(data_dir() / "paper_env.txt")
 

@@ -56,7 +56,7 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from ._moves import DC, DR, HORZ, VERT, ctz
 from ._openlist import open_init, open_pop, open_push
 
-__all__ = ["jps_tables", "jps_kernel", "jps_margin", "SUCC", "JUMP_POINT", "STOP"]
+__all__ = ["JUMP_POINT", "STOP", "SUCC", "jps_kernel", "jps_margin", "jps_tables"]
 
 # Directions as in safenav.planning._moves: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
 _DR = tuple(int(x) for x in DR)

@@ -43,9 +43,20 @@ from numba.extending import overload
 from ._moves import DC, DR, ctz
 from ._openlist import open_init, open_pop, open_push, prefetch
 
-__all__ = ["H_ZERO", "H_EUCLIDEAN", "H_OCTILE", "H_MANHATTAN",
-           "move_masks", "layer_masks", "move_masks_numpy", "fixed_point_units", "astar_kernel", "trace_path",
-           "done_moves", "DONE_MOVES"]
+__all__ = [
+    "DONE_MOVES",
+    "H_EUCLIDEAN",
+    "H_MANHATTAN",
+    "H_OCTILE",
+    "H_ZERO",
+    "astar_kernel",
+    "done_moves",
+    "fixed_point_units",
+    "layer_masks",
+    "move_masks",
+    "move_masks_numpy",
+    "trace_path",
+]
 
 H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
 

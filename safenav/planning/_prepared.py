@@ -20,8 +20,18 @@ import numpy as np
 from ..errors import InvalidQueryError
 from .plan import EMPTY_PATH, Plan, found_plan
 
-__all__ = ["MapTables", "PreparedSearch", "WorkArrays", "tables_of", "take_work", "give_back",
-           "fixed_point_units", "grown", "MAPS", "POOL"]
+__all__ = [
+    "MAPS",
+    "POOL",
+    "MapTables",
+    "PreparedSearch",
+    "WorkArrays",
+    "fixed_point_units",
+    "give_back",
+    "grown",
+    "tables_of",
+    "take_work",
+]
 
 _INF = float("inf")
 _SQRT2 = float(np.sqrt(2.0))
@@ -298,7 +308,7 @@ class WorkArrays:
     cell and the open list's heap and tie stack, which grow when a query needs more.
     """
 
-    __slots__ = ("n", "key", "g", "parent", "state", "stamp", "heap", "stack")
+    __slots__ = ("g", "heap", "key", "n", "parent", "stack", "stamp", "state")
 
     def __init__(self, n, key, span, margin):
         self.n, self.key = n, key

@@ -39,14 +39,13 @@ from heapq import heappop, heappush
 import numpy as np
 from numba import njit
 
-from ._moves import DC, DR
-
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
 from ..maps.inflation import (  # check_metric once the formats branch lands
     check_metric,
     obstacle_distance,
 )
+from ._moves import DC, DR
 
 __all__ = [
     "InflationLimit",
@@ -217,7 +216,7 @@ def max_safe_inflation(grid, start, goal, *, metric="chebyshev", corner_cutting=
     if math.isinf(w):
         return InflationLimit(math.inf, None, "the map has no obstacle: no number of rings closes the path")
     # path at k  <=>  every cell has distance > k  <=>  k < w
-    k = int(math.ceil(w - 1e-9)) - 1
+    k = math.ceil(w - 1e-9) - 1
     if k < 0:
         return InflationLimit(None, 0, "no path exists even without rings")
     c = k + 1

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-__all__ = ["PAPER_COST_SCALE", "EMPTY_PATH", "Plan", "found_plan"]
+__all__ = ["EMPTY_PATH", "PAPER_COST_SCALE", "Plan", "found_plan"]
 
 #: The paper's cost of a straight step (its G and H are ten times the length).
 PAPER_COST_SCALE = 10.0

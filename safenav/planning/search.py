@@ -49,12 +49,12 @@ grid costs about what a reused :class:`Planner` does.
 
 import numpy as np
 
-from ._prepared import PreparedSearch, tables_of
 from ..errors import InvalidOptionError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
+from ._prepared import PreparedSearch, tables_of
 from .plan import PAPER_COST_SCALE, Plan
 
-__all__ = ["Plan", "Planner", "astar", "shortest_path", "HEURISTICS", "METHODS", "PAPER_COST_SCALE"]
+__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
 
 #: Heuristics accepted by :class:`Planner`.
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")

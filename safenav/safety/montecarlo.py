@@ -148,10 +148,10 @@ def polyline_clearance(xs, ys, occupied, reach, stop):
         hx = max(ax, bx)
         ly = min(ay, by)
         hy = max(ay, by)
-        r0 = max(int(math.floor(lx - best - 0.5)), 0)
-        r1 = min(int(math.ceil(hx + best + 0.5)), rows - 1)
-        c0 = max(int(math.floor(ly - best - 0.5)), 0)
-        c1 = min(int(math.ceil(hy + best + 0.5)), cols - 1)
+        r0 = max(math.floor(lx - best - 0.5), 0)
+        r1 = min(math.ceil(hx + best + 0.5), rows - 1)
+        c0 = max(math.floor(ly - best - 0.5), 0)
+        c1 = min(math.ceil(hy + best + 0.5), cols - 1)
         for i in range(r0, r1 + 1):
             # the gap between the segment's bounding box and a square is a lower bound of their
             # distance: a square whose gap exceeds best (by far more than any rounding) cannot
@@ -225,10 +225,10 @@ def _list_candidates(xs, ys, s, occupied, cap, ci, cj, cd, at):
     ay = ys[s]
     bx = xs[s + 1]
     by = ys[s + 1]
-    r0 = max(int(math.floor(min(ax, bx) - cap - 0.5)), 0)
-    r1 = min(int(math.ceil(max(ax, bx) + cap + 0.5)), rows - 1)
-    c0 = max(int(math.floor(min(ay, by) - cap - 0.5)), 0)
-    c1 = min(int(math.ceil(max(ay, by) + cap + 0.5)), cols - 1)
+    r0 = max(math.floor(min(ax, bx) - cap - 0.5), 0)
+    r1 = min(math.ceil(max(ax, bx) + cap + 0.5), rows - 1)
+    c0 = max(math.floor(min(ay, by) - cap - 0.5), 0)
+    c1 = min(math.ceil(max(ay, by) + cap + 0.5), cols - 1)
     k = at
     for i in range(r0, r1 + 1):
         for j in range(c0, c1 + 1):

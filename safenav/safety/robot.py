@@ -44,11 +44,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
 from .metrics import as_path
 from .montecarlo import noisy_sorted_clearances, polyline_clearance, segment_clearances
-from .._shared.rng import as_rng
 
 __all__ = [
     "CONTACT_TOL",

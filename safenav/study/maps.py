@@ -124,12 +124,12 @@ def map_rows(p, map_id):
     dict of ndarray
         Keys :data:`COLUMNS` then the ``pcoll_s<sigma>_r<r>`` columns.
     """
-    from ..planning.bottleneck import bottleneck_values
     from ..maps.costmap import soft_costmap
     from ..maps.inflation import obstacle_distance
+    from ..planning.bottleneck import bottleneck_values
+    from ..planning.search import Planner
     from ..safety.montecarlo import normals_needed, path_statistics
     from ..safety.robot import CONTACT_TOL
-    from ..planning.search import Planner
 
     grid, queries, redraws, mc_rng = draw_map(p, map_id)
     occ = grid.occupied
@@ -137,7 +137,7 @@ def map_rows(p, map_id):
     d_cheb = obstacle_distance(grid, metric="chebyshev")
 
     def k_of(w):
-        return int(math.ceil(w - 1e-9)) - 1 if math.isfinite(w) else math.inf
+        return math.ceil(w - 1e-9) - 1 if math.isfinite(w) else math.inf
 
     safe_k = [k_of(w) for w in bottleneck_values(grid, queries, distance=d_cheb)]
     safe_kc = [k_of(w) for w in bottleneck_values(grid, queries, distance=d_cheb, corner_cutting=True)]

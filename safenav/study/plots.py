@@ -371,7 +371,7 @@ def _fig_tradeoff(w, h):
     """Length against clearance of every setting (``data/study_summary.csv``)."""
     from ..plotting import new_figure
 
-    fig, ax = new_figure(w, h)
+    _fig, ax = new_figure(w, h)
     return plot_tradeoff(_table("study_summary.csv"), ax=ax)
 
 
@@ -379,7 +379,7 @@ def _fig_success(w, h):
     """Queries with a path against the inflation (``data/study_summary.csv``)."""
     from ..plotting import new_figure
 
-    fig, ax = new_figure(w, h)
+    _fig, ax = new_figure(w, h)
     return plot_success(_table("study_summary.csv"), ax=ax)
 
 
@@ -387,7 +387,7 @@ def _fig_collisions(w, h):
     """Paired collision probability and closed share against k (``data/study_sensitivity.csv``)."""
     from ..plotting import new_figure
 
-    fig, axes = new_figure(w, h, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(3, 1)))
+    _fig, axes = new_figure(w, h, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(3, 1)))
     return plot_collisions(_table("study_sensitivity.csv"), axes=axes)
 
 
@@ -400,7 +400,7 @@ def _fig_robots(w, h):
     """TurtleBot3 Burger and Waffle on 0.05 m cells (``data/study_robots.csv``)."""
     from ..plotting import new_figure
 
-    fig, axes = new_figure(w, h, nrows=2, sharex=True)
+    _fig, axes = new_figure(w, h, nrows=2, sharex=True)
     return plot_robots(_table("study_robots.csv"), axes=axes)
 
 

@@ -464,7 +464,7 @@ def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=RO
     sig = _floats(sigmas_m, "sigmas_m", zero=True)
     r_cells = [round(rb.radius_m / res, 9) if rb.radius_m is not None else rb.radius_cells for rb in robots]
     infl = sorted({round(r + margin / res, 9) for r in r_cells} | set(r_cells))
-    top = int(math.ceil(max(infl) - 1e-9))
+    top = math.ceil(max(infl) - 1e-9)
     df = sweep(n_maps, queries_per_map, shape=shape, density=density, layers=range(top + 1),
                cc_layers=(), radii_cells=infl, soft=(), robot_radii_cells=r_cells,
                sigmas_cells=[round(s / res, 9) for s in sig], n_samples=n_samples,
@@ -494,8 +494,8 @@ def reproduce_tables(*, progress=True, directory=None, executor=None, workers=No
     list of pathlib.Path
         The files written, in the order of :data:`TABLES`.
     """
-    from . import stats as study_stats
     from .._shared.paths import data_dir
+    from . import stats as study_stats
 
     d = Path(directory) if directory is not None else data_dir()
     d.mkdir(parents=True, exist_ok=True)

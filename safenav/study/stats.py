@@ -305,7 +305,7 @@ def sensitivity_table(df, *, n_boot=1000, seed=0, target=TARGET):
         names = [base_name] + ([] if suffix else [b for b in ("classical_far", "classical_near") if b in have])
         for k in ks:
             m = f"rings_{k}{suffix}"
-            w = _wide(df, names + [m])
+            w = _wide(df, [*names, m])
             solved = w[m]["found"].to_numpy(bool) & w[base_name]["found"].to_numpy(bool)
             maps = w[m]["map_id"].to_numpy()[solved]
             pk = w[m][cols].to_numpy(float)[solved]
@@ -368,7 +368,7 @@ def robot_table(df, *, robots, resolution_m, margin_m, sigmas_m, n_boot=1000, se
     for rb in robots:
         r = round(rb.radius_m / resolution_m, 9) if rb.radius_m is not None else rb.radius_cells
         settings = [("classical", "classical", 0.0)]
-        top = int(math.ceil(r + margin_m / resolution_m - 1e-9))
+        top = math.ceil(r + margin_m / resolution_m - 1e-9)
         settings += [(f"rings_{k}", f"rings_{k}", k * resolution_m) for k in range(1, top + 1)]
         settings += [("euclid_r", f"radius_{r:g}", r * resolution_m),
                      ("euclid_r+margin", f"radius_{round(r + margin_m / resolution_m, 9):g}",

@@ -1,71 +1,152 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import teaching, animation, checks, stepwise
+from . import animation, checks, stepwise, teaching
 from .animation import (
     CLOSED as CLOSED,
+)
+from .animation import (
     CLOSED_COLOR as CLOSED_COLOR,
+)
+from .animation import (
     CURRENT_COLOR as CURRENT_COLOR,
+)
+from .animation import (
     FREE as FREE,
+)
+from .animation import (
     OBSTACLE as OBSTACLE,
+)
+from .animation import (
     OPEN as OPEN,
+)
+from .animation import (
     OPEN_COLOR as OPEN_COLOR,
-    SearchAnimation as SearchAnimation,
-    SearchHistory as SearchHistory,
+)
+from .animation import (
     VIRTUAL as VIRTUAL,
+)
+from .animation import (
+    SearchAnimation as SearchAnimation,
+)
+from .animation import (
+    SearchHistory as SearchHistory,
+)
+from .animation import (
     animate_search as animate_search,
+)
+from .animation import (
     save_animation as save_animation,
+)
+from .animation import (
     search_history as search_history,
 )
 from .checks import (
-    FeedbackError as FeedbackError,
     HEURISTIC_QUERY as HEURISTIC_QUERY,
+)
+from .checks import (
     LAB_COSTS_MAP as LAB_COSTS_MAP,
+)
+from .checks import (
     LAB_HEURISTIC_MAP as LAB_HEURISTIC_MAP,
+)
+from .checks import (
+    FeedbackError as FeedbackError,
+)
+from .checks import (
     admissibility as admissibility,
+)
+from .checks import (
     check_admissibility as check_admissibility,
+)
+from .checks import (
     check_admissible as check_admissible,
+)
+from .checks import (
     check_corner_rule as check_corner_rule,
+)
+from .checks import (
     check_costs as check_costs,
+)
+from .checks import (
     check_heuristic as check_heuristic,
+)
+from .checks import (
     check_inflation as check_inflation,
+)
+from .checks import (
     check_max_layers as check_max_layers,
+)
+from .checks import (
     check_path_cost as check_path_cost,
+)
+from .checks import (
     check_step_cost as check_step_cost,
+)
+from .checks import (
     check_tradeoff as check_tradeoff,
+)
+from .checks import (
     check_value as check_value,
+)
+from .checks import (
     compare_heuristics as compare_heuristics,
+)
+from .checks import (
     lab_grid as lab_grid,
+)
+from .checks import (
     reference_heuristic as reference_heuristic,
+)
+from .checks import (
     tradeoff_table as tradeoff_table,
+)
+from .checks import (
     true_remaining_cost as true_remaining_cost,
 )
 from .stepwise import (
     DIAG as DIAG,
+)
+from .stepwise import (
     HEURISTICS as HEURISTICS,
+)
+from .stepwise import (
     NEIGHBOURS as NEIGHBOURS,
-    OpenEntry as OpenEntry,
-    PaperResult as PaperResult,
-    PaperSearch as PaperSearch,
-    Step as Step,
+)
+from .stepwise import (
     UNIT as UNIT,
+)
+from .stepwise import (
+    OpenEntry as OpenEntry,
+)
+from .stepwise import (
+    PaperResult as PaperResult,
+)
+from .stepwise import (
+    PaperSearch as PaperSearch,
+)
+from .stepwise import (
+    Step as Step,
+)
+from .stepwise import (
     backtrack as backtrack,
+)
+from .stepwise import (
     check_against_astar as check_against_astar,
+)
+from .stepwise import (
     paper_astar as paper_astar,
+)
+from .stepwise import (
     paper_steps as paper_steps,
 )
 
 __all__ = [
-    "animation",
-    "checks",
-    "stepwise",
-    "teaching",
     "CLOSED",
     "CLOSED_COLOR",
     "CURRENT_COLOR",
     "DIAG",
     "FREE",
-    "FeedbackError",
     "HEURISTICS",
     "HEURISTIC_QUERY",
     "LAB_COSTS_MAP",
@@ -74,16 +155,18 @@ __all__ = [
     "OBSTACLE",
     "OPEN",
     "OPEN_COLOR",
+    "UNIT",
+    "VIRTUAL",
+    "FeedbackError",
     "OpenEntry",
     "PaperResult",
     "PaperSearch",
     "SearchAnimation",
     "SearchHistory",
     "Step",
-    "UNIT",
-    "VIRTUAL",
     "admissibility",
     "animate_search",
+    "animation",
     "backtrack",
     "check_admissibility",
     "check_admissible",
@@ -97,6 +180,7 @@ __all__ = [
     "check_step_cost",
     "check_tradeoff",
     "check_value",
+    "checks",
     "compare_heuristics",
     "lab_grid",
     "paper_astar",
@@ -104,6 +188,8 @@ __all__ = [
     "reference_heuristic",
     "save_animation",
     "search_history",
+    "stepwise",
+    "teaching",
     "tradeoff_table",
     "true_remaining_cost",
 ]

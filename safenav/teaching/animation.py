@@ -268,7 +268,7 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
     n_max = max(h.n for h in hists)
     if stride is None:
         stride = max(1, math.ceil(n_max / max(max_frames - 1, 1)))
-    picks = list(range(0, n_max, stride)) + [n_max]
+    picks = [*list(range(0, n_max, stride)), n_max]
     picks += [n_max] * hold
 
     from matplotlib.colors import to_rgba

@@ -587,9 +587,9 @@ def tradeoff_table(grid=None, layers=(0, 1, 2, 3)):
     """
     import pandas as pd
 
+    from ..planning.search import astar
     from ..safety.metrics import clearance
     from ..safety.robot import body_clearance
-    from ..planning.search import astar
 
     if grid is None:
         from ..paper.environment import paper_grid
