@@ -77,8 +77,8 @@ def test_disc_and_soft_shapes(paper):
     assert disc.plan.length == expected.length and disc.label == "r=0.2 m"
     soft = m.compute(shape="soft", amount=6, robot_radius_m=0.1)
     assert soft.weights is not None and soft.weights.min() >= 1.0
-    w = sn.soft_costmap(paper, inscribed_radius=0.1, inflation_radius=0.6, cost_scaling_factor=3.0 / 0.5,
-                        alpha=10.0, units="m")
+    w = sn.soft_costmap(paper, inscribed_radius_m=0.1, inflation_radius_m=0.6, cost_scaling_factor=3.0 / 0.5,
+                        alpha=10.0)
     assert np.allclose(soft.weights, w)
     assert soft.found and soft.plan.length >= m.classical(paper.start, paper.goal).length
 

@@ -14,13 +14,17 @@ Examples
 safenav.old is deprecated and will be removed in safenav 0.4.0; use safenav.new instead
 """
 
+import functools
 import importlib
 import importlib.abc
 import importlib.util
 import sys
 import warnings
 
-__all__ = ["MovedModuleFinder", "warn_moved"]
+__all__ = ["REMOVAL", "MovedModuleFinder", "deprecate_parameter", "deprecated", "warn_moved"]
+
+#: The version that removes every name deprecated in 0.3.
+REMOVAL = "0.4.0"
 
 
 def warn_moved(old, new, *, removal, stacklevel=3):
@@ -30,6 +34,92 @@ def warn_moved(old, new, *, removal, stacklevel=3):
         FutureWarning,
         stacklevel=stacklevel,
     )
+
+
+def deprecate_parameter(old, new, *, removal=REMOVAL):
+    """Decorator: keyword ``old`` of a function is renamed ``new`` (``FutureWarning``).
+
+    A call with ``old=`` warns, naming ``new`` and the version ``removal``
+    that stops accepting it, and runs as if ``new=`` were given; a call
+    with both is a :class:`TypeError`.  The function keeps its real
+    signature (``inspect.signature`` and ``help()`` show ``new``).
+
+    Parameters
+    ----------
+    old, new : str
+        The old and the new keyword.
+    removal : str
+        The version that removes ``old``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> @deprecate_parameter("size", "size_cells")
+    ... def f(*, size_cells=1):
+    ...     return size_cells
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     f(size=3)
+    3
+    >>> print(caught[0].message)
+    f(size=) is deprecated and will be removed in safenav 0.4.0; use f(size_cells=) instead
+    """
+
+    def decorate(func):
+        name = func.__qualname__
+
+        @functools.wraps(func)
+        def wrapper(*args, **kwargs):
+            if old in kwargs:
+                if new in kwargs:
+                    raise TypeError(f"{name}() got both {old}= (deprecated) and {new}=; give only {new}=")
+                warn_moved(f"{name}({old}=)", f"{name}({new}=)", removal=removal)
+                kwargs[new] = kwargs.pop(old)
+            return func(*args, **kwargs)
+
+        wrapper._deprecated_parameters = {**getattr(func, "_deprecated_parameters", {}), old: new}
+        return wrapper
+
+    return decorate
+
+
+def deprecated(func, old_name, *, replacement=None, removal=REMOVAL):
+    """An alias ``old_name`` of ``func`` that warns (``FutureWarning``) on every call.
+
+    Parameters
+    ----------
+    func : callable
+        The function that replaces the old name.
+    old_name : str
+        The deprecated name, as the user wrote it (``"safenav.foo"``).
+    replacement : str, optional
+        How to name the replacement in the message; default
+        ``func.__module__ + "." + func.__qualname__``.
+    removal : str
+        The version that removes ``old_name``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> old = deprecated(sorted, "mylib.order", replacement="sorted")
+    >>> with warnings.catch_warnings(record=True) as caught:
+    ...     warnings.simplefilter("always")
+    ...     old([2, 1])
+    [1, 2]
+    >>> print(caught[0].message)
+    mylib.order is deprecated and will be removed in safenav 0.4.0; use sorted instead
+    """
+    new = replacement or f"{func.__module__}.{func.__qualname__}"
+
+    @functools.wraps(func)
+    def alias(*args, **kwargs):
+        warn_moved(old_name, new, removal=removal)
+        return func(*args, **kwargs)
+
+    alias.__doc__ = f"Deprecated alias of :func:`{new}` (removed in safenav {removal})."
+    alias.__name__ = old_name.rpartition(".")[2]
+    alias.__qualname__ = alias.__name__
+    return alias
 
 
 class _AliasLoader(importlib.abc.Loader):

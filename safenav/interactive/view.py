@@ -318,8 +318,8 @@ class ExplorerModel:
         if key not in self._weights:
             band = max(inflation_radius_m - robot_radius_m, self.grid.resolution)
             self._weights[key] = soft_costmap(
-                self.grid, inscribed_radius=robot_radius_m, inflation_radius=inflation_radius_m,
-                cost_scaling_factor=3.0 / band, alpha=_ALPHA, units="m", distance=self.distance)
+                self.grid, inscribed_radius_m=robot_radius_m, inflation_radius_m=inflation_radius_m,
+                cost_scaling_factor=3.0 / band, alpha=_ALPHA, distance=self.distance)
             if len(self._weights) > 8:
                 self._weights.pop(next(iter(self._weights)))
         return self._weights[key]

@@ -173,7 +173,7 @@ def map_rows(p, map_id):
             virtual = (d_euc <= param + _STRICT_EPS) & free
         else:
             virtual = (d_euc <= p["soft_inscribed_cells"] + _STRICT_EPS) & free
-            weights = soft_costmap(grid, inscribed_radius=p["soft_inscribed_cells"],
+            weights = soft_costmap(grid, inscribed_radius_cells=p["soft_inscribed_cells"],
                                    cost_scaling_factor=param, alpha=p["soft_alpha"], distance=d_euc)
         zone = virtual.tobytes()
         if zone not in zones:
