@@ -61,7 +61,7 @@ def test_weights_mapping_and_planner_accepts_them():
     c = nav2_costs(g, inscribed_radius_cells=0.5, cost_scaling_factor=1.0)
     assert np.allclose(w, 1 + 10.0 * c / 252.0) and np.isfinite(w).all() and (w >= 1).all()
     assert np.array_equal(soft_costmap(g, cost_scaling_factor=1.0, alpha=0.0), np.ones(g.shape))
-    s, t = sn.random_queries(g, 1, min_distance=10, seed=2)[0]
+    s, t = sn.random_queries(g, 1, min_distance_cells=10, seed=2)[0]
     base, soft = sn.astar(g, s, t), sn.astar(g, s, t, weights=w)
     assert soft.found and soft.length >= base.length - 1e-9
     assert sn.clearance(g, soft.path).mean >= sn.clearance(g, base.path).mean - 1e-9

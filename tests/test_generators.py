@@ -90,25 +90,44 @@ def test_shapes_look_different():
 
 @pytest.mark.parametrize(("kwargs", "match"), [
     (dict(shape=(2, 10)), "at least 3"),
-    (dict(shape=(10,)), "rows, cols"),
-    (dict(shape=(10.0, 10)), "integers"),
     (dict(density=-0.1), "density"),
     (dict(density=0.95), "density"),
     (dict(density=float("nan")), "density"),
     (dict(shapes=("star",)), "unknown shape"),
     (dict(shapes=()), "at least one"),
-    (dict(max_size=1), "max_size"),
+    (dict(max_size_cells=1), "max_size_cells"),
 ])
-def test_random_map_validation(kwargs, match):
-    # a bad value is an InvalidOptionError, a wrong type a TypeError
-    with pytest.raises((sn.InvalidOptionError, TypeError), match=match):
+def test_random_map_bad_values(kwargs, match):
+    with pytest.raises(sn.InvalidOptionError, match=match):
         random_map(**{"seed": 0, **kwargs})
+
+
+@pytest.mark.parametrize(("kwargs", "match"), [
+    (dict(shape=(10,)), "rows, cols"),
+    (dict(shape=(10.0, 10)), "integers"),
+    (dict(density="0.2"), "density"),
+    (dict(max_size_cells=2.5), "max_size_cells"),
+])
+def test_random_map_wrong_types(kwargs, match):
+    with pytest.raises(TypeError, match=match):
+        random_map(**{"seed": 0, **kwargs})
+
+
+def test_old_size_and_distance_keywords_warn_and_keep_working():
+    with pytest.warns(FutureWarning, match=r"max_size_cells=.*|0\.4\.0"):
+        old = random_map((20, 20), max_size=4, seed=1)
+    assert np.array_equal(old.occupied, random_map((20, 20), max_size_cells=4, seed=1).occupied)
+    g = random_map((30, 30), density=0.2, seed=0)
+    with pytest.warns(FutureWarning, match=r"random_queries\(min_(distance|clearance)=\) .* 0\.4\.0") as caught:
+        qs = random_queries(g, 3, min_distance=10, min_clearance=2, seed=0)
+    assert {str(w.message).split("(")[0] for w in caught} == {"random_queries"} and len(caught) == 2
+    assert qs == random_queries(g, 3, min_distance_cells=10, min_clearance_cells=2, seed=0)
 
 
 def test_queries_are_connected_far_apart_and_clear():
     for seed in range(20):
         g = random_map((30, 30), density=0.2, seed=seed)
-        qs = random_queries(g, 4, min_distance=12, min_clearance=2, seed=seed)
+        qs = random_queries(g, 4, min_distance_cells=12, min_clearance_cells=2, seed=seed)
         assert len(qs) == 4
         cheb = sn.obstacle_distance(g, metric="chebyshev")
         planner = sn.Planner(g)
@@ -117,7 +136,7 @@ def test_queries_are_connected_far_apart_and_clear():
             assert np.hypot(s[0] - t[0], s[1] - t[1]) >= 12
             assert cheb[s] >= 2 and cheb[t] >= 2
             assert planner.plan(s, t).found
-        assert qs == random_queries(g, 4, min_distance=12, min_clearance=2, seed=seed)
+        assert qs == random_queries(g, 4, min_distance_cells=12, min_clearance_cells=2, seed=seed)
 
 
 def test_four_connected_labels_are_exact_reachability():
@@ -138,24 +157,27 @@ def test_four_connected_labels_are_exact_reachability():
 
 def test_queries_impossible_and_edge_cases():
     g = sn.Grid.from_codes([[0, 0, 0, 1, 0]])
-    assert random_queries(g, 0, min_distance=1, seed=0) == []
+    assert random_queries(g, 0, min_distance_cells=1, seed=0) == []
     with pytest.raises(sn.InvalidQueryError, match="at least 3 cells apart"):
-        random_queries(g, 1, min_distance=3, seed=0)  # the largest region has 3 cells
+        random_queries(g, 1, min_distance_cells=3, seed=0)  # the largest region has 3 cells
     with pytest.raises(sn.InvalidQueryError, match="no free cell"):
         random_queries(sn.Grid(np.ones((3, 3), bool)), 1, seed=0)
     with pytest.raises(sn.InvalidQueryError, match="clearance"):
-        random_queries(sn.Grid.from_codes([[0, 0, 1, 0, 0]]), 1, min_distance=1, min_clearance=3, seed=0)
-    for kwargs in (dict(n=-1), dict(n=1.5), dict(min_distance=-1), dict(min_clearance=-1),
-                   dict(min_distance=float("inf"))):
-        with pytest.raises((sn.InvalidOptionError, TypeError)):
-            random_queries(g, **{"n": 1, "min_distance": 1, **kwargs})
+        random_queries(sn.Grid.from_codes([[0, 0, 1, 0, 0]]), 1, min_distance_cells=1, min_clearance_cells=3, seed=0)
+    for kwargs in (dict(n=-1), dict(min_distance_cells=-1), dict(min_clearance_cells=-1),
+                   dict(min_distance_cells=float("inf"))):
+        with pytest.raises(sn.InvalidOptionError):
+            random_queries(g, **{"n": 1, "min_distance_cells": 1, **kwargs})
+    for kwargs in (dict(n=1.5), dict(min_distance_cells="1"), dict(min_clearance_cells=1.5)):
+        with pytest.raises(TypeError):
+            random_queries(g, **{"n": 1, "min_distance_cells": 1, **kwargs})
     with pytest.raises(TypeError):
         random_queries(np.zeros((3, 3)), 1)
 
 
 def test_queries_use_the_largest_region_and_reach_the_far_end():
     g = sn.Grid.from_codes([[0, 0, 1, 0, 0, 0, 0, 0, 0]])
-    qs = random_queries(g, 50, min_distance=5, seed=1)
+    qs = random_queries(g, 50, min_distance_cells=5, seed=1)
     cells = {c for q in qs for c in q}
     assert all(c[1] >= 3 for c in cells)
     assert {(0, 3), (0, 8)} <= cells  # the only pairs 5 apart use the region's ends

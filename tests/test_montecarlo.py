@@ -53,7 +53,7 @@ def test_path_statistics_equals_the_per_path_functions(seed):
     grid = sn.random_map((30, 30), density=0.25, seed=seed)
     dist = sn.obstacle_distance(grid, metric="euclidean")
     paths = []
-    for s, t in sn.random_queries(grid, 4, min_distance=8, seed=seed):
+    for s, t in sn.random_queries(grid, 4, min_distance_cells=8, seed=seed):
         for k in (0, 1, 2):
             plan = sn.astar(sn.inflate(grid, layers=k), s, t, on_virtual="escape")
             if plan.found:
@@ -95,7 +95,7 @@ def test_noisy_copies_equal_a_scan_of_every_square(seed):
 
     grid = sn.random_map((30, 30), density=0.3, seed=seed)
     rng = np.random.default_rng(seed)
-    for s, t in sn.random_queries(grid, 3, min_distance=8, seed=seed):
+    for s, t in sn.random_queries(grid, 3, min_distance_cells=8, seed=seed):
         for k in (0, 1):
             plan = sn.astar(sn.inflate(grid, layers=k), s, t, on_virtual="escape")
             if not plan.found or len(plan.path) < 3:

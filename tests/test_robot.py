@@ -74,7 +74,7 @@ def test_diagonal_past_a_corner_and_corner_cut():
 def test_body_clearance_is_never_above_centre_clearance_minus_half():
     for seed in range(30):
         g = sn.random_map((20, 20), density=0.2, seed=seed)
-        s, t = sn.random_queries(g, 1, min_distance=8, seed=seed)[0]
+        s, t = sn.random_queries(g, 1, min_distance_cells=8, seed=seed)[0]
         plan = sn.astar(g, s, t)
         body = body_clearance(g, plan.path)
         centre = sn.clearance(g, plan.path).min
@@ -158,7 +158,7 @@ def test_noisy_clearances_skip_is_exact():
     """The lower-bound skip in the Monte Carlo kernel changes no value."""
     for seed in range(15):
         g = sn.random_map((25, 25), density=0.2, seed=seed)
-        s, t = sn.random_queries(g, 1, min_distance=10, seed=seed)[0]
+        s, t = sn.random_queries(g, 1, min_distance_cells=10, seed=seed)[0]
         for k in (0, 1, 2):
             plan = sn.astar(sn.inflate(g, layers=k), s, t, on_virtual="escape")
             if not plan.found or len(plan.path) < 3:
@@ -185,7 +185,7 @@ def test_noisy_clearances_skip_is_exact():
     assert out.tolist() == pytest.approx([np.hypot(1.5, 1.5)] * 2)
     # the public no-validation helpers agree with the validated functions
     g = sn.random_map((20, 20), density=0.2, seed=2)
-    s, t = sn.random_queries(g, 1, min_distance=8, seed=2)[0]
+    s, t = sn.random_queries(g, 1, min_distance_cells=8, seed=2)[0]
     plan = sn.astar(g, s, t)
     dv = sn.obstacle_distance(g, metric="euclidean")[plan.path[:, 0], plan.path[:, 1]]
     assert polyline_body_clearance(g.occupied, plan.path, dv) == body_clearance(g, plan.path)

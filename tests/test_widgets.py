@@ -199,7 +199,7 @@ def test_map_choice_random_and_file(tmp_path):
     ex.controls["map"].value = "random"
     g = ex.model.grid
     s, t = sn.random_queries(sn.random_map((50, 50), density=0.2, seed=0, resolution=0.1), 1,
-                             min_distance=25, seed=0)[0]
+                             min_distance_cells=25, seed=0)[0]
     assert (ex.start, ex.goal) == (s, t) and g.shape == (50, 50)
     ex.controls["seed"].value = 3
     assert ex.model.grid != g
@@ -226,7 +226,7 @@ def test_map_without_endpoints_gets_a_seeded_pair():
     ex = widgets.explorer(g)
     assert ex.controls["map"].value == "given"
     assert "has no start/goal" in ex.readout_text()
-    assert (ex.start, ex.goal) == tuple(sn.random_queries(g, 1, min_distance=7.5, seed=0)[0])
+    assert (ex.start, ex.goal) == tuple(sn.random_queries(g, 1, min_distance_cells=7.5, seed=0)[0])
 
 
 def test_image_fallback_without_canvas():

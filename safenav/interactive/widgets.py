@@ -353,7 +353,7 @@ class Explorer:
         if s is None or t is None:
             from ..maps.generators import random_queries
 
-            ds, dt = random_queries(g, 1, min_distance=min(g.shape) / 4, seed=0)[0]
+            ds, dt = random_queries(g, 1, min_distance_cells=min(g.shape) / 4, seed=0)[0]
             s, t = (ds if s is None else s), (dt if t is None else t)
             self.message = (f"{g.name or 'this map'} has no start/goal: a pair was drawn "
                             "(sn.random_queries, seed 0); click to move them")
@@ -418,7 +418,7 @@ class Explorer:
         g = random_map(_RANDOM["shape"], density=_RANDOM["density"], seed=int(c["seed"].value),
                        shapes=MAP_FAMILIES[c["family"].value], resolution=_RANDOM["resolution"])
         try:
-            s, t = random_queries(g, 1, min_distance=_RANDOM["min_distance"], seed=int(c["seed"].value))[0]
+            s, t = random_queries(g, 1, min_distance_cells=_RANDOM["min_distance"], seed=int(c["seed"].value))[0]
         except InvalidQueryError as exc:
             self.message = f"random map: {exc}"
             return

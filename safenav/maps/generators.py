@@ -19,7 +19,7 @@ Examples
 >>> g = sn.random_map((20, 30), density=0.15, seed=1)
 >>> g.shape, g == sn.random_map((20, 30), density=0.15, seed=1)
 ((20, 30), True)
->>> s, t = sn.random_queries(g, 1, min_distance=10, seed=1)[0]
+>>> s, t = sn.random_queries(g, 1, min_distance_cells=10, seed=1)[0]
 >>> bool(g.free[s] and g.free[t]), sn.astar(g, s, t).found
 (True, True)
 """
@@ -30,6 +30,7 @@ import numpy as np
 from scipy import ndimage
 
 from .._shared.rng import as_rng
+from .._shared.deprecation import deprecate_parameter
 from ..errors import InvalidOptionError, InvalidQueryError
 from .grid import Grid, check_size, require_grid
 
@@ -85,8 +86,9 @@ def _check_shape(shape):
     return rows, cols
 
 
+@deprecate_parameter("max_size", "max_size_cells")
 def random_map(shape=(50, 50), *, density=0.2, seed=None, rng=None, shapes=SHAPES,
-               border=True, max_size=None, resolution=1.0):
+               border=True, max_size_cells=None, resolution=1.0):
     """A random occupancy grid with differently shaped obstacles.
 
     Obstacles are drawn one at a time: a shape chosen uniformly from
@@ -110,8 +112,9 @@ def random_map(shape=(50, 50), *, density=0.2, seed=None, rng=None, shapes=SHAPE
         right triangle.
     border : bool
         Surround the map with a one-cell wall (the paper's "fixed boundary").
-    max_size : int, optional
+    max_size_cells : int, optional
         Largest extent of one obstacle in cells; default ``max(3, min(shape) // 6)``.
+        (``max_size=`` is its deprecated old name, removed in 0.4.0.)
     resolution : float
         Metres per cell of the returned grid.
 
@@ -145,12 +148,13 @@ def random_map(shape=(50, 50), *, density=0.2, seed=None, rng=None, shapes=SHAPE
     for k in kinds:
         if k not in SHAPES:
             raise InvalidOptionError(f"unknown shape {k!r}; choose from {SHAPES}")
+    max_size = max_size_cells
     if max_size is None:
         max_size = max(3, min(rows, cols) // 6)
     if isinstance(max_size, (bool, np.bool_)) or not isinstance(max_size, numbers.Integral):
-        raise TypeError(f"max_size must be an int >= 2, got {max_size!r}")
+        raise TypeError(f"max_size_cells must be an int >= 2, got {max_size!r}")
     if max_size < 2:
-        raise InvalidOptionError(f"max_size must be an int >= 2, got {max_size!r}")
+        raise InvalidOptionError(f"max_size_cells must be an int >= 2, got {max_size!r}")
     max_size = int(max_size)
     gen = as_rng(seed, rng)
 
@@ -197,7 +201,9 @@ def free_region(grid):
     return labels.astype(np.int32), int(n)
 
 
-def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rng=None):
+@deprecate_parameter("min_distance", "min_distance_cells")
+@deprecate_parameter("min_clearance", "min_clearance_cells")
+def random_queries(grid, n, *, min_distance_cells=None, min_clearance_cells=0, seed=None, rng=None):
     """Random start/goal pairs in the largest connected free region.
 
     Each start is drawn uniformly from the region's cells that have at least
@@ -208,13 +214,15 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
     grid : Grid
     n : int
         Number of queries (>= 0).
-    min_distance : float, optional
+    min_distance_cells : float, optional
         Least Euclidean distance in cells between start and goal centres;
         default ``min(grid.shape) / 2``.
-    min_clearance : int
+    min_clearance_cells : int
         Least Chebyshev distance (king moves) from each endpoint to the
         nearest real obstacle; ``k + 1`` keeps the endpoints off the virtual
         cells of ``k`` rings.  Default 0 (any free cell).
+        (``min_distance=`` and ``min_clearance=`` are the deprecated old
+        names, removed in 0.4.0.)
     seed, rng
         As for :func:`random_map`.
 
@@ -228,15 +236,19 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
     ------
     InvalidQueryError
         When the grid has no free region or no two cells of its largest
-        region are ``min_distance`` apart with the clearance asked.
+        region are ``min_distance_cells`` apart with the clearance asked.
+    InvalidOptionError
+        A negative ``n``, distance or clearance, or an infinite distance.
+    TypeError
+        ``grid`` is not a :class:`Grid`, or an option of the wrong type.
 
     Examples
     --------
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0]])
-    >>> sn.random_queries(g, 2, min_distance=4, seed=0)
+    >>> sn.random_queries(g, 2, min_distance_cells=4, seed=0)
     [((0, 4), (0, 0)), ((0, 4), (0, 0))]
-    >>> sn.random_queries(g, 1, min_distance=5, seed=0)  # doctest: +ELLIPSIS
+    >>> sn.random_queries(g, 1, min_distance_cells=5, seed=0)  # doctest: +ELLIPSIS
     Traceback (most recent call last):
     ...
     safenav.errors.InvalidQueryError: no two cells of the largest free region (5 cells) are at least 5 cells apart...
@@ -246,14 +258,17 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
         raise TypeError(f"n must be a non-negative int, got {n!r}")
     if n < 0:
         raise InvalidOptionError(f"n must be a non-negative int, got {n!r}")
+    min_distance, min_clearance = min_distance_cells, min_clearance_cells
     if min_distance is None:
         min_distance = min(grid.shape) / 2
-    if isinstance(min_distance, (bool, np.bool_)) or not isinstance(min_distance, numbers.Real) \
-            or not np.isfinite(min_distance) or min_distance < 0:
-        raise InvalidOptionError(f"min_distance must be a finite number >= 0, got {min_distance!r}")
-    if isinstance(min_clearance, (bool, np.bool_)) or not isinstance(min_clearance, numbers.Integral) \
-            or min_clearance < 0:
-        raise InvalidOptionError(f"min_clearance must be an int >= 0, got {min_clearance!r}")
+    if isinstance(min_distance, (bool, np.bool_)) or not isinstance(min_distance, numbers.Real):
+        raise TypeError(f"min_distance_cells must be a number, got {min_distance!r}")
+    if not np.isfinite(min_distance) or min_distance < 0:
+        raise InvalidOptionError(f"min_distance_cells must be a finite number >= 0, got {min_distance!r}")
+    if isinstance(min_clearance, (bool, np.bool_)) or not isinstance(min_clearance, numbers.Integral):
+        raise TypeError(f"min_clearance_cells must be an int >= 0, got {min_clearance!r}")
+    if min_clearance < 0:
+        raise InvalidOptionError(f"min_clearance_cells must be an int >= 0, got {min_clearance!r}")
     gen = as_rng(seed, rng)
     labels, count = free_region(grid)
     if count == 0:
@@ -281,7 +296,7 @@ def random_queries(grid, n, *, min_distance=None, min_clearance=0, seed=None, rn
         raise InvalidQueryError(
             f"no two cells of the largest free region ({int(region.sum())} cells) are at least "
             f"{min_distance:g} cells apart" + (f" with clearance >= {min_clearance}" if min_clearance else "")
-            + "; lower min_distance or min_clearance, or use a sparser map")
+            + "; lower min_distance_cells or min_clearance_cells, or use a sparser map")
     starts = np.flatnonzero(has)
     out = []
     for _ in range(n):

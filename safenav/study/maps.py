@@ -95,8 +95,8 @@ def draw_map(p, map_id):
     for redraws in range(50):  # a map with no fitting query is redrawn (deterministically)
         grid = random_map(p["shape"], density=p["density"], rng=map_rng)
         try:
-            queries = random_queries(grid, p["queries_per_map"], min_distance=p["min_distance"],
-                                     min_clearance=p["endpoint_clearance"], rng=q_rng)
+            queries = random_queries(grid, p["queries_per_map"], min_distance_cells=p["min_distance"],
+                                     min_clearance_cells=p["endpoint_clearance"], rng=q_rng)
             return grid, queries, redraws, np.random.Generator(np.random.PCG64(ss_mc))
         except InvalidQueryError:
             continue
