@@ -441,7 +441,7 @@ def _plan(a, say):
         if a.robot_radius_m is not None:
             r_cells = a.robot_radius_m / grid.resolution
             body = sn.body_clearance(grid, plan) * grid.resolution
-            if sn.collides(grid, plan, r_cells):
+            if sn.collides(grid, plan, radius_cells=r_cells):
                 say(f"robot of radius {a.robot_radius_m:g} m: COLLIDES (its centre line passes "
                     f"{body:.4g} m from an obstacle); inflate more (--layers or --radius-m)")
                 status = 1

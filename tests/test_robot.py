@@ -52,9 +52,9 @@ def test_path_exactly_half_a_cell_from_a_wall():
                             [1, 1, 1, 1]])
     path = [(0, 0), (0, 1), (0, 2), (0, 3)]
     assert body_clearance(g, path) == pytest.approx(0.5)
-    assert sn.collides(g, path, 0.5)                # contact is a collision
-    assert not sn.collides(g, path, 0.5 - 1e-8)     # clear of the tolerance
-    assert sn.collides(g, path, 0.5 - 0.5 * CONTACT_TOL)
+    assert sn.collides(g, path, radius_cells=0.5)                # contact is a collision
+    assert not sn.collides(g, path, radius_cells=0.5 - 1e-8)     # clear of the tolerance
+    assert sn.collides(g, path, radius_cells=0.5 - 0.5 * CONTACT_TOL)
     assert not sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(radius_m=0.024)) and \
         sn.collides(g.replace(resolution=0.05), path, sn.DiscRobot(radius_m=0.025))
 
@@ -64,11 +64,11 @@ def test_diagonal_past_a_corner_and_corner_cut():
                             [0, 0, 0],
                             [0, 0, 1]])
     assert body_clearance(g, [(0, 0), (1, 1)]) == pytest.approx(math.sqrt(0.5))
-    assert not sn.collides(g, [(0, 0), (1, 1)], 0.7071)
-    assert sn.collides(g, [(0, 0), (1, 1)], 0.7072)
+    assert not sn.collides(g, [(0, 0), (1, 1)], radius_cells=0.7071)
+    assert sn.collides(g, [(0, 0), (1, 1)], radius_cells=0.7072)
     h = sn.Grid.from_codes([[0, 1], [1, 0]])        # a corner cut touches both squares
     assert body_clearance(h, [(0, 0), (1, 1)]) == 0.0
-    assert sn.collides(h, [(0, 0), (1, 1)], 0.0)    # even a point robot touches
+    assert sn.collides(h, [(0, 0), (1, 1)], radius_cells=0.0)    # even a point robot touches
 
 
 def test_body_clearance_is_never_above_centre_clearance_minus_half():
@@ -91,22 +91,33 @@ def test_body_clearance_is_never_above_centre_clearance_minus_half():
 def test_no_obstacles_and_validation():
     g = sn.Grid(np.zeros((3, 3), bool))
     assert body_clearance(g, [(0, 0), (2, 2)]) == math.inf
-    assert not sn.collides(g, [(0, 0), (2, 2)], 5.0)
+    assert not sn.collides(g, [(0, 0), (2, 2)], radius_cells=5.0)
     with pytest.raises(sn.InvalidQueryError, match="empty"):
-        sn.collides(g, np.zeros((0, 2), int), 0.5)
+        sn.collides(g, np.zeros((0, 2), int), radius_cells=0.5)
     with pytest.raises(sn.InvalidQueryError):
-        sn.collides(g, [(0, 0), (5, 5)], 0.5)
+        sn.collides(g, [(0, 0), (5, 5)], radius_cells=0.5)
     for bad in (-1.0, float("nan"), float("inf")):
         with pytest.raises(sn.InvalidOptionError, match="radius_m"):
             sn.DiscRobot(radius_m=bad)
         with pytest.raises(sn.InvalidOptionError, match="radius_cells"):
-            sn.collides(g, [(0, 0)], bad)
+            sn.collides(g, [(0, 0)], radius_cells=bad)
+        with pytest.raises(sn.InvalidOptionError, match="radius_m"):
+            sn.collides(g, [(0, 0)], radius_m=bad)
+    with pytest.raises(TypeError, match="DiscRobot"):
+        sn.collides(g, [(0, 0)], "0.5")
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
+        sn.collides(g, [(0, 0)], radius_m=0.1, radius_cells=1.0)
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
+        sn.collides(g, [(0, 0)])
+    wall = sn.Grid.from_codes([[0, 0, 0], [1, 1, 1]])
+    with pytest.warns(FutureWarning, match=r"radius_cells=.*0\.4\.0|0\.4\.0.*radius_cells="):
+        assert sn.collides(wall, [(0, 0), (0, 2)], 0.5)       # 0.2's positional radius in cells
     for bad in ("1", True):
         with pytest.raises(TypeError):
             sn.DiscRobot(radius_cells=bad)
-    with pytest.raises(TypeError, match="exactly one"):
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
         sn.DiscRobot()
-    with pytest.raises(TypeError, match="exactly one"):
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
         sn.DiscRobot(radius_m=0.1, radius_cells=2)
     from safenav.safety.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
 
@@ -127,31 +138,34 @@ def test_wilson_interval_known_values():
 def test_collision_probability_along_a_wall():
     g = sn.Grid.from_codes([[0] * 6, [1] * 6])
     path = [(0, c) for c in range(6)]
-    est = sn.collision_probability(g, path, 0.4999, sigma_cells=0.3, n_samples=4000, seed=0)
+    est = sn.collision_probability(g, path, radius_cells=0.4999, sigma_cells=0.3, n_samples=4000, seed=0)
     # 4 interior vertices, each towards the wall with probability 1/2 (1e-4 is 0.0003 sigma)
     assert est.lo <= 1 - 0.5 ** 4 <= est.hi and est.lo < est.p < est.hi
     assert (est.n, est.hits, est.radius_cells, est.sigma_cells) == (4000, round(est.p * 4000), 0.4999, 0.3)
     assert "4000 noisy runs" in est.message
-    assert sn.collision_probability(g, path, 0.5, sigma_cells=0.3, n_samples=500, seed=3) == \
-        sn.collision_probability(g, path, 0.5, sigma_cells=0.3, n_samples=500, rng=np.random.default_rng(3))
-    assert sn.collision_probability(g, path, 0.45, sigma_cells=0.0, n_samples=10, seed=0).p == 0.0
-    assert sn.collision_probability(g, path, 0.5, sigma_cells=0.0, n_samples=10, seed=0).p == 1.0  # contact
+    assert sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, seed=3) == \
+        sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, rng=np.random.default_rng(3))
+    assert sn.collision_probability(g, path, radius_cells=0.45, sigma_cells=0.0, n_samples=10, seed=0).p == 0.0
+    assert sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.0, n_samples=10, seed=0).p == 1.0  # contact
     # far from the wall with small noise: safe; metres and cells agree
     far = sn.Grid.from_codes([[0] * 6] * 4 + [[1] * 6])
-    assert sn.collision_probability(far, path, 0.5, sigma_cells=0.1, n_samples=200, seed=0).p == 0.0
+    assert sn.collision_probability(far, path, radius_cells=0.5, sigma_cells=0.1, n_samples=200, seed=0).p == 0.0
     gm = g.replace(resolution=0.1)
     a = sn.collision_probability(gm, path, sn.DiscRobot(radius_m=0.04), sigma_m=0.03, n_samples=300, seed=1)
-    b = sn.collision_probability(g, path, 0.4, sigma_cells=0.3, n_samples=300, seed=1)
+    b = sn.collision_probability(g, path, radius_cells=0.4, sigma_cells=0.3, n_samples=300, seed=1)
     assert (a.p, a.hits) == (b.p, b.hits) and a.radius_cells == pytest.approx(0.4)
     for kwargs in (dict(sigma_cells=-1), dict(sigma_cells=float("inf")), dict(sigma_cells=0.1, n_samples=0)):
         with pytest.raises(sn.InvalidOptionError):
-            sn.collision_probability(g, path, 0.5, **{"n_samples": 10, **kwargs})
-    with pytest.raises(TypeError, match="sigma_cells"):
-        sn.collision_probability(g, path, 0.5, sigma=0.2)       # the old keyword
-    with pytest.raises(TypeError, match="exactly one"):
-        sn.collision_probability(g, path, 0.5)
+            sn.collision_probability(g, path, radius_cells=0.5, **{"n_samples": 10, **kwargs})
+    with pytest.warns(FutureWarning, match=r"sigma_cells=.*|0\.4\.0"):
+        old = sn.collision_probability(g, path, radius=0.5, sigma=0.2, n_samples=50, seed=0)  # 0.2's keywords
+    assert old == sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.2, n_samples=50, seed=0)
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
+        sn.collision_probability(g, path, radius_cells=0.5)
+    with pytest.raises(sn.InvalidOptionError, match="exactly one"):
+        sn.collision_probability(g, path, radius_cells=0.5, radius_m=0.1, sigma_cells=0.1)
     with pytest.raises(TypeError):
-        sn.collision_probability(g, path, 0.5, sigma_cells=0.1, n_samples=1.5)
+        sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.1, n_samples=1.5)
 
 
 def test_noisy_clearances_skip_is_exact():

@@ -34,7 +34,7 @@ Examples
 >>> path = [(0, 0), (0, 1), (0, 2)]          # along the wall
 >>> body_clearance(g, path)
 0.5
->>> sn.collides(g, path, 0.4), sn.collides(g, path, 0.5)     # contact collides
+>>> sn.collides(g, path, radius_cells=0.4), sn.collides(g, path, radius_cells=0.5)   # contact collides
 (False, True)
 """
 
@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.deprecation import REMOVAL, deprecate_parameter, warn_moved
 from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
@@ -107,7 +108,7 @@ class DiscRobot:
 
     def __post_init__(self):
         if (self.radius_m is None) == (self.radius_cells is None):
-            raise TypeError("give exactly one of radius_m= and radius_cells=")
+            raise InvalidOptionError("give exactly one of radius_m= and radius_cells=")
         field = "radius_m" if self.radius_m is not None else "radius_cells"
         object.__setattr__(self, field, _real(getattr(self, field), field))
 
@@ -124,10 +125,24 @@ TURTLEBOT3_BURGER = DiscRobot(radius_m=0.105, name="TurtleBot3 Burger")
 TURTLEBOT3_WAFFLE = DiscRobot(radius_m=0.22, name="TurtleBot3 Waffle")
 
 
-def _radius_cells(robot_or_radius_cells, grid):
-    if isinstance(robot_or_radius_cells, DiscRobot):
-        return robot_or_radius_cells.in_cells(grid)
-    return _real(robot_or_radius_cells, "radius_cells")
+def _radius_cells(grid, robot, radius_m, radius_cells, func):
+    """The robot's radius in cells of ``grid``: exactly one of a DiscRobot, ``radius_m``, ``radius_cells``."""
+    if robot is not None and not isinstance(robot, DiscRobot):
+        if isinstance(robot, (bool, np.bool_)) or not isinstance(robot, numbers.Real):
+            raise TypeError(f"{func}(): robot must be a DiscRobot, got {type(robot).__name__}")
+        if radius_m is not None or radius_cells is not None:
+            raise InvalidOptionError(f"{func}(): give exactly one of robot, radius_m= and radius_cells=")
+        warn_moved(f"{func}(grid, path, <number>) (a radius in cells given by position)",
+                   f"{func}(grid, path, radius_cells=...) or radius_m=", removal=REMOVAL, stacklevel=4)
+        robot, radius_cells = None, robot
+    given = [robot is not None, radius_m is not None, radius_cells is not None]
+    if sum(given) != 1:
+        raise InvalidOptionError(f"{func}(): give exactly one of robot (a DiscRobot), radius_m= and radius_cells=")
+    if robot is not None:
+        return robot.in_cells(grid)
+    if radius_m is not None:
+        return _real(radius_m, "radius_m") / grid.resolution
+    return _real(radius_cells, "radius_cells")
 
 
 # ------------------------------------------------------------- public
@@ -178,31 +193,46 @@ def body_clearance(grid, path, *, distance=None):
     return polyline_body_clearance(occ, p, distance[p[:, 0], p[:, 1]])
 
 
-def collides(grid, path, robot_or_radius_cells):
+def collides(grid, path, robot=None, *, radius_m=None, radius_cells=None):
     """Whether a disc robot following ``path`` touches or hits a real obstacle.
 
     Parameters
     ----------
     grid : Grid
     path : array_like, shape (n, 2)
-    robot_or_radius_cells : DiscRobot or float
-        A robot, or a radius in cells.
+    robot : DiscRobot, optional
+        The robot; or give its radius by keyword instead.
+    radius_m, radius_cells : float, optional
+        The robot's radius in metres (with the grid's ``resolution``) or in
+        cells.  Give exactly one of ``robot``, ``radius_m`` and
+        ``radius_cells``.  (A bare number in place of ``robot`` is the
+        deprecated 0.2 call, read as cells; removed in 0.4.0.)
 
     Returns
     -------
     bool
         ``body_clearance - radius <= CONTACT_TOL``: contact is a collision.
 
+    Raises
+    ------
+    InvalidOptionError
+        Not exactly one of ``robot``, ``radius_m``, ``radius_cells``, or a
+        negative radius.
+    InvalidQueryError
+        An empty path, or a cell outside the grid.
+
     Examples
     --------
     >>> import safenav as sn
-    >>> g = sn.Grid.from_codes([[0, 0, 0], [0, 0, 0], [0, 0, 1]])
-    >>> collides(g, [(0, 0), (1, 1)], 0.70), collides(g, [(0, 0), (1, 1)], 0.71)
+    >>> g = sn.Grid.from_codes([[0, 0, 0], [0, 0, 0], [0, 0, 1]], resolution=0.1)
+    >>> collides(g, [(0, 0), (1, 1)], radius_cells=0.70), collides(g, [(0, 0), (1, 1)], radius_cells=0.71)
     (False, True)
+    >>> collides(g, [(0, 0), (1, 1)], radius_m=0.075)
+    True
     >>> collides(g, [(0, 0), (1, 1)], sn.DiscRobot(radius_cells=2 ** -0.5))   # exact contact
     True
     """
-    r = _radius_cells(robot_or_radius_cells, grid)
+    r = _radius_cells(grid, robot, radius_m, radius_cells, "collides")
     p = _check(grid, path)
     if not grid.occupied.any():
         return False
@@ -333,20 +363,27 @@ class CollisionEstimate:
     message: str
 
 
-def collision_probability(grid, path, robot_or_radius_cells, *, sigma_cells=None, sigma_m=None,
-                          n_samples=1000, seed=None, rng=None, **old):
+@deprecate_parameter("sigma", "sigma_cells")
+@deprecate_parameter("radius", "radius_cells")
+def collision_probability(grid, path, robot=None, *, radius_m=None, radius_cells=None, sigma_cells=None,
+                          sigma_m=None, n_samples=1000, seed=None, rng=None):
     """Monte Carlo probability that a robot tracking ``path`` with lateral noise collides.
 
     Parameters
     ----------
     grid : Grid
     path : array_like, shape (n, 2)
-    robot_or_radius_cells : DiscRobot or float
-        A robot (radius in metres or cells), or a radius in cells.
+    robot : DiscRobot, optional
+        The robot; or give its radius by keyword instead.
+    radius_m, radius_cells : float, optional
+        As for :func:`collides` (exactly one of ``robot``, ``radius_m``,
+        ``radius_cells``; 0.2's ``radius=`` is the deprecated name of
+        ``radius_cells=``).
     sigma_cells, sigma_m : float
         Standard deviation of the lateral offset of each interior vertex, in
         cells or in metres (give exactly one); ``0`` gives the deterministic
-        :func:`collides`.
+        :func:`collides`.  (0.2's ``sigma=`` is the deprecated name of
+        ``sigma_cells=``, removed in 0.4.0.)
     n_samples : int
         Number of noisy copies (>= 1).
     seed, rng
@@ -363,22 +400,17 @@ def collision_probability(grid, path, robot_or_radius_cells, *, sigma_cells=None
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
     >>> path = [(0, c) for c in range(5)]
-    >>> est = collision_probability(g, path, 0.4, sigma_cells=0.2, n_samples=4000, seed=0)
+    >>> est = collision_probability(g, path, radius_cells=0.4, sigma_cells=0.2, n_samples=4000, seed=0)
     >>> q = 1 - (1 - 0.3085) ** 3     # 3 vertices, each >= 0.1 cells towards the wall w.p. P(z > 0.5)
     >>> est.lo < q < est.hi, est.n
     (True, 4000)
-    >>> collision_probability(g, path, 0.5, sigma_cells=0.0, n_samples=5, seed=0).p   # contact
+    >>> collision_probability(g, path, radius_cells=0.5, sigma_cells=0.0, n_samples=5, seed=0).p   # contact
     1.0
     """
-    if old:
-        name = next(iter(old))
-        hint = {"sigma": "sigma_cells= (or sigma_m=)", "radius": "robot_or_radius_cells"}.get(name)
-        raise TypeError(f"collision_probability() got an unexpected keyword argument {name!r}"
-                        + (f"; use {hint}" if hint else ""))
-    r = _radius_cells(robot_or_radius_cells, grid)
+    r = _radius_cells(grid, robot, radius_m, radius_cells, "collision_probability")
     p = _check(grid, path)
     if (sigma_cells is None) == (sigma_m is None):
-        raise TypeError("give exactly one of sigma_cells= and sigma_m=")
+        raise InvalidOptionError("give exactly one of sigma_cells= and sigma_m=")
     s = _real(sigma_cells, "sigma_cells") if sigma_m is None else _real(sigma_m, "sigma_m") / grid.resolution
     if isinstance(n_samples, (bool, np.bool_)) or not isinstance(n_samples, numbers.Integral):
         raise TypeError(f"n_samples must be an int >= 1, got {n_samples!r}")
