@@ -103,7 +103,6 @@ def test_bad_inflation_arguments(kwargs, fragment):
     (dict(layers=True), "number"),
     (dict(radius_m="0.3"), "number"),
     (dict(layers=1, metric=2), "metric"),
-    (dict(radius=0.3), "radius_m"),
     (dict(colour=1), "colour"),
 ])
 def test_inflation_argument_types(kwargs, fragment):
@@ -168,3 +167,12 @@ def test_obstacle_distance_metrics():
     g = sn.Grid.from_codes([[1, 0, 0], [0, 0, 0], [0, 0, 0]])
     assert sn.obstacle_distance(g, metric="chebyshev")[2, 2] == 2
     assert sn.obstacle_distance(g)[2, 2] == pytest.approx(np.sqrt(8))
+
+
+def test_old_radius_keyword_warns_and_is_metres():
+    g = sn.Grid.from_codes([[0] * 7 for _ in range(3)] + [[0, 0, 0, 1, 0, 0, 0]], resolution=0.1)
+    with pytest.warns(FutureWarning, match=r"inflate\(radius=\).*0\.4\.0.*radius_m="):
+        old = sn.inflate(g, radius=0.2)
+    assert np.array_equal(old.virtual, sn.inflate(g, radius_m=0.2).virtual) and old.virtual.sum() > 1
+    with pytest.raises(TypeError, match="both"):
+        sn.inflate(g, radius=0.2, radius_m=0.2)

@@ -143,10 +143,11 @@ def test_collision_probability_along_a_wall():
     assert est.lo <= 1 - 0.5 ** 4 <= est.hi and est.lo < est.p < est.hi
     assert (est.n, est.hits, est.radius_cells, est.sigma_cells) == (4000, round(est.p * 4000), 0.4999, 0.3)
     assert "4000 noisy runs" in est.message
-    assert sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, seed=3) == \
-        sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, rng=np.random.default_rng(3))
-    assert sn.collision_probability(g, path, radius_cells=0.45, sigma_cells=0.0, n_samples=10, seed=0).p == 0.0
-    assert sn.collision_probability(g, path, radius_cells=0.5, sigma_cells=0.0, n_samples=10, seed=0).p == 1.0  # contact
+    prob = sn.collision_probability
+    assert prob(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, seed=3) == \
+        prob(g, path, radius_cells=0.5, sigma_cells=0.3, n_samples=500, rng=np.random.default_rng(3))
+    assert prob(g, path, radius_cells=0.45, sigma_cells=0.0, n_samples=10, seed=0).p == 0.0
+    assert prob(g, path, radius_cells=0.5, sigma_cells=0.0, n_samples=10, seed=0).p == 1.0  # contact
     # far from the wall with small noise: safe; metres and cells agree
     far = sn.Grid.from_codes([[0] * 6] * 4 + [[1] * 6])
     assert sn.collision_probability(far, path, radius_cells=0.5, sigma_cells=0.1, n_samples=200, seed=0).p == 0.0

@@ -1,3 +1,5 @@
+import inspect
+
 import numpy as np
 import pytest
 from conftest import assert_valid_path, grid_from_text
@@ -186,6 +188,18 @@ def test_astar_always_runs_astar_and_refuses_another_method():
     assert sn.shortest_path(g).method == "jps"
     with pytest.raises(sn.InvalidOptionError, match="shortest_path"):
         sn.astar(g, method="jps")
+    with pytest.raises(sn.InvalidOptionError, match="shortest_path"):
+        sn.astar(g, method="auto")
+    with pytest.warns(FutureWarning, match=r"astar\(method='astar'\).*0\.4\.0"):
+        assert sn.astar(g, method="astar").method == "astar"
+    assert "method" not in inspect.signature(sn.astar).parameters
+
+
+def test_planner_with_method_astar_is_the_prepared_astar():
+    g = sn.random_map((30, 30), density=0.2, seed=3)
+    for s, t in sn.random_queries(g, 5, min_distance_cells=10, seed=3):
+        a, p = sn.astar(g, s, t), sn.Planner(g, method="astar").plan(s, t)
+        assert (a.path.tolist(), a.expanded, a.method) == (p.path.tolist(), p.expanded, p.method)
 
 
 def test_not_a_grid_is_a_type_error():

@@ -29,8 +29,8 @@ import numbers
 import numpy as np
 from scipy import ndimage
 
-from .._shared.rng import as_rng
 from .._shared.deprecation import deprecate_parameter
+from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from .grid import Grid, check_size, require_grid
 

@@ -26,6 +26,7 @@ import numbers
 
 import numpy as np
 
+from .._shared.deprecation import deprecate_parameter
 from ..errors import InvalidOptionError
 from .grid import require_grid
 
@@ -253,7 +254,8 @@ def _ring_mask(occ, k, metric):
     return _unpack_rows(out, occ.shape[1])
 
 
-def inflate(grid, layers=None, *, radius_m=None, metric=None, **removed):
+@deprecate_parameter("radius", "radius_m")
+def inflate(grid, layers=None, *, radius_m=None, metric=None):
     """Mark virtual obstacles (code 2) around every real obstacle.
 
     Give exactly one of ``layers`` (a whole number of rings, in cells) or
@@ -271,7 +273,8 @@ def inflate(grid, layers=None, *, radius_m=None, metric=None, **removed):
         clamped to it (same result, no extra work).
     radius_m : float, optional
         Inflation radius in metres (``radius_m / grid.resolution`` cells,
-        clamped to the map's diagonal).
+        clamped to the map's diagonal).  (``radius=``, also metres, is its
+        deprecated old name, removed in 0.4.0.)
     metric : {"chebyshev", "euclidean"}, optional
         Distance between cell centres.  Default: ``"chebyshev"`` with
         ``layers`` (the paper's square rings), ``"euclidean"`` with
@@ -290,8 +293,7 @@ def inflate(grid, layers=None, *, radius_m=None, metric=None, **removed):
         For a negative, non-finite or (for ``layers``) fractional amount, for
         both or neither of ``layers`` and ``radius_m``, or an unknown metric.
     TypeError
-        For a non-Grid, a non-numeric amount, or the old ``radius=`` keyword
-        (renamed ``radius_m=``).
+        For a non-Grid or a non-numeric amount.
 
     Examples
     --------
@@ -315,11 +317,6 @@ def inflate(grid, layers=None, *, radius_m=None, metric=None, **removed):
     >>> int(sn.inflate(g, layers=10**9).virtual.sum()), int(g.free.sum())
     (25, 25)
     """
-    if removed:
-        if "radius" in removed:
-            raise TypeError("inflate() no longer takes radius=; the radius is in metres: "
-                            "use radius_m= (e.g. inflate(grid, radius_m=0.3))")
-        raise TypeError(f"inflate() got unexpected keyword arguments {sorted(removed)}")
     require_grid(grid)
     if (layers is None) == (radius_m is None):
         raise InvalidOptionError("give exactly one of layers= (rings of cells) or radius_m= (metres)")

@@ -47,8 +47,11 @@ options, and are dropped when the grid is, so calling them in a loop on one
 grid costs about what a reused :class:`Planner` does.
 """
 
+import functools
+
 import numpy as np
 
+from .._shared.deprecation import REMOVAL, warn_moved
 from ..errors import InvalidOptionError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
 from ._prepared import PreparedSearch, tables_of
@@ -144,6 +147,13 @@ def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weight
 class Planner:
     """A prepared map that answers shortest-path queries.
 
+    ``Planner(grid)`` is the prepared form of :func:`shortest_path`: by
+    default (``method="auto"``) it runs jump point search where that is
+    valid, so ``Planner(grid).plan()`` and ``sn.astar(grid)`` give the same
+    optimal length but may return different paths of that length and count
+    ``expanded`` differently.  ``Planner(grid, method="astar")`` is the
+    prepared form of :func:`astar` (the same paths and counts).
+
     Parameters
     ----------
     grid : Grid
@@ -219,6 +229,10 @@ class Planner:
     'jps'
     >>> sn.Planner(grid, corner_cutting=True).method
     'astar'
+    >>> paper = sn.Planner(grid, method="astar").plan((0, 0), (2, 3))
+    >>> a = sn.astar(grid, (0, 0), (2, 3))
+    >>> paper.path.tolist() == a.path.tolist(), paper.expanded == a.expanded
+    (True, True)
     """
 
     def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
@@ -270,8 +284,27 @@ class Planner:
         return [search.plan(grid, s, g) for s, g in pairs]
 
 
+def _refuse_method(func):
+    """``astar(method="astar")`` warns (the option goes in 0.4.0); another method names shortest_path."""
+
+    @functools.wraps(func)
+    def wrapper(*args, **kwargs):
+        if "method" in kwargs:
+            method = kwargs.pop("method")
+            if method != "astar":
+                raise InvalidOptionError(
+                    f"sn.astar always runs A* and takes no method (got method={method!r}); "
+                    f"call sn.shortest_path(grid, method={method!r}) or sn.Planner(grid, method={method!r}) "
+                    "to choose the algorithm")
+            warn_moved("astar(method='astar')", "astar(grid) (it always runs A*)", removal=REMOVAL)
+        return func(*args, **kwargs)
+
+    return wrapper
+
+
+@_refuse_method
 def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
-          heuristic="euclidean", weights=None, on_virtual="raise", method=None):
+          heuristic="euclidean", weights=None, on_virtual="raise"):
     """Shortest path on ``grid`` with A*, the paper's planner.
 
     Always A* (``Plan.method == "astar"``), whatever faster method
@@ -285,11 +318,10 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
     start, goal : (int, int), optional
         ``(row, col)``; default ``grid.start`` and ``grid.goal``.
     connectivity, corner_cutting, heuristic, weights, on_virtual
-        As for :class:`Planner`.
-    method : None
-        Not an option of this function (it always runs A*); kept only so
-        that old calls such as ``astar(grid, method="jps")`` fail with a
-        message naming :func:`shortest_path` instead of silently running A*.
+        As for :class:`Planner`.  There is no ``method``: a call with
+        ``method="jps"`` or ``"auto"`` raises :class:`InvalidOptionError`
+        naming :func:`shortest_path`, and ``method="astar"`` warns
+        (``FutureWarning``; refused from 0.4.0).
 
     Returns
     -------
@@ -326,10 +358,6 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
     >>> p.found, p.reason, p.path.shape
     (False, 'no_path', (0, 2))
     """
-    if method not in (None, "astar"):
-        raise InvalidOptionError(
-            f"sn.astar always runs A* and takes no method (got method={method!r}); "
-            f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
                      on_virtual, "astar")
 
