@@ -72,6 +72,40 @@ _MOVED_MODULES = {
     "widgets": "safenav.interactive.widgets",
 }
 
+#: Top-level names of 0.2 that now live only in their wing: old name -> new full name.
+_MOVED_NAMES = {
+    "FREE": "safenav.maps.FREE",
+    "OBSTACLE": "safenav.maps.OBSTACLE",
+    "VIRTUAL": "safenav.maps.VIRTUAL",
+    "START": "safenav.maps.START_CODE",
+    "GOAL": "safenav.maps.GOAL_CODE",
+    "Scenario": "safenav.maps.Scenario",
+    "nav2_costs": "safenav.maps.nav2_costs",
+    "InflationLimit": "safenav.planning.InflationLimit",
+    "RadiusLimit": "safenav.planning.RadiusLimit",
+    "bottleneck_value": "safenav.planning.bottleneck_values",
+    "bottleneck_values": "safenav.planning.bottleneck_values",
+    "Clearance": "safenav.safety.Clearance",
+    "CollisionEstimate": "safenav.safety.CollisionEstimate",
+    "wilson_interval": "safenav.safety.wilson_interval",
+    "explore": "safenav.interactive.explore",
+    "inflation_explorer": "safenav.interactive.inflation_explorer",
+    "run_default_study": "safenav.study.run_default_study",
+    "summarize": "safenav.study.summarize",
+    "sweep": "safenav.study.sweep",
+    "animate_search": "safenav.teaching.animate_search",
+    "save_animation": "safenav.teaching.save_animation",
+    "PaperSearch": "safenav.teaching.PaperSearch",
+    "paper_astar": "safenav.teaching.paper_astar",
+    "paper_steps": "safenav.teaching.paper_steps",
+}
+
+
+def _resolve(full):
+    module, _, attr = full.rpartition(".")
+    return getattr(_importlib.import_module(module), attr)
+
+
 _MovedModuleFinder.install({f"{__name__}.{k}": v for k, v in _MOVED_MODULES.items()}, removal=_REMOVAL)
 
 _lazy_getattr, __dir__, __all__ = _lazy.attach_stub(__name__, __file__)
@@ -82,4 +116,12 @@ def __getattr__(name):
     if moved is not None:
         _warn_moved(f"safenav.{name}", moved, removal=_REMOVAL)
         return _importlib.import_module(moved)
+    new = _MOVED_NAMES.get(name)
+    if new is not None:
+        if name == "bottleneck_value":  # one value: the many-query pass, for one pair
+            _warn_moved("safenav.bottleneck_value", "safenav.planning.bottleneck_values(grid, [(start, goal)])[0]",
+                        removal=_REMOVAL)
+            return _importlib.import_module("safenav.planning.bottleneck").bottleneck_value
+        _warn_moved(f"safenav.{name}", new, removal=_REMOVAL)
+        return _resolve(new)
     return _lazy_getattr(name)

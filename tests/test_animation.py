@@ -16,14 +16,14 @@ GRID = sn.Grid.from_codes([[-1, 0, 0, 0, 0],
 
 def test_history_matches_the_step_through():
     h = animation.search_history(GRID)
-    steps = list(sn.PaperSearch(GRID))
+    steps = list(sn.teaching.PaperSearch(GRID))
     assert h.n == len(steps) == h.result.expanded
     assert h.picks.tolist() == [list(s.node) for s in steps]
     for s in steps:
         state = h.state(s.k)
         assert state[s.node] == animation.CLOSED
         assert sorted(map(tuple, np.argwhere(state == animation.OPEN).tolist())) == \
-            sorted(e.node for e in sn.PaperSearch(GRID).run()[s.k - 1].open)
+            sorted(e.node for e in sn.teaching.PaperSearch(GRID).run()[s.k - 1].open)
         assert (state[GRID.occupied] == animation.OBSTACLE).all()
     assert h.state(0)[GRID.start] == animation.OPEN and (h.state(0) == animation.OPEN).sum() == 1
     assert np.array_equal(h.state(10**6), h.state(h.n))
@@ -31,7 +31,7 @@ def test_history_matches_the_step_through():
 
 
 def test_side_by_side_on_one_frame_clock():
-    anim = sn.animate_search(GRID, layers=(0, 1), max_frames=4, hold=2)
+    anim = sn.teaching.animate_search(GRID, layers=(0, 1), max_frames=4, hold=2)
     classical, safe = anim.histories
     assert not classical.grid.virtual.any() and safe.grid.virtual.any()
     n = max(classical.n, safe.n)
@@ -52,41 +52,41 @@ def test_side_by_side_on_one_frame_clock():
 
 def test_no_path_panel_and_options():
     wall = sn.Grid.from_codes([[0, 0, 1, 0, 0], [-1, 0, 1, 0, -2], [0, 0, 0, 0, 0]])
-    anim = sn.animate_search(wall, layers=(0, 1), max_frames=3, hold=0, titles=["a", "b"])
+    anim = sn.teaching.animate_search(wall, layers=(0, 1), max_frames=3, hold=0, titles=["a", "b"])
     anim.frame(-1)
     with pytest.raises(InvalidOptionError, match="out of range"):
         anim.frame(len(anim.frame_picks))
     assert "no path" in anim.figure.axes[1].get_title() and not anim.histories[1].result.found
-    one = sn.animate_search(wall, stride=1, hold=0)
+    one = sn.teaching.animate_search(wall, stride=1, hold=0)
     assert one.frame_picks == list(range(one.histories[0].n + 1))
     for bad in ({"max_frames": 0}, {"stride": 0}, {"dpi": -1}, {"hold": -1}, {"interval": 1.5},
                 {"titles": ["only one"], "layers": (0, 1)}, {"layers": ()}):
         with pytest.raises(InvalidOptionError):
-            sn.animate_search(wall, **bad)
+            sn.teaching.animate_search(wall, **bad)
     with pytest.raises(TypeError):
-        sn.animate_search(wall.codes())
+        sn.teaching.animate_search(wall.codes())
 
 
 def test_save_gif(tmp_path):
     from PIL import Image
 
-    anim = sn.animate_search(GRID, layers=(0, 1), max_frames=4, hold=0, dpi=40)
-    out = sn.save_animation(anim, tmp_path / "search.gif")
+    anim = sn.teaching.animate_search(GRID, layers=(0, 1), max_frames=4, hold=0, dpi=40)
+    out = sn.teaching.save_animation(anim, tmp_path / "search.gif")
     with Image.open(out) as im:
         assert im.format == "GIF" and 2 <= im.n_frames <= len(anim.frame_picks)
         assert im.size == (round(6.4 * 40), round(3.4 * 40))
-    page = sn.save_animation(anim, tmp_path / "search.html")
+    page = sn.teaching.save_animation(anim, tmp_path / "search.html")
     assert "<script" in page.read_text()
     with pytest.raises(InvalidOptionError, match=r"\.gif"):
-        sn.save_animation(anim, tmp_path / "search.mp4")
+        sn.teaching.save_animation(anim, tmp_path / "search.mp4")
     with pytest.raises(TypeError):
-        sn.save_animation("not an animation", tmp_path / "x.gif")
+        sn.teaching.save_animation("not an animation", tmp_path / "x.gif")
 
 
 def test_jshtml_is_reproducible():
     import safenav as sn
 
     g = sn.Grid.from_codes([[-1, 0, 0, 0], [0, 1, 1, 0], [0, 0, 0, -2]])
-    a = sn.animate_search(g, max_frames=4).to_jshtml()
-    b = sn.animate_search(g, max_frames=4).to_jshtml()
+    a = sn.teaching.animate_search(g, max_frames=4).to_jshtml()
+    b = sn.teaching.animate_search(g, max_frames=4).to_jshtml()
     assert a == b and "_anim_img" in a

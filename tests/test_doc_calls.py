@@ -19,23 +19,43 @@ import safenav as sn
 ROOT = Path(__file__).resolve().parents[1]
 
 
-#: Functions whose ``**kwargs`` only catches old keywords to name the new ones.
-CATCH_OLD_KEYWORDS = {"inflate"}
+def _forwarded_keywords():
+    """Where a public function's ``**kwargs`` go: the keywords they may carry, by function name.
+
+    A function with ``**kwargs`` that is not listed here fails the scan (test below), so a
+    renamed keyword cannot hide behind ``**kwargs``.
+    """
+    from safenav.maps.formats import codes as codes_format
+    from safenav.maps.formats import image, movingai, npy, ros
+
+    def names(*funcs):
+        return {p.name for f in funcs for p in inspect.signature(f).parameters.values()
+                if p.kind is p.KEYWORD_ONLY}
+
+    return {
+        "load_map": names(codes_format.read_codes, image.read_image, movingai.read_movingai, npy.read_npy,
+                          ros.read_ros),
+        "save_map": names(codes_format.write_codes, image.write_image, movingai.write_movingai, npy.write_npy,
+                          ros.write_ros),
+        "style": set(),  # rcParams names have dots: they cannot be written as keywords
+    }
+
+
+FORWARDED = _forwarded_keywords()
 
 
 def _public_callables():
     out = {}
     for name in sn.__all__:
         obj = getattr(sn, name)
-        if callable(obj) and not isinstance(obj, type(sn)):
-            try:
-                sig = inspect.signature(obj)
-            except (TypeError, ValueError):
-                continue
-            params = sig.parameters.values()
-            if any(p.kind is p.VAR_KEYWORD for p in params) and name not in CATCH_OLD_KEYWORDS:
-                continue  # forwards its keywords (save_map's format options): not checkable here
-            out[name] = {p.name for p in params if p.kind is not p.VAR_KEYWORD}
+        if callable(obj) and not isinstance(obj, type(sn)) and not isinstance(obj, type):
+            params = inspect.signature(obj).parameters.values()
+            names = {p.name for p in params if p.kind is not p.VAR_KEYWORD}
+            if any(p.kind is p.VAR_KEYWORD for p in params):
+                names |= FORWARDED[name]  # KeyError: a new **kwargs function needs its entry
+            out[name] = names
+        elif isinstance(obj, type) and not issubclass(obj, Exception):
+            out[name] = {p.name for p in inspect.signature(obj).parameters.values()}
     return out
 
 
@@ -83,6 +103,18 @@ def test_the_scan_sees_the_calls_it_checks():
     m = CALL.search(text)
     assert m.group(1) == "inflate" and _keywords(text, m.end() - 1) == ["layers", "metric"]
     assert "inflate" in CALLABLES and "radius_m" in CALLABLES["inflate"]
+    assert "radius" not in CALLABLES["inflate"]  # the deprecated name is not a real keyword
+    assert "threshold" in CALLABLES["load_map"] and "virtual" in CALLABLES["save_map"]
+    assert "Planner" in CALLABLES and "method" in CALLABLES["Planner"]
+
+
+def test_every_kwargs_function_says_where_its_keywords_go():
+    for name in sn.__all__:
+        obj = getattr(sn, name)
+        if callable(obj) and not isinstance(obj, type):
+            params = inspect.signature(obj).parameters.values()
+            if any(p.kind is p.VAR_KEYWORD for p in params):
+                assert name in FORWARDED, f"sn.{name} takes **kwargs: list the keywords it forwards"
 
 
 @pytest.mark.parametrize(("where", "text"), list(_texts()), ids=lambda v: v if len(v) < 80 else "")

@@ -59,7 +59,7 @@ def coded():
 
 def test_exports_and_lazy_import():
     assert sn.load_map is load_map and sn.save_map is save_map
-    assert sn.load_scenarios is load_scenarios and sn.Scenario is Scenario
+    assert sn.load_scenarios is load_scenarios and sn.maps.Scenario is Scenario
     import safenav.maps.formats as f
     assert set(f.__all__) >= {"load_map", "save_map", "load_scenarios", "Scenario"}
     assert set(SUFFIXES) == {".map", ".yaml", ".yml", ".png", ".pgm", ".npy", ".txt", ".csv",

@@ -190,7 +190,7 @@ def test_astar_always_runs_astar_and_refuses_another_method():
         sn.astar(g, method="jps")
     with pytest.raises(sn.InvalidOptionError, match="shortest_path"):
         sn.astar(g, method="auto")
-    with pytest.warns(FutureWarning, match=r"astar\(method='astar'\).*0\.4\.0"):
+    with pytest.warns(FutureWarning, match=r"method= option of safenav\.astar .*0\.4\.0"):
         assert sn.astar(g, method="astar").method == "astar"
     assert "method" not in inspect.signature(sn.astar).parameters
 

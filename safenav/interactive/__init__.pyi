@@ -1,7 +1,7 @@
 """Interactive front ends (ipywidgets): the explorer's model and figure (view) and its widgets
 (widgets).
 """
-from . import interactive, view, widgets
+from . import view, widgets
 from .view import (
     FIGSIZE as FIGSIZE,
 )
@@ -64,7 +64,6 @@ __all__ = [
     "inflate_disc",
     "inflation_explorer",
     "inflation_limit",
-    "interactive",
     "view",
     "widgets",
 ]

@@ -11,6 +11,7 @@ import os
 
 import numpy as np
 
+from .._shared.deprecation import REMOVAL, warn_moved
 from ..errors import (
     InvalidGridError,
     InvalidOptionError,
@@ -21,10 +22,10 @@ from ..errors import (
 __all__ = [
     "CODES",
     "FREE",
-    "GOAL",
+    "GOAL_CODE",
     "OBSTACLE",
     "RESOLUTION_RANGE",
-    "START",
+    "START_CODE",
     "VIRTUAL",
     "Grid",
     "check_resolution",
@@ -32,13 +33,27 @@ __all__ = [
     "require_grid",
 ]
 
+#: The paper's cell codes.  The start and goal *codes* are ``START_CODE`` and
+#: ``GOAL_CODE``; ``safenav.paper.START`` and ``GOAL`` are the paper's start and
+#: goal *cells*.
 FREE = 0
 OBSTACLE = 1
 VIRTUAL = 2
-START = -1
-GOAL = -2
+START_CODE = -1
+GOAL_CODE = -2
 #: Every code a paper-encoded matrix may contain.
-CODES = (GOAL, START, FREE, OBSTACLE, VIRTUAL)
+CODES = (GOAL_CODE, START_CODE, FREE, OBSTACLE, VIRTUAL)
+
+#: Names of 0.2, renamed so that a code is not mistaken for the paper's start and goal cells.
+_RENAMED = {"START": "START_CODE", "GOAL": "GOAL_CODE"}
+
+
+def __getattr__(name):
+    new = _RENAMED.get(name)
+    if new is None:
+        raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
+    warn_moved(f"{__name__}.{name}", f"{__name__}.{new}", removal=REMOVAL)
+    return globals()[new]
 
 #: Bytes per cell that loading, inflating and searching a map may need at peak.
 BYTES_PER_CELL = 64
@@ -333,7 +348,7 @@ class Grid:
                 "0 (free), 1 (obstacle), 2 (virtual)"
             )
         ends = {}
-        for code, label in ((START, "start"), (GOAL, "goal")):
+        for code, label in ((START_CODE, "start"), (GOAL_CODE, "goal")):
             cells = np.argwhere(a == code)
             if len(cells) > 1:
                 listed = ", ".join(str(tuple(int(x) for x in rc)) for rc in cells[:4])
@@ -352,9 +367,9 @@ class Grid:
         out[self.virtual] = VIRTUAL
         out[self.occupied] = OBSTACLE
         if self.start is not None:
-            out[self.start] = START
+            out[self.start] = START_CODE
         if self.goal is not None:
-            out[self.goal] = GOAL
+            out[self.goal] = GOAL_CODE
         return out
 
     # ------------------------------------------------------------- derived
@@ -439,7 +454,7 @@ class Grid:
         """Raise :class:`InvalidQueryError` if ``cell`` is outside or on a real obstacle."""
         cell = _as_cell(cell, self.shape, what)
         if cell is None:
-            code = START if what == "start" else GOAL
+            code = START_CODE if what == "start" else GOAL_CODE
             raise InvalidQueryError(f"no {what} given and the grid has none (code {code})")
         if self.occupied[cell]:
             raise InvalidQueryError(f"{what} {cell} is on a real obstacle")

@@ -1,5 +1,5 @@
 """The paper's environment, its queries and the tables behind its figures."""
-from . import environment, paper
+from . import environment
 from .environment import (
     GAPS as GAPS,
 )
@@ -73,7 +73,6 @@ __all__ = [
     "layer_table",
     "not_searched",
     "numbers_table",
-    "paper",
     "paper_env_text",
     "paper_environment",
     "paper_grid",

@@ -285,7 +285,7 @@ class Planner:
 
 
 def _refuse_method(func):
-    """``astar(method="astar")`` warns (the option goes in 0.4.0); another method names shortest_path."""
+    """A ``method="astar"`` given to astar warns (refused from 0.4.0); another method names shortest_path."""
 
     @functools.wraps(func)
     def wrapper(*args, **kwargs):
@@ -294,9 +294,9 @@ def _refuse_method(func):
             if method != "astar":
                 raise InvalidOptionError(
                     f"sn.astar always runs A* and takes no method (got method={method!r}); "
-                    f"call sn.shortest_path(grid, method={method!r}) or sn.Planner(grid, method={method!r}) "
-                    "to choose the algorithm")
-            warn_moved("astar(method='astar')", "astar(grid) (it always runs A*)", removal=REMOVAL)
+                    "call sn.shortest_path or sn.Planner with that method to choose the algorithm")
+            warn_moved("the method= option of safenav.astar", "safenav.astar without it (it always runs A*)",
+                       removal=REMOVAL)
         return func(*args, **kwargs)
 
     return wrapper

@@ -1,7 +1,7 @@
 """The random-map study: one map's draw, settings and rows (maps), the sweep over many maps (run),
 paired statistics and the verdict (stats), and its figures (plots).
 """
-from . import maps, plots, run, stats, study
+from . import maps, plots, run, stats
 from .maps import (
     COLUMNS as COLUMNS,
 )
@@ -128,7 +128,6 @@ __all__ = [
     "sensitivity_table",
     "settings",
     "stats",
-    "study",
     "study_key",
     "summarize",
     "sweep",

@@ -18,7 +18,7 @@ Examples
 --------
 >>> import safenav as sn
 >>> from safenav.study import plots as study_plots
->>> df = sn.sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(1.5,), soft=(1.0,), n_samples=8,
+>>> df = sn.study.sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(1.5,), soft=(1.0,), n_samples=8,
 ...               progress=False, executor="serial")
 >>> fig = study_plots.plot_success(df)
 >>> len(fig.axes)

@@ -1,7 +1,7 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import animation, checks, stepwise, teaching
+from . import animation, checks, stepwise
 from .animation import (
     CLOSED as CLOSED,
 )
@@ -189,7 +189,6 @@ __all__ = [
     "save_animation",
     "search_history",
     "stepwise",
-    "teaching",
     "tradeoff_table",
     "true_remaining_cost",
 ]
