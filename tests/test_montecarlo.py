@@ -4,8 +4,9 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.safety.montecarlo import normals_needed, pairwise_sum, path_statistics
-from safenav.safety.robot import CONTACT_TOL, noisy_polyline_clearances, polyline_body_clearance
+from safenav.safety._geometry import noisy_polyline_clearances, pairwise_sum, polyline_body_clearance
+from safenav.safety.montecarlo import normals_needed, path_statistics
+from safenav.safety.robot import CONTACT_TOL
 
 
 def test_pairwise_sum_is_numpys_summation():
@@ -91,7 +92,7 @@ def test_path_statistics_edge_cases():
 @pytest.mark.parametrize("seed", range(4))
 def test_noisy_copies_equal_a_scan_of_every_square(seed):
     """The segment and square skips of the Monte Carlo kernel change no value (compared exactly)."""
-    from safenav.safety.montecarlo import noisy_sorted_clearances, polyline_clearance, segment_clearances, unit_normals
+    from safenav.safety._geometry import noisy_sorted_clearances, polyline_clearance, segment_clearances, unit_normals
 
     grid = sn.random_map((30, 30), density=0.3, seed=seed)
     rng = np.random.default_rng(seed)
@@ -119,7 +120,7 @@ def test_noisy_copies_equal_a_scan_of_every_square(seed):
 
 
 def test_stable_argsort_is_numpys_stable_order():
-    from safenav.safety.montecarlo import stable_argsort
+    from safenav.safety._geometry import stable_argsort
 
     rng = np.random.default_rng(5)
     for n in [*list(range(0, 70)), 127, 128, 129, 1000]:

@@ -6,15 +6,13 @@ import numpy as np
 import pytest
 
 import safenav as sn
-from safenav.safety.montecarlo import polyline_clearance, segment_square_distance
-from safenav.safety.robot import (
-    CONTACT_TOL,
-    body_clearance,
-    noisy_clearances,
+from safenav.safety._geometry import (
     noisy_polyline_clearances,
     polyline_body_clearance,
-    wilson_interval,
+    polyline_clearance,
+    segment_square_distance,
 )
+from safenav.safety.robot import CONTACT_TOL, body_clearance, noisy_clearances, wilson_interval
 
 
 def _box_point_dist(px, py, cx, cy):
@@ -204,3 +202,14 @@ def test_noisy_clearances_skip_is_exact():
     plan = sn.astar(g, s, t)
     dv = sn.obstacle_distance(g, metric="euclidean")[plan.path[:, 0], plan.path[:, 1]]
     assert polyline_body_clearance(g.occupied, plan.path, dv) == body_clearance(g, plan.path)
+
+
+def test_internals_of_0_2_warn_from_their_old_modules():
+    from safenav.safety import _geometry, montecarlo, robot
+
+    with pytest.warns(FutureWarning, match=r"robot\.polyline_body_clearance .*0\.4\.0"):
+        assert robot.polyline_body_clearance is _geometry.polyline_body_clearance
+    with pytest.warns(FutureWarning, match=r"montecarlo\.stable_argsort .*0\.4\.0"):
+        assert montecarlo.stable_argsort is _geometry.stable_argsort
+    with pytest.raises(AttributeError):
+        montecarlo.no_such_kernel  # noqa: B018

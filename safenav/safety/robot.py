@@ -48,8 +48,9 @@ from .._shared.deprecation import REMOVAL, deprecate_parameter, warn_moved
 from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
+from . import _geometry
+from ._geometry import polyline_clearance
 from .metrics import as_path
-from .montecarlo import noisy_sorted_clearances, polyline_clearance, segment_clearances
 
 __all__ = [
     "CONTACT_TOL",
@@ -61,10 +62,19 @@ __all__ = [
     "collides",
     "collision_probability",
     "noisy_clearances",
-    "noisy_polyline_clearances",
-    "polyline_body_clearance",
     "wilson_interval",
 ]
+
+#: Unvalidated inner-loop helpers 0.2 exported from this module (now in the private ``_geometry``).
+_PRIVATE_NOW = ("noisy_polyline_clearances", "polyline_body_clearance")
+
+
+def __getattr__(name):
+    if name in _PRIVATE_NOW:
+        warn_moved(f"{__name__}.{name} (an unvalidated internal)",
+                   f"{__name__}.{name.replace('polyline_', '')} (validated)", removal=REMOVAL)
+        return getattr(_geometry, name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
 #: Contact tolerance in cells: a body gap (clearance minus radius) ``<= CONTACT_TOL`` is a collision.
 CONTACT_TOL = 1e-9
@@ -190,7 +200,7 @@ def body_clearance(grid, path, *, distance=None):
 
         distance = obstacle_distance(grid, metric="euclidean")
     # point-to-square <= centre-to-centre - 0.5: an exact cap for the window
-    return polyline_body_clearance(occ, p, distance[p[:, 0], p[:, 1]])
+    return _geometry.polyline_body_clearance(occ, p, distance[p[:, 0], p[:, 1]])
 
 
 def collides(grid, path, robot=None, *, radius_m=None, radius_cells=None):
@@ -268,54 +278,6 @@ def wilson_interval(successes, n, *, z=1.959963984540054):
     return lo, hi
 
 
-def polyline_body_clearance(occupied, path, centre_distance):
-    """:func:`body_clearance` without validation, for inner loops.
-
-    Parameters
-    ----------
-    occupied : ndarray of bool
-        ``grid.occupied``.
-    path : ndarray of int, shape (n, 2)
-        A valid path on that grid (not checked).
-    centre_distance : ndarray of float, shape (n,)
-        Euclidean centre distance of each path cell to the nearest obstacle
-        cell (``obstacle_distance(grid, metric="euclidean")[path.T]``).
-
-    Returns
-    -------
-    float
-        As :func:`body_clearance` (0.0 when the path touches an obstacle).
-    """
-    reach = float(np.min(centre_distance)) - 0.5 + 1e-6
-    if reach <= 0:
-        return 0.0
-    xs = path[:, 0].astype(np.float64)
-    ys = path[:, 1].astype(np.float64)
-    return float(min(polyline_clearance(xs, ys, occupied, reach, 0.0), reach))
-
-
-def noisy_polyline_clearances(occupied, path, offsets, reach, stop=0.0):
-    """Body clearances of noisy copies of ``path``, without validation.
-
-    ``offsets`` (shape ``(m, n - 2)``, cells) moves each interior vertex of
-    copy ``i`` sideways (perpendicular to the direction from the previous to
-    the next vertex) by ``offsets[i]``.  A value is exact when it lies in
-    ``[stop, reach)``; values at or above ``reach`` read ``reach``, values
-    below ``stop`` are some value below ``stop``.  See
-    :func:`noisy_clearances` for the validated version.
-    """
-    xs = path[:, 0].astype(np.float64)
-    ys = path[:, 1].astype(np.float64)
-    offsets = np.ascontiguousarray(offsets, dtype=np.float64)
-    if len(xs) < 2:  # one cell: no vertex to move, every copy is the path itself
-        d = min(polyline_clearance(xs, ys, occupied, float(reach), float(stop)), float(reach))
-        return np.full(offsets.shape[0], d)
-    cap = float(reach) + (float(np.abs(offsets).max()) if offsets.size else 0.0)
-    seg = segment_clearances(xs, ys, occupied, cap)
-    order = np.argsort(seg, kind="stable")
-    return noisy_sorted_clearances(xs, ys, seg, order, offsets, occupied, float(reach), float(stop))
-
-
 def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0):
     """Body clearances of ``n_samples`` noisy copies of ``path``.
 
@@ -330,7 +292,7 @@ def noisy_clearances(grid, path, sigma_cells, n_samples, rng, reach, stop=0.0):
     z = rng.standard_normal((int(n_samples), max(len(p) - 2, 0)))
     if not grid.occupied.any():
         return np.full(int(n_samples), float(reach))
-    return noisy_polyline_clearances(grid.occupied, p, z * float(sigma_cells), reach, stop)
+    return _geometry.noisy_polyline_clearances(grid.occupied, p, z * float(sigma_cells), reach, stop)
 
 
 @dataclass(frozen=True)
