@@ -177,13 +177,9 @@ def new_figure(width=3.5, height=3.0, **subplots):
 
 
 def _as_path(p):
-    path = getattr(p, "path", p)
-    a = np.asarray(path)
-    if a.size == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    if a.ndim != 2 or a.shape[1] != 2:
-        raise ValueError(f"a path must be an (n, 2) array of (row, col) cells, got shape {a.shape}")
-    return a
+    from .safety.metrics import as_path  # the one path check (InvalidQueryError naming the shape)
+
+    return as_path(p)
 
 
 def _cell_image(grid, show_virtual):

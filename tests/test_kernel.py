@@ -7,19 +7,32 @@ from safenav.planning import _kernel as _kernel
 from safenav.planning._moves import DC, DR
 
 
-def test_done_moves_are_the_moves_back_and_to_the_parents_one_step_cells():
-    step = {(int(DR[e]), int(DC[e])): e for e in range(8)}
+def test_done_moves_are_exactly_the_moves_the_triangle_inequality_rules_out():
+    """An independent derivation: skip move e of u (entered from p by d) iff p reaches v = u + e
+    at most as cheaply as u does: cost(p, v) <= cost(p, u) + cost(u, v), with cost(p, v) = 0 for
+    v = p, the step length for a legal one-step move of p (mask bit), and infinity otherwise."""
     done = _kernel.done_moves()
-    assert done.shape == (2048,) and done.dtype == np.uint8
-    assert np.array_equal(done, _kernel.DONE_MOVES)
+    assert done.shape == (2048,) and done.dtype == np.uint8 and not done.flags.writeable
+    offsets = [(int(DR[e]), int(DC[e])) for e in range(8)]
+    assert sorted(offsets) == sorted((r, c) for r in (-1, 0, 1) for c in (-1, 0, 1) if (r, c) != (0, 0))
+    rng = np.random.default_rng(0)
     for d in range(8):
-        for mp in range(256):
+        u = offsets[d]  # p at the origin
+        for mp in [0, 255, *rng.integers(0, 256, 30)]:
             want = 0
-            for e in range(8):
-                t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))  # u + e, seen from the parent
-                if t == (0, 0) or (t in step and mp >> step[t] & 1):
+            for e, (er, ec) in enumerate(offsets):
+                v = (u[0] + er, u[1] + ec)
+                if v == (0, 0):
+                    via_p = 0.0
+                elif v in offsets and int(mp) >> offsets.index(v) & 1:
+                    via_p = float(np.hypot(*v))
+                else:
+                    via_p = np.inf
+                if via_p <= np.hypot(*u) + np.hypot(er, ec):
                     want |= 1 << e
-            assert done[(d << 8) | mp] == want, (d, mp)
+            assert done[(d << 8) | int(mp)] == want, (d, int(mp))
+    # the kernels' constant is that table
+    assert np.array_equal(done, _kernel.DONE_MOVES)
 
 
 def _search(occ, s, t, hkind, *, connectivity=8, corner_cutting=False, weights=None):

@@ -40,6 +40,7 @@ from numba import njit, types
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 from numba.extending import overload
 
+from ..errors import MapTooLargeError
 from ._moves import DC, DR, ctz
 from ._openlist import open_init, open_pop, open_push, prefetch
 
@@ -238,7 +239,8 @@ def fixed_point_units(n_cells, span):
             break
         q, p = q2, p2
     if q < 1000:
-        raise ValueError("map too large for the fixed-point search")
+        raise MapTooLargeError(f"a map of {int(n_cells)} cells (span {int(span)}) is too large for the "
+                               "fixed-point search: its costs would overflow 62 bits")
     return q, p
 
 
