@@ -38,9 +38,8 @@ def _k_star(g, s, t, **kw):
 
 
 def _disc(g, r):
-    """The virtual cells of a Euclidean disc inflation of radius ``r`` cells."""
-    d = sn.obstacle_distance(g, metric="euclidean")
-    return g.replace(virtual=(d <= r + 1e-9) & ~g.occupied)
+    """A Euclidean disc inflation of radius ``r`` cells (the package's one inflation rule)."""
+    return sn.inflate(g, radius_m=r * g.resolution, metric="euclidean")
 
 
 def test_rings_agree_with_astar_for_every_k_on_200_maps():
@@ -94,34 +93,56 @@ def test_units_edge_cases_and_values():
     assert max_safe_inflation(wall, (0, 0), (0, 4)).layers == 2
     with pytest.raises(sn.InvalidQueryError):
         max_safe_inflation(wall, (0, 0), (9, 9))
-    # InvalidGridError until inflation.check_metric (InvalidOptionError) lands
-    with pytest.raises((sn.InvalidGridError, sn.InvalidOptionError), match="metric"):
+    with pytest.raises(sn.InvalidOptionError, match="metric"):
         max_safe_inflation(wall, (0, 0), (0, 4), metric="manhattan")
     with pytest.raises(sn.InvalidOptionError):
         bottleneck_value(wall, (0, 0), (0, 4), distance=np.zeros((2, 2)))
 
 
+def _brute_force_value(g, s, t, d, corner_cutting):
+    """The bottleneck by search alone: the largest level ``v`` of ``d`` such that A* finds a path
+    when every cell nearer than ``v`` is blocked (binary search: fewer blocked cells never lose a path)."""
+    if s == t:
+        return max(float(d[s]), 0.0)
+    levels = np.unique(d[g.free])
+    levels = levels[levels > 0]
+
+    def has_path(v):
+        blocked = (d < v) & g.free
+        return not blocked[s] and not blocked[t] and \
+            sn.astar(g.replace(virtual=blocked), s, t, corner_cutting=corner_cutting).found
+
+    if g.occupied[s] or g.occupied[t] or not len(levels) or not has_path(levels[0]):
+        return 0.0
+    lo, hi = 0, len(levels) - 1  # has_path(levels[lo]) holds
+    while lo < hi:
+        mid = (lo + hi + 1) // 2
+        lo, hi = (mid, hi) if has_path(levels[mid]) else (lo, mid - 1)
+    return float(levels[lo])
+
+
 @pytest.mark.parametrize("density", [0.1, 0.25, 0.4])
-def test_many_pairs_at_once_give_the_values_of_one_pair_at_a_time(density):
+def test_many_pairs_agree_with_a_brute_force_search_on_random_maps(density):
     from safenav.planning.bottleneck import bottleneck_values
 
     rng = np.random.default_rng(int(density * 100))
     checked = 0
-    for seed in range(40):
-        g = sn.maps.generators.random_map(seed=seed, density=density)
+    for seed in range(25):
+        g = sn.random_map((20, 20), seed=seed, density=density, border=bool(seed % 2))
         free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
         blocked = [tuple(int(x) for x in c) for c in np.argwhere(g.occupied)]
-        pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), (6, 2))]
+        pairs = [(free[i], free[j]) for i, j in rng.integers(0, len(free), (5, 2))]
         pairs += [(free[0], free[0]), (blocked[0], free[1])]  # start == goal; a start on an obstacle
         for metric in ("chebyshev", "euclidean"):
             d = sn.obstacle_distance(g, metric=metric)
             for cc in (False, True):
-                want = [bottleneck_value(g, s, t, metric=metric, corner_cutting=cc, distance=d)
-                        for s, t in pairs]
+                want = [_brute_force_value(g, s, t, d, cc) for s, t in pairs]
                 got = bottleneck_values(g, pairs, metric=metric, corner_cutting=cc, distance=d)
-                assert got.tolist() == want
+                assert got.tolist() == want, (seed, metric, cc)
+                one = [bottleneck_value(g, s, t, metric=metric, corner_cutting=cc, distance=d) for s, t in pairs]
+                assert one == want
                 checked += len(pairs)
-    assert checked == 40 * 8 * 4
+    assert checked == 25 * 7 * 4
 
 
 def test_many_pairs_edge_cases():

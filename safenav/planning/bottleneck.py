@@ -34,7 +34,6 @@ A corridor two cells wide between walls: one ring closes it.
 
 import math
 from dataclasses import dataclass
-from heapq import heappop, heappush
 
 import numpy as np
 from numba import njit
@@ -102,39 +101,6 @@ class RadiusLimit:
     message: str
 
 
-@njit(cache=True, nogil=True)
-def _widest(dist, cols_p, start, goal, corner_cutting):
-    """Maximin value from ``start`` to ``goal`` on the padded flat ``dist`` (border 0)."""
-    n = dist.shape[0]
-    best = np.full(n, -1.0)
-    done = np.zeros(n, np.bool_)
-    dr, dc = DR, DC  # the planner's moves (safenav.planning._moves), frozen into the compiled code
-    best[start] = dist[start]
-    heap = [(-dist[start], start)]
-    while len(heap) > 0:
-        item = heappop(heap)
-        u = item[1]
-        if done[u]:
-            continue
-        done[u] = True
-        bu = best[u]
-        if u == goal or bu <= 0.0:
-            break
-        for d in range(8):
-            v = u + dr[d] * cols_p + dc[d]
-            if done[v]:
-                continue
-            b = min(bu, dist[v])
-            if d >= 4 and not corner_cutting:
-                a1 = u + dr[d] * cols_p
-                a2 = u + dc[d]
-                b = min(b, min(dist[a1], dist[a2]))
-            if b > best[v]:
-                best[v] = b
-                heappush(heap, (-b, v))
-    return max(best[goal], 0.0)
-
-
 def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=False, distance=None):
     """The largest ``t`` such that some path has every cell at distance >= ``t``.
 
@@ -157,6 +123,20 @@ def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=Fa
         In cells; ``0.0`` when start and goal are not connected through free
         cells (or one is on an obstacle), ``inf`` when the grid has no
         obstacle.
+
+    Notes
+    -----
+    One query of :func:`bottleneck_values` (one implementation: the
+    widest-first union-find pass).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[0, 0, 0, 0, 0, 0, 0],
+    ...                         [0, 0, 0, 1, 0, 0, 0],
+    ...                         [0, 0, 0, 0, 0, 0, 0]])
+    >>> bottleneck_value(g, (1, 0), (1, 6))
+    1.0
     """
     require_grid(grid)
     check_metric(metric)
@@ -164,19 +144,7 @@ def bottleneck_value(grid, start, goal, *, metric="chebyshev", corner_cutting=Fa
     goal = grid.cell(goal, "goal")
     if start is None or goal is None:
         raise InvalidQueryError("give both a start and a goal")
-    if distance is None:
-        distance = obstacle_distance(grid, metric=metric)
-    elif np.shape(distance) != grid.shape:
-        raise InvalidOptionError(f"distance has shape {np.shape(distance)}, the grid has {grid.shape}")
-    if not grid.occupied.any():
-        return math.inf  # everything is free: no inflation ever blocks
-    rows, cols = grid.shape
-    dp = np.zeros((rows + 2, cols + 2))
-    dp[1:-1, 1:-1] = distance
-    cols_p = cols + 2
-    s = (start[0] + 1) * cols_p + start[1] + 1
-    t = (goal[0] + 1) * cols_p + goal[1] + 1
-    return float(_widest(dp.ravel(), cols_p, s, t, bool(corner_cutting)))
+    return float(_values(grid, [(start, goal)], metric, corner_cutting, distance)[0])
 
 
 def max_safe_inflation(grid, start, goal, *, metric="chebyshev", corner_cutting=False, distance=None):
@@ -366,6 +334,11 @@ def bottleneck_values(grid, pairs, *, metric="chebyshev", corner_cutting=False, 
         if start is None or goal is None:
             raise InvalidQueryError(f"pairs[{i}]: give both a start and a goal")
         cells.append((start, goal))
+    return _values(grid, cells, metric, corner_cutting, distance)
+
+
+def _values(grid, cells, metric, corner_cutting, distance):
+    """The widest-first union-find pass over validated ``(start, goal)`` cells."""
     if distance is None:
         distance = obstacle_distance(grid, metric=metric)
     elif np.shape(distance) != grid.shape:
