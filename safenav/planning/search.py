@@ -59,7 +59,7 @@ from .plan import PAPER_COST_SCALE, Plan
 
 __all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
 
-#: Heuristics accepted by :class:`Planner`.
+#: Heuristics accepted by :class:`Planner`, :func:`astar` and the teaching step-through (one table).
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
 #: Search methods accepted by :class:`Planner`.
 METHODS = ("auto", "astar", "jps")

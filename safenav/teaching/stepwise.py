@@ -53,6 +53,7 @@ import numpy as np
 
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
+from ..planning.search import HEURISTICS
 
 __all__ = [
     "DIAG",
@@ -75,8 +76,7 @@ NEIGHBOURS = ((-1, 0), (-1, 1), (0, 1), (1, 1), (1, 0), (1, -1), (0, -1), (-1, -
 UNIT = 627013566048
 #: Exact integer cost of a diagonal step (``p``: ``|p - q sqrt 2| < 1 / (2 sqrt 2 q)``).
 DIAG = 886731088897
-#: Named heuristics :class:`PaperSearch` accepts (a callable is accepted too).
-HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
+# HEURISTICS (the names PaperSearch accepts; a callable is accepted too) is the planner's one table.
 _SCALE = 10.0  # the paper's costs are ten times the distances, Eqs. (3) and (4)
 _R2 = _SCALE * math.sqrt(2.0)
 

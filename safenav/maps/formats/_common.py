@@ -19,7 +19,7 @@ from ...errors import (
     MapFormatError,
     MapTooLargeError,
 )
-from ..grid import Grid, check_size
+from ..grid import Grid, check_size, require_grid
 
 __all__ = [
     "MAX_CELLS",
@@ -167,10 +167,8 @@ def from_codes(path, codes, **kw):
         raise MapFormatError(path, str(exc)) from exc
 
 
-def check_grid(grid):
-    """Raise :class:`TypeError` unless ``grid`` is a :class:`Grid`."""
-    if not isinstance(grid, Grid):
-        raise TypeError(f"expected a safenav.Grid, got {type(grid).__name__}")
+#: The package's one grid check (:func:`safenav.maps.grid.require_grid`), under the name the writers use.
+check_grid = require_grid
 
 
 def check_virtual(grid, path, virtual, fmt):
