@@ -32,9 +32,7 @@ __all__ = [
     "CommandLineError",
     "build_parser",
     "cli_words",
-    "inflate_radius_m",
     "main",
-    "safe_layers",
     "write_figures",
 ]
 
@@ -255,26 +253,6 @@ def cli_words(message):
     return message
 
 
-# ------------------------------------------------ calls that change at merge
-def inflate_radius_m(grid, radius_m):
-    """Euclidean inflation by ``radius_m`` metres (``sn.inflate(grid, radius_m=...)``)."""
-    import safenav as sn
-
-    return sn.inflate(grid, radius_m=radius_m, metric="euclidean")
-
-
-def safe_layers(grid, start, goal):
-    """The largest ring count ``k`` that still leaves a path (``sn.max_safe_inflation``).
-
-    Returns an int, ``None`` when even ``k = 0`` leaves no path, or
-    ``math.inf`` on a map without obstacles (:class:`safenav.InflationLimit`'s
-    ``layers``).
-    """
-    import safenav as sn
-
-    return sn.max_safe_inflation(grid, start, goal).layers
-
-
 def write_figures(directory=None, **options):
     """``safenav.figures.write_all(directory, **options)``, options left at ``None`` not passed."""
     from safenav.figures import write_all
@@ -357,7 +335,7 @@ def _no_path_text(a, grid, start, goal, inflated):
             return "no path, even without virtual obstacles: the real obstacles separate start and goal"
         return (f"no path: the Euclidean inflation of {a.radius_m:g} m closes every way from start to "
                 f"goal; any --radius-m below {crit:.4g} leaves one (--layers 0: none)")
-    k = safe_layers(grid, start, goal)
+    k = sn.max_safe_inflation(grid, start, goal).layers
     if k is None:
         return "no path, even without virtual obstacles: the real obstacles separate start and goal"
     verb = "closes" if a.layers == 1 else "close"
@@ -413,7 +391,7 @@ def _plan(a, say):
     goal = grid.check_endpoint(a.goal if a.goal is not None else grid.goal, "goal")
     grid = grid.with_endpoints(start, goal)
     if a.radius_m is not None:
-        inflated = inflate_radius_m(grid, a.radius_m)
+        inflated = sn.inflate(grid, radius_m=a.radius_m, metric="euclidean")
     else:
         inflated = sn.inflate(grid, layers=a.layers)
     plan = sn.shortest_path(inflated, start, goal, method=a.method, on_virtual=a.on_virtual)

@@ -2,7 +2,6 @@
 
 import csv
 import json
-import math
 import shutil
 import subprocess
 import sys
@@ -187,7 +186,7 @@ def test_no_path_says_the_rings_closed_it_and_which_k_opens_it(capsys, tmp_path,
     grid = sn.load_map(path)
     assert sn.astar(sn.inflate(grid, layers=opens)).found          # the k the message names opens it
     assert not sn.astar(sn.inflate(grid, layers=opens + 1)).found  # and it is the largest
-    assert cli.safe_layers(grid, grid.start, grid.goal) == opens
+    assert sn.max_safe_inflation(grid, grid.start, grid.goal).layers == opens
     code, out, err = run(capsys, "plan", path, "--layers", layers, "--no-figure")
     ring = "ring of virtual obstacles closes" if layers == 1 else "rings of virtual obstacles close"
     assert code == 1 and err == ""
@@ -198,7 +197,7 @@ def test_no_path_says_the_rings_closed_it_and_which_k_opens_it(capsys, tmp_path,
 def test_no_path_without_rings_blames_the_walls(capsys, tmp_path):
     path = wall_map(tmp_path, door=set())
     grid = sn.load_map(path)
-    assert cli.safe_layers(grid, grid.start, grid.goal) is None
+    assert sn.max_safe_inflation(grid, grid.start, grid.goal).layers is None
     code, out, _ = run(capsys, "plan", path, "--layers", 1, "--no-figure")
     assert code == 1 and "no path, even without virtual obstacles" in out
     code, out, _ = run(capsys, "plan", path, "--layers", 0, "--no-figure")
@@ -215,20 +214,9 @@ def test_no_path_with_a_radius_names_the_critical_radius(capsys, tmp_path):
     assert code == 0 and "path of" in out
 
 
-def test_safe_layers_is_the_library_limit():
-    corridor = sn.Grid.from_codes([[1, 1, 1, 1, 1], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0],
-                                   [0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
-    assert cli.safe_layers(corridor, (2, 0), (2, 4)) == 1       # two rings close the 3-row corridor
-    walled = sn.Grid.from_codes([[0, 1, 0]])
-    assert cli.safe_layers(walled, (0, 0), (0, 2)) is None       # no path even without rings
-    assert cli.safe_layers(sn.Grid.from_codes([[0, 0, 0]]), (0, 0), (0, 2)) == math.inf
-
-
-def test_inflate_radius_m_matches_the_library(monkeypatch):
-    grid = sn.load_map(PAPER)
-    ours = cli.inflate_radius_m(grid, 0.25)
-    assert ours == sn.inflate(grid, radius_m=0.25, metric="euclidean")
-    assert ours.virtual.sum() > sn.inflate(grid, layers=1).virtual.sum()
+def test_merge_scaffolding_is_gone():
+    # the command line calls sn.max_safe_inflation and sn.inflate itself: one implementation each
+    assert not hasattr(cli, "safe_layers") and not hasattr(cli, "inflate_radius_m")
 
 
 # --------------------------------------------------------------- results
