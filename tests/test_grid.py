@@ -48,6 +48,12 @@ def test_bad_codes(codes, fragment):
     assert isinstance(err.value, ValueError) and isinstance(err.value, sn.SafenavError)
 
 
+@pytest.mark.parametrize("resolution", [True, np.bool_(False), None, [0.1]])
+def test_resolution_of_the_wrong_type_is_a_type_error(resolution):
+    with pytest.raises(TypeError, match="resolution"):
+        sn.Grid(np.zeros((2, 2), bool), resolution=resolution)
+
+
 @pytest.mark.parametrize(("kwargs", "fragment"), [
     (dict(resolution=0), "resolution"),
     (dict(resolution=float("nan")), "resolution"),
@@ -55,7 +61,6 @@ def test_bad_codes(codes, fragment):
     (dict(resolution=1e-320), "resolution"),
     (dict(resolution=1e10), "resolution"),
     (dict(resolution=10**400), "resolution"),
-    (dict(resolution=True), "resolution"),
     (dict(occupancy=[[0, 101], [0, 0]]), "occupancy"),
     (dict(occupancy=[[0, 0]]), "shape"),
     (dict(occupancy=[[0.5, 0], [0, 0]]), "integers"),

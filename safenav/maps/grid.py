@@ -65,6 +65,8 @@ RESOLUTION_RANGE = (1e-9, 1e9)
 def check_resolution(resolution, what="resolution"):
     """``resolution`` as a float in :data:`RESOLUTION_RANGE`, else :class:`InvalidGridError`.
 
+    A bool or a non-numeric object (not a string) is a :class:`TypeError`.
+
     The loaders and the :class:`Grid` constructor apply the same rule.
 
     Examples
@@ -77,10 +79,12 @@ def check_resolution(resolution, what="resolution"):
     safenav.errors.InvalidGridError: resolution must be a number of metres per cell in [...], got 1e-320
     """
     if isinstance(resolution, (bool, np.bool_)):
-        raise InvalidGridError(f"{what} must be a number of metres per cell, got {resolution!r}")
+        raise TypeError(f"{what} must be a number of metres per cell, got {resolution!r}")
     try:
         res = float(resolution)
-    except (TypeError, ValueError, OverflowError):
+    except TypeError:
+        raise TypeError(f"{what} must be a number of metres per cell, got {type(resolution).__name__}") from None
+    except (ValueError, OverflowError):
         shown = repr(resolution) if len(repr(resolution)) <= 60 else type(resolution).__name__
         raise InvalidGridError(f"{what} must be a number of metres per cell, got {shown}") from None
     lo, hi = RESOLUTION_RANGE

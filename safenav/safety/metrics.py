@@ -11,7 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from ..errors import InvalidGridError, InvalidQueryError
+from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
 from ..maps.inflation import obstacle_distance
 
@@ -176,6 +176,6 @@ def clearance(grid, path, *, distance=None):
     if distance is None:
         distance = obstacle_distance(grid, metric="euclidean")
     elif distance.shape != grid.shape:
-        raise InvalidGridError(f"distance field has shape {distance.shape}, grid has {grid.shape}")
+        raise InvalidOptionError(f"distance has shape {distance.shape}, the grid has {grid.shape}")
     vals = distance[p[:, 0], p[:, 1]].astype(np.float64) if len(p) else np.zeros(0)
     return Clearance(values=vals, resolution=grid.resolution)
