@@ -17,26 +17,72 @@ __all__ = [
 
 
 class SafenavError(ValueError):
-    """Base class of every error safenav raises on bad input."""
+    """Base class of every error safenav raises on bad input.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> try:
+    ...     sn.random_map((2, 2))
+    ... except sn.SafenavError as err:
+    ...     print(type(err).__name__, isinstance(err, ValueError))
+    InvalidOptionError True
+    """
 
 
 class InvalidGridError(SafenavError):
-    """An array or a grid parameter (shape, codes, resolution) is not a valid grid."""
+    """An array or a grid parameter (shape, codes, resolution) is not a valid grid.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> sn.Grid.from_codes([[0, 7]])
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidGridError: ...
+    """
 
 
 class InvalidOptionError(SafenavError):
     """A keyword option has a value outside what it accepts (a method name, a count, a seed).
 
     A value of the wrong *type* raises :class:`TypeError` instead.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> sn.astar(sn.Grid.from_codes([[-1, 0, -2]]), heuristic="l2")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: heuristic must be one of (...), got 'l2'
     """
 
 
 class InvalidQueryError(SafenavError):
-    """A start or goal is outside the grid, on an obstacle or on a virtual cell."""
+    """A start or goal is outside the grid, on an obstacle or on a virtual cell.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> sn.astar(sn.Grid.from_codes([[0, 1, 0]]), (0, 0), (0, 5))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidQueryError: goal (0, 5) is outside the grid...
+    """
 
 
 class MapTooLargeError(SafenavError):
-    """A map would need more memory than this machine can give."""
+    """A map would need more memory than this machine can give.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> import safenav as sn
+    >>> sn.Grid(np.zeros((1, 1), bool)).shape    # a small map is fine; a huge one raises this
+    (1, 1)
+    >>> issubclass(sn.MapTooLargeError, sn.SafenavError)
+    True
+    """
 
 
 class MapFormatError(SafenavError):
@@ -50,6 +96,14 @@ class MapFormatError(SafenavError):
         What was wrong and what was expected.
     line : int, optional
         1-based line number in the file, where it applies.
+
+    Examples
+    --------
+    >>> err = MapFormatError("room.map", "expected 'type octile'", line=1)
+    >>> print(err)
+    room.map, line 1: expected 'type octile'
+    >>> err.path, err.line, err.reason
+    ('room.map', 1, "expected 'type octile'")
     """
 
     def __init__(self, path, message, *, line=None):

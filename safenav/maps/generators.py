@@ -196,6 +196,13 @@ def free_region(grid):
     labels : ndarray of int32
         ``0`` on blocked cells, ``1..n`` on free regions.
     n : int
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> labels, n = free_region(sn.Grid.from_codes([[0, 1, 0], [0, 1, 0]]))
+    >>> n, labels.tolist()
+    (2, [[1, 0, 2], [1, 0, 2]])
     """
     labels, n = ndimage.label(grid.free)
     return labels.astype(np.int32), int(n)

@@ -119,7 +119,13 @@ def paper_environment():
 
 
 def paper_env_text():
-    """The text of ``data/paper_env.txt``: the header and one row of codes per line."""
+    """The text of ``data/paper_env.txt``: the header and one row of codes per line.
+
+    Examples
+    --------
+    >>> paper_env_text().splitlines()[0]
+    '# safenav paper-style indoor environment (Figs. 4-9): 50 x 5...'
+    """
     rows = [" ".join(f"{v:2d}" for v in row) for row in paper_environment().codes().tolist()]
     return _HEADER + "\n".join(rows) + "\n"
 
@@ -207,14 +213,29 @@ def path_numbers(grid, plan, *, label, layers, distance=None, body=False):
 
 
 def numbers_table(rows):
-    """Rows of :func:`path_numbers` as a :class:`pandas.DataFrame` indexed by ``panel``."""
+    """Rows of :func:`path_numbers` as a :class:`pandas.DataFrame` indexed by ``panel``.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = paper_grid()
+    >>> numbers_table([path_numbers(g, sn.astar(g), label="classical", layers=0)]).index.tolist()
+    ['classical']
+    """
     import pandas as pd
 
     return pd.DataFrame(rows).set_index("panel")
 
 
 def plan_with_rings(grid, layers, **options):
-    """:func:`safenav.astar` (the paper's A*) on ``grid`` with ``layers`` rings of virtual obstacles."""
+    """:func:`safenav.astar` (the paper's A*) on ``grid`` with ``layers`` rings of virtual obstacles.
+
+    Examples
+    --------
+    >>> p = plan_with_rings(paper_grid(), 1)
+    >>> p.found, p.method, round(p.length, 3)
+    (True, 'astar', 44.799)
+    """
     return astar(inflate(grid, layers=layers), **options)
 
 
@@ -299,7 +320,13 @@ def best_clearance(grid, length=None):
 
 
 def not_searched(label, layers):
-    """The row of :func:`path_numbers` for a start or goal inside the rings."""
+    """The row of :func:`path_numbers` for a start or goal inside the rings.
+
+    Examples
+    --------
+    >>> not_searched("k=6", 6)["gap"]
+    'start/goal inside rings'
+    """
     return {"panel": label, "layers": layers, "found": False, "length": math.inf,
             "length_m": math.inf, "clear_min": math.nan, "clear_min_m": math.nan,
             "clear_mean": math.nan, "clear_mean_m": math.nan, "adjacent": 0, "expanded": 0,

@@ -71,6 +71,15 @@ class InflationLimit:
         ``0``); ``None`` when no number of rings ever closes the query.
     message : str
         One sentence saying the above.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> corridor = sn.Grid.from_codes([[1, 1, 1, 1, 1], [0, 0, 0, 0, 0], [0, 0, 0, 0, 0],
+    ...                                [0, 0, 0, 0, 0], [1, 1, 1, 1, 1]])
+    >>> lim = sn.max_safe_inflation(corridor, (2, 0), (2, 4))
+    >>> lim.layers, lim.closes_at
+    (1, 2)
     """
 
     layers: object
@@ -94,6 +103,14 @@ class RadiusLimit:
         The same in cells.
     message : str
         One sentence saying the above.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[1, 0, 0, 0, 1]], resolution=0.5)
+    >>> lim = sn.max_safe_radius(g, (0, 1), (0, 3))
+    >>> lim.radius_m, lim.radius_cells
+    (0.5, 1.0)
     """
 
     radius_m: object

@@ -66,6 +66,13 @@ class Plan:
     escaped : int
         Virtual cells the path crosses at its ends under
         ``on_virtual="escape"`` (0 otherwise).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> plan = sn.astar(sn.Grid.from_codes([[-1, 0, -2]], resolution=0.5))
+    >>> plan.found, plan.path.tolist(), plan.length, plan.length_m, plan.reason
+    (True, [[0, 0], [0, 1], [0, 2]], 2.0, 1.0, 'found')
     """
 
     found: bool

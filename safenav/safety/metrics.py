@@ -107,6 +107,14 @@ class Clearance:
         Per path cell, in cells (``inf`` on a map without obstacles).
     resolution : float
         Metres per cell.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[0, 0, 0], [1, 1, 1]], resolution=0.1)
+    >>> c = sn.clearance(g, [(0, 0), (0, 1), (0, 2)])
+    >>> c.values.tolist(), c.min, round(c.min_m, 3)
+    ([1.0, 1.0, 1.0], 1.0, 0.1)
     """
 
     values: np.ndarray

@@ -313,6 +313,15 @@ class CollisionEstimate:
         The robot radius and the lateral noise, in cells.
     message : str
         One sentence saying the above.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[0, 0, 0], [1, 1, 1]])
+    >>> est = sn.collision_probability(g, [(0, 0), (0, 1), (0, 2)], radius_cells=0.5, sigma_cells=0.0,
+    ...                                n_samples=3, seed=0)
+    >>> est.p, est.hits, est.n
+    (1.0, 3, 3)
     """
 
     p: float
