@@ -20,11 +20,14 @@ with :func:`safenav.plotting.plot_flowchart`.
 import numpy as np
 
 from . import plotting
+from .errors import InvalidOptionError
 from .maps.grid import Grid
 from .maps.inflation import inflate
 from .paper.environment import (
+    GAPS,
     PAPER_FIG2,
     SECOND_QUERY,
+    WALL_COLS,
     best_clearance,
     layer_table,
     numbers_table,
@@ -40,6 +43,7 @@ __all__ = [
     "CLOSED",
     "EARLIER",
     "FIGURES",
+    "PAGE_HEIGHT",
     "SAFE",
     "classical_astar_chart",
     "fig1",
@@ -52,6 +56,7 @@ __all__ = [
     "fig8",
     "fig9",
     "safe_astar_chart",
+    "select",
     "study_figures",
     "write_all",
 ]
@@ -67,11 +72,21 @@ def _scale(width):
     return w, w / plotting.WIDTHS["single"]
 
 
+#: The tallest figure, in inches: a journal page's text height less room for a caption.
+PAGE_HEIGHT = 8.5
+
+
 def _flowchart(nodes, edges, *, extent, width, style, regions=()):
+    """A flow chart ``width`` wide, scaled with it but never taller than :data:`PAGE_HEIGHT`.
+
+    A chart that would be taller keeps the page height and is centred in
+    the width (its type scaled with it), so ``width="double"`` stays on a page.
+    """
     w, f = _scale(width)
+    f = min(f, PAGE_HEIGHT / extent[1])
     with style_context(style):
         return plotting.plot_flowchart(nodes, edges, regions=regions, extent=extent,
-                                       size=(w, extent[1] * f), fontsize=6.5 * f)
+                                       size=(w, extent[1] * f), fontsize=7.0 * f)
 
 
 # ------------------------------------------------------------ flow charts
@@ -88,9 +103,10 @@ def classical_astar_chart():
         "pick": _box(1.3, 2.00, 2.3, 0.5, "$S_k$ = node of Open with the\nsmallest "
                      "$F(n) = G(n) + H(n)$, Eq. (1);\nmove $S_k$ to Closed"),
         "goal": _box(1.3, 1.35, 1.2, 0.45, "$S_k$ = goal?", "decision"),
-        "expand": _box(1.3, 0.50, 2.3, 0.8, "for each of the 8 neighbours $n$ of $S_k$\n"
+        "expand": _box(1.3, 0.52, 2.34, 0.9, "for each of the 8 neighbours $n$ of $S_k$\n"
                        "that is free and not in Closed:\nnot in Open: prev$(n) = S_k$; $G, H, F$"
-                       "\nby Eqs. (2)-(4); put $n$ on Open\nin Open: keep the smaller $G(n)$"),
+                       "\nby Eqs. (2)-(4); put $n$ on Open\nin Open with a smaller $G$: update\n"
+                       "$G(n), F(n)$ and prev$(n) = S_k$"),
         "nopath": _box(2.95, 2.65, 0.75, 0.36, "no path\nexists", "terminal"),
         "back": _box(2.95, 1.35, 0.75, 0.5, "backtrack\nfrom goal\nvia prev$(n)$"),
         "stop": _box(2.95, 0.50, 0.75, 0.22, "Stop", "terminal"),
@@ -102,7 +118,7 @@ def classical_astar_chart():
         {"src": "pick", "dst": "goal"},
         {"src": "goal", "dst": "back", "sides": "rl", "label": "yes"},
         {"src": "goal", "dst": "expand", "label": "no"},
-        {"src": "expand", "dst": "empty", "sides": "ll", "via": [(0.08, 0.50), (0.08, 2.65)]},
+        {"src": "expand", "dst": "empty", "sides": "ll", "via": [(0.08, 0.52), (0.08, 2.65)]},
         {"src": "back", "dst": "stop"},
         {"src": "nopath", "dst": "stop", "sides": "rr", "via": [(3.42, 2.65), (3.42, 0.50)]},
     ]
@@ -161,16 +177,16 @@ def safe_astar_chart():
                     " $\\cup$ virtual list", highlight=True),
         "s5": _box(1.45, 5.44, 1.5, 0.4, "5  goal in Open?", "decision"),
         "sE": _box(1.45, 4.86, 1.5, 0.4, "Open empty?", "decision"),
-        "nop": _box(2.88, 4.86, 0.72, 0.36, "no path\n(not a step\nof the paper)", "terminal"),
+        "nop": _box(2.9, 4.86, 0.84, 0.4, "no path\n(not a step\nof the paper)", "terminal"),
         "s67": _box(1.45, 4.28, 2.3, 0.38, "6-7  $S_k$ = node of Open with the smallest\n"
                     "$F = G + H$; move $S_k$ to Closed"),
         "s8": _box(1.45, 3.7, 1.5, 0.4, "8  $S_k$ = goal?", "decision"),
         "s17": _box(2.95, 3.7, 0.8, 0.42, "17  backtrack\n18  stop", "terminal"),
         "s10": _box(1.45, 2.62, 2.5, 0.86, "10  $Q \\in$ Closed $\\cup$ obstacle\n"
                     "$\\cup$ virtual, or $Q$ diagonal\npast a blocked cell?\n"
-                    "(the paper: corners may be cut)", "decision"),
+                    "(paper: corners may be cut)", "decision"),
         "s14": _box(1.45, 1.9, 1.4, 0.38, "14  $Q \\in$ Open?", "decision"),
-        "s15": _box(0.72, 1.4, 0.95, 0.32, "15  update $F(Q)$\nif $G(Q)$ is lower"),
+        "s15": _box(0.72, 1.4, 1.0, 0.4, "15  if $G(Q)$ is lower:\nupdate $F(Q)$,\nprev$(Q) = S_k$"),
         "s16": _box(2.25, 1.4, 1.3, 0.32, "16  put $Q$ on Open,\nprev$(Q) = S_k$, $F(Q)$"),
         "s11": _box(1.45, 0.98, 0.95, 0.22, "11  $Q = Q + 1$"),
         "s12q": _box(1.45, 0.55, 1.1, 0.36, "12  $Q \\leq 8$?", "decision"),
@@ -243,17 +259,46 @@ SAFE, CLASSICAL, EARLIER = plotting.PATH_STYLES[0], plotting.PATH_STYLES[1], plo
 CLOSED = {**CLASSICAL, "halo": False}
 
 
-def _map_figure(panels, *, width, style, clearance=None, size=(3.5, 3.95), mark_min=False):
-    """``panels``: list of (grid, [plans], [labels], [styles], title); one axes per panel."""
+def _label_gaps(ax, grid):
+    """Write A, B, C on the dividing wall just above each gap (the gap itself stays visible)."""
+    rows = grid.shape[0]
+    x = grid.origin[0] + (WALL_COLS[0] + WALL_COLS[1] + 1) / 2 * grid.resolution
+    for name, (lo, _hi) in GAPS.items():
+        y = grid.origin[1] + (rows - lo + 1.6) * grid.resolution
+        ax.text(x, y, name, ha="center", va="bottom", fontsize=7, fontweight="bold", zorder=6,
+                bbox={"boxstyle": "round,pad=0.12", "facecolor": "white", "edgecolor": "black",
+                      "linewidth": 0.5})
+
+
+def _map_figure(panels, *, width, style, clearance=None, size=(3.5, 3.95), mark_min=False,
+                gaps=True, no_path_at=None):
+    """``panels``: list of (grid, [plans], [labels], [styles], title); one axes per panel.
+
+    Two panels are stacked at single-column width (each map a column wide,
+    legible in print) and side by side at any wider width.
+    """
     w, f = _scale(width)
+    n = len(panels)
+    stacked = n > 1 and w <= plotting.WIDTHS["single"] + 1e-9
+    shape = {"nrows": n, "ncols": 1} if stacked else {"nrows": 1, "ncols": n}
+    height = size[1] * f if not stacked else 3.2 * n + 0.3
     with style_context(style):
-        fig, axes = plotting.new_figure(w, size[1] * f, ncols=len(panels), squeeze=False)
-        for ax, (g, plans, labels, styles, title) in zip(axes[0], panels, strict=False):
+        fig, axes = plotting.new_figure(w, height, squeeze=False, **shape)
+        axes = axes.ravel()
+        for ax, (g, plans, labels, styles, title) in zip(axes, panels, strict=True):
             plotting.plot_grid(g, plans, labels=labels, styles=styles, ax=ax, title=title,
-                               legend=False, clearance=clearance, units="m", mark_min=mark_min)
-        if len(panels) > 1:
-            for ax in axes[0][1:]:
+                               legend=False, clearance=clearance, units="m", mark_min=mark_min,
+                               no_path_at=no_path_at)
+            if gaps:
+                _label_gaps(ax, g)
+        for ax in axes[1:]:
+            if stacked:
+                ax.set_xlabel("")
+            else:
                 ax.set_ylabel("")
+        if stacked:
+            axes[0].set_xlabel("")
+            axes[-1].set_xlabel("x (m)")
         plotting.figure_legend(fig, ncol=3)
         plotting.fit_height(fig)
     return fig
@@ -286,7 +331,8 @@ def fig5(grid=None, *, width="single", style="safenav"):
     grid = _grid(grid).with_endpoints(*SECOND_QUERY)
     plan = plan_with_rings(grid, 0)
     fig = _map_figure([(grid, [plan], ["classical A*"], [CLASSICAL], "classical A*, second query")],
-                      clearance=True, size=(3.5, 3.7), mark_min=True, width=width, style=style)
+                      clearance=True, size=(3.5, 3.7), mark_min=True, width=width, style=style,
+                      gaps=False)
     row = path_numbers(grid, plan, label="classical (2nd query)", layers=0, body=True)
     row["clear_best"] = best_clearance(grid, plan.length)
     return fig, numbers_table([row])
@@ -334,8 +380,10 @@ def fig7(grid=None, *, width="single", style="safenav"):
 def fig8(grid=None, *, width="single", style="safenav"):
     """Fig. 8: three rings close gaps A and B (long safe detour); four rings: no path.
 
-    Panel (b) says "safe A*: no path exists" in the map; the legend lists
-    only what is drawn.
+    Panel (b) says "safe A*: no path exists" at the bottom of the map, off
+    the dividing wall, so the closed gaps (the evidence) stay visible; the
+    legend lists only what is drawn.  At single width the panels are
+    stacked, at double width side by side.
     """
     grid = _grid(grid)
     g3, g4 = inflate(grid, layers=3), inflate(grid, layers=4)
@@ -343,7 +391,7 @@ def fig8(grid=None, *, width="single", style="safenav"):
     fig = _map_figure([(g3, [p3, p0], ["safe A*", "classical (closed)"], [SAFE, CLOSED],
                         "(a) k = 3"),
                        (g4, [p4], ["safe A*"], [SAFE], "(b) k = 4")], size=(3.5, 2.45),
-                      width=width, style=style)
+                      width=width, style=style, no_path_at=(0.5, 0.06))
     return fig, numbers_table([path_numbers(grid, p3, label="(a) k = 3", layers=3, body=True),
                                path_numbers(grid, p4, label="(b) k = 4", layers=4, body=True)])
 
@@ -355,7 +403,7 @@ def fig9(grid=None, *, width="single", style="safenav"):
     p0, p1 = astar(grid), astar(g1)
     fig = _map_figure([(grid, [p0], ["classical A*"], [CLASSICAL], "(a) classical A*"),
                        (g1, [p1], ["safe A*, k = 1"], [SAFE], "(b) safe path planning")],
-                      size=(3.5, 2.45), mark_min=True, width=width, style=style)
+                      size=(3.5, 2.45), mark_min=True, width=width, style=style, gaps=False)
     return fig, numbers_table([path_numbers(grid, p0, label="(a) classical", layers=0, body=True),
                                path_numbers(grid, p1, label="(b) safe", layers=1, body=True)])
 
@@ -391,9 +439,49 @@ def _csv(table, path):
     return path
 
 
+def select(only=None):
+    """The figures ``only`` names: ``{name: (function, file stem, kind)}``, in order.
+
+    ``only`` is None (every paper and study figure), a name (``"fig6"``, a
+    file stem such as ``"fig6_one_ring_safe"`` or ``"study_success"``), a
+    comma-separated string of names or a sequence of them.  ``kind`` is
+    ``"paper"`` (the function returns ``(fig, numbers)``) or ``"study"``
+    (it returns the figure).
+
+    Examples
+    --------
+    >>> list(select("fig6,fig1"))
+    ['fig1', 'fig6']
+    >>> select("fig10")  # doctest: +ELLIPSIS
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: unknown figure 'fig10': give fig1, ..., fig9 or ...
+    """
+    every = {name: (func, stem, "paper") for name, (func, stem) in FIGURES.items()}
+    every.update({stem: (func, stem, "study") for stem, func in study_figures().items()})
+    if only is None:
+        return every
+    names = only.split(",") if isinstance(only, str) else list(only)
+    wanted = set()
+    for name in (str(n).strip() for n in names):
+        hit = [key for key, (_, stem, _) in every.items() if name in (key, stem)]
+        if not hit:
+            study = next(iter(study_figures()), "none")
+            raise InvalidOptionError(f"unknown figure {name!r}: give fig1, ..., fig9 or a study "
+                                     f"figure ({study}, ...)")
+        wanted.update(hit)
+    if not wanted:
+        raise InvalidOptionError("only= names no figure")
+    return {k: v for k, v in every.items() if k in wanted}
+
+
 def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300,
-              style="safenav"):
+              style="safenav", only=None):
     """Write every figure (paper and study) and the paper's tables, reproducibly.
+
+    Every option and every output path is checked before any figure is
+    drawn.  The figures are made detached from pyplot
+    (:func:`safenav.plotting.detached`): nothing is shown or kept open.
 
     Parameters
     ----------
@@ -403,12 +491,18 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
         ``data/`` of the checkout, or to ``directory`` when it is given.
     width : {"single", "double"} or float
         Figure width: one column (3.5 in), two columns (7.16 in) or inches.
-    formats : sequence of {"pdf", "png", "svg"}
-        File formats of each figure.
+        No figure is taller than :data:`PAGE_HEIGHT` at double width.
+    formats : str or sequence of {"pdf", "png", "svg"}
+        File formats of each figure (``"pdf,png"`` or ``("pdf", "png")``).
     dpi : int
         Resolution of the PNG (and of images inside PDF and SVG).
-    style : {"safenav", None}
-        The package's house style, or None to keep the caller's rcParams.
+    style : str, path, dict or None
+        ``"safenav"`` (the house style), any matplotlib style name, a
+        ``.mplstyle`` path or an rc dict (:func:`safenav.plotting.style_context`),
+        or None to keep the caller's rcParams.
+    only : str or sequence of str, optional
+        Write only these figures (:func:`select`), with their tables;
+        ``layers.csv`` is written only when every figure is.
 
     Returns
     -------
@@ -422,7 +516,7 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
     --------
     >>> import tempfile
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     files = write_all(d, formats=("svg",))
+    ...     files = write_all(d, formats="svg")
     >>> files[0].name, files[-1].name
     ('fig1_classical_astar_flow.svg', 'layers.csv')
     """
@@ -431,19 +525,37 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
     from ._shared.paths import data_dir, figures_dir
 
     figure_width(width)
-    style_context(style)
-    formats = tuple(formats)
+    formats = plotting.parse_formats(formats)
+    plotting.check_dpi(dpi)
+    chosen = select(only)
     figs = Path(directory) if directory is not None else figures_dir()
     tables = Path(directory) if directory is not None else data_dir()
+    for folder in {figs, tables}:
+        if folder.exists() and not folder.is_dir():
+            raise InvalidOptionError(f"{folder} is a file, not a folder")
+    for _func, stem, kind in chosen.values():     # every output problem before the work
+        plotting.output_files(stem, directory=figs, formats=formats)
+        if kind == "paper":
+            _check_file(tables / f"{stem}.csv")
+    with style_context(style):      # raises on an unknown style before any figure is drawn
+        pass
     tables.mkdir(parents=True, exist_ok=True)
     out = []
-    with style_context(style):      # save-time settings (font embedding) of the style too
-        for func, stem in FIGURES.values():
-            fig, numbers = func(width=width, style=style)
+    with plotting.detached(), style_context(style):    # save-time settings of the style too
+        for func, stem, kind in chosen.values():
+            if kind == "paper":
+                fig, numbers = func(width=width, style=style)
+            else:
+                fig, numbers = func(width=width, style=style), None
             out += plotting.save_figure(fig, stem, directory=figs, dpi=dpi, formats=formats)
-            out.append(_csv(numbers, tables / f"{stem}.csv"))
-        for stem, func in study_figures().items():
-            fig = func(width=width, style=style)
-            out += plotting.save_figure(fig, stem, directory=figs, dpi=dpi, formats=formats)
-    out.append(_csv(layer_table(corner_cutting="both"), tables / "layers.csv"))
+            if numbers is not None:
+                out.append(_csv(numbers, tables / f"{stem}.csv"))
+    if only is None:
+        out.append(_csv(layer_table(corner_cutting="both"), tables / "layers.csv"))
     return out
+
+
+def _check_file(path):
+    if path.is_dir():
+        raise InvalidOptionError(f"{path} is a folder, not a file name")
+    return path

@@ -7,10 +7,11 @@ goal and any number of paths; :func:`save_figure` writes a figure as PDF,
 PNG or SVG with no timestamps, so that regenerating it gives identical
 bytes.
 
-Map convention: in metres (``units="m"``) a map is drawn as ROS and MATLAB
-draw one, x to the right and **y up, the origin at the bottom-left corner**
-of the map; cell ``(row, col)`` covers ``x = col * res .. (col + 1) * res``
-and ``y = (rows - 1 - row) * res .. (rows - row) * res``.  In cells
+Map convention: in metres (``units="m"``) a map is drawn in ROS world
+coordinates, x to the right and **y up**, ``grid.origin`` (x, y) being the
+lower-left corner of the lower-left cell (map_server's convention); cell
+``(row, col)`` covers ``x = ox + col * res .. ox + (col + 1) * res`` and
+``y = oy + (rows - 1 - row) * res .. oy + (rows - row) * res``.  In cells
 (``units="cells"``) the axes are the array indices, column to the right and
 row *down* (row 0 on top), as the axis labels say.
 
@@ -23,11 +24,15 @@ house style is the rc dictionary :data:`STYLE`, applied explicitly with
 ``with style(): ...``.  Without it, the plot functions still lay out under
 plain matplotlib defaults (constrained layout, the legend outside the axes
 with room made for it).  Figures are :class:`matplotlib.figure.Figure`
-objects made without :mod:`matplotlib.pyplot`, so nothing is shown or kept
-alive behind the caller's back (``plt.show()`` is never called).
+managed by :mod:`matplotlib.pyplot` when the caller passes no ``ax`` (so
+``plt.show()`` and ``fig.show()`` work in a script; ``plt.close(fig)`` frees
+one), and bare, unmanaged figures inside :func:`detached` (what
+:func:`safenav.figures.write_all` uses).  ``plt.show()`` is never called
+here.  Map axes are never gridded, whatever the style.
 """
 
 from contextlib import contextmanager, nullcontext
+from contextvars import ContextVar
 from numbers import Real
 from pathlib import Path
 
@@ -44,10 +49,14 @@ __all__ = [
     "PATH_STYLES",
     "STYLE",
     "WIDTHS",
+    "check_dpi",
+    "detached",
     "figure_legend",
     "figure_width",
     "fit_height",
     "new_figure",
+    "output_files",
+    "parse_formats",
     "plot_flowchart",
     "plot_grid",
     "save_figure",
@@ -79,15 +88,15 @@ PATH_STYLES = (
 #: Figure widths in inches: a journal's single column and double column.
 WIDTHS = {"single": 3.5, "double": 7.16}
 
-#: The house style: small type for single-column figures (3.5 in wide).
+#: The house style: small type for single-column figures (3.5 in wide), no text under 7 pt.
 STYLE = {
     "font.family": "DejaVu Sans",
     "font.size": 7.5,
     "axes.titlesize": 7.5,
     "axes.labelsize": 7.5,
-    "xtick.labelsize": 6.5,
-    "ytick.labelsize": 6.5,
-    "legend.fontsize": 6.5,
+    "xtick.labelsize": 7.0,
+    "ytick.labelsize": 7.0,
+    "legend.fontsize": 7.0,
     "axes.linewidth": 0.6,
     "xtick.major.width": 0.6,
     "ytick.major.width": 0.6,
@@ -145,35 +154,136 @@ def style(**overrides):
 
 
 def style_context(style_):
-    """The context of a plot function's ``style=`` option.
+    """The context of a plot function's ``style=`` option, applied inside it only.
 
-    ``"safenav"`` is :func:`style`; ``None`` keeps the caller's rcParams.
+    ``"safenav"`` is :func:`style` (the house style); ``None`` keeps the
+    caller's rcParams; any other value is what :func:`matplotlib.style.context`
+    takes: a style name (``"ggplot"``), a path to a ``.mplstyle`` file, an rc
+    dictionary, or a list of these applied in turn.
+
+    Raises
+    ------
+    InvalidOptionError
+        An unknown style name, a missing file or an unknown rc key.
+    TypeError
+        Anything else (a number, ...).
 
     Examples
     --------
-    >>> with style_context(None):
-    ...     pass
+    >>> import matplotlib as mpl
+    >>> with style_context({"font.size": 9.0}):
+    ...     mpl.rcParams["font.size"]
+    9.0
+    >>> with style_context("ggplot"):
+    ...     mpl.rcParams["axes.grid"]
+    True
     """
+    import matplotlib as mpl
+    import matplotlib.style as mstyle
+
     if style_ is None:
         return nullcontext()
-    if style_ == "safenav":
+    if isinstance(style_, str) and style_ == "safenav":
         return style()
-    if isinstance(style_, str):
-        raise InvalidOptionError(f"style must be 'safenav' or None, got {style_!r}")
-    raise TypeError(f"style must be 'safenav' or None, not {type(style_).__name__}")
+    items = list(style_) if isinstance(style_, (list, tuple)) else [style_]
+    for item in items:
+        if isinstance(item, (str, Path)) and str(item) == "safenav":
+            continue
+        if isinstance(item, dict):
+            bad = [k for k in item if k not in mpl.rcParams]
+            if bad:
+                raise InvalidOptionError(f"style: unknown rc parameter(s) {bad}")
+        elif isinstance(item, (str, Path)):
+            name = str(item)
+            if name not in mstyle.available and not Path(name).is_file() and "." not in name:
+                raise InvalidOptionError(
+                    f"style {name!r} is neither 'safenav', a matplotlib style "
+                    f"({', '.join(sorted(mstyle.available)[:6])}, ...) nor a .mplstyle file")
+        else:
+            raise TypeError(f"style must be a style name, a path, an rc dict or None, "
+                            f"not {type(item).__name__}")
+    return _styles(items)
+
+
+@contextmanager
+def _styles(items):
+    import matplotlib as mpl
+    import matplotlib.style as mstyle
+
+    with mpl.rc_context():
+        for item in items:
+            if isinstance(item, (str, Path)) and str(item) == "safenav":
+                mpl.rcParams.update(STYLE)
+                continue
+            try:
+                mstyle.use(str(item) if isinstance(item, Path) else item)
+            except (OSError, KeyError, ValueError) as exc:
+                raise InvalidOptionError(f"style {item!r}: {exc}") from None
+        yield
+
+
+def detached():
+    """A ``with`` block in which new figures are *not* managed by pyplot.
+
+    Outside it, :func:`new_figure` (and every plot function called without
+    ``ax``) returns a pyplot figure, so ``plt.show()`` and ``fig.show()``
+    work in a script; inside it a figure is a bare
+    :class:`matplotlib.figure.Figure` that nothing keeps alive, as
+    :func:`safenav.figures.write_all` uses it (no window, no figure count).
+
+    Examples
+    --------
+    >>> with detached():
+    ...     fig, ax = new_figure(2, 2)
+    >>> fig.canvas.manager is None
+    True
+    """
+    return _detached_block()
+
+
+_DETACHED = ContextVar("safenav_detached_figures", default=False)
+
+
+@contextmanager
+def _detached_block():
+    token = _DETACHED.set(True)
+    try:
+        yield
+    finally:
+        _DETACHED.reset(token)
 
 
 def new_figure(width=3.5, height=3.0, **subplots):
-    """A pyplot-free figure with constrained layout and ``subplots(**subplots)``.
+    """A figure with constrained layout and ``subplots(**subplots)``.
+
+    Managed by pyplot (``plt.show()`` shows it, ``plt.close(fig)`` frees
+    it) unless made inside :func:`detached`.
 
     Returns
     -------
     (Figure, Axes or ndarray of Axes)
-    """
-    from matplotlib.figure import Figure
 
-    fig = Figure(figsize=(width, height), layout="constrained")
+    Examples
+    --------
+    >>> fig, axes = new_figure(3.5, 2, ncols=2)
+    >>> len(axes)
+    2
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
+    """
+    fig = _bare_figure((width, height), layout="constrained")
     return fig, fig.subplots(**subplots)
+
+
+def _bare_figure(size, **kw):
+    """One figure of ``size`` inches: pyplot's, or a detached one in :func:`detached`."""
+    if _DETACHED.get():
+        from matplotlib.figure import Figure
+
+        return Figure(figsize=size, **kw)
+    import matplotlib.pyplot as plt
+
+    return plt.figure(figsize=size, **kw)
 
 
 def _as_path(p):
@@ -219,30 +329,198 @@ def _clearance_field(grid, clearance):
 
 
 class _Frame:
-    """Cell (row, col) to plot coordinates for one unit system."""
+    """Cell (row, col) to plot coordinates for one unit system.
+
+    In metres these are ROS world coordinates: ``grid.origin`` is the
+    lower-left corner of the lower-left cell, y up.  In cells, array indices.
+    """
 
     def __init__(self, grid, units):
         self.rows, self.cols = grid.shape
         self.metres = units == "m"
         self.s = grid.resolution if self.metres else 1.0
+        self.x0, self.y0 = (grid.origin[0], grid.origin[1]) if self.metres else (0.0, 0.0)
 
     def x(self, col):
-        return (np.asarray(col) + 0.5) * self.s if self.metres else np.asarray(col) * 1.0
+        col = np.asarray(col)
+        return self.x0 + (col + 0.5) * self.s if self.metres else col * 1.0
 
     def y(self, row):
-        return ((self.rows - np.asarray(row) - 0.5) * self.s if self.metres
-                else np.asarray(row) * 1.0)
+        row = np.asarray(row)
+        return self.y0 + (self.rows - row - 0.5) * self.s if self.metres else row * 1.0
 
     @property
     def extent(self):   # (left, right, bottom, top) of the image, row 0 on top either way
         if self.metres:
-            return (0.0, self.cols * self.s, 0.0, self.rows * self.s)
+            return (self.x0, self.x0 + self.cols * self.s, self.y0, self.y0 + self.rows * self.s)
         return (-0.5, self.cols - 0.5, self.rows - 0.5, -0.5)
+
+    def edges(self, n):   # cell boundaries along an axis of n cells
+        return (self.x0 if self.metres else -0.5) + np.arange(n + 1) * self.s
+
+
+def _path_options(paths, labels, styles):
+    """``paths`` as a list and a label and a style for each."""
+    if hasattr(paths, "path") or (isinstance(paths, np.ndarray) and paths.ndim == 2):
+        paths = [paths]
+    paths = list(paths)
+    labels = list(labels) if labels is not None else [f"path {i + 1}" for i in range(len(paths))]
+    if len(labels) != len(paths):
+        raise InvalidOptionError(f"{len(paths)} paths but {len(labels)} labels")
+    styles = list(styles) if styles is not None else [
+        PATH_STYLES[i % len(PATH_STYLES)] for i in range(len(paths))]
+    if len(styles) != len(paths):
+        raise InvalidOptionError(f"{len(paths)} paths but {len(styles)} styles")
+    return paths, labels, styles
+
+
+def _draw_field(ax, grid, fr, field, show_virtual):
+    """The clearance heat map, virtual cells outlined, and its colour bar."""
+    from matplotlib import colormaps
+    from matplotlib.colors import ListedColormap
+
+    s = fr.s
+    shown = np.ma.masked_where(grid.occupied, field * s)
+    free = np.isfinite(field) & ~grid.occupied
+    # cividis without its darkest quarter: cells next to an obstacle stay
+    # distinguishable from the (near-black) obstacles in greyscale.  The scale
+    # runs over the values free cells have (a free cell is >= 1 cell from an obstacle)
+    lo = float(field[free].min()) * s if free.any() else 0.0
+    hi = float(field[free].max()) * s if free.any() else 1.0
+    cmap = ListedColormap(colormaps["cividis"](np.linspace(0.25, 1.0, 192)), name="clearance")
+    heat = ax.imshow(shown, cmap=cmap, extent=fr.extent, interpolation="nearest",
+                     vmin=lo, vmax=max(hi, lo + 1e-9))
+    ax.set_facecolor(CELL_COLORS["obstacle"])
+    if show_virtual and grid.virtual.any():
+        rr, cc = np.mgrid[0:fr.rows, 0:fr.cols]
+        ax.contour(fr.x(cc), fr.y(rr), grid.virtual.astype(float), levels=[0.5],
+                   colors=[MARK_COLORS["virtual_outline"]], linewidths=1.0)
+    cb = ax.figure.colorbar(heat, ax=ax, shrink=0.8, pad=0.02, aspect=25)
+    u = "m" if fr.metres else "cells"
+    cb.set_label(f"centre distance to an obstacle ({u})\n"
+                 f"body gap: {0.5 * s:g} {u} less (straight on)")
+    cb.outline.set_linewidth(0.5)
+    cb.ax.grid(False)
+
+
+def _draw_cells(ax, grid, fr, field, show_virtual, annotate):
+    """The map: cells (or the clearance field), codes, cell lines on small maps, legend proxies."""
+    if field is not None:
+        _draw_field(ax, grid, fr, field, show_virtual)
+    else:
+        ax.imshow(_cell_image(grid, show_virtual), extent=fr.extent, interpolation="nearest")
+    if annotate:
+        for (r, c), v in np.ndenumerate(grid.codes()):
+            ax.text(fr.x(c), fr.y(r), str(v), ha="center", va="center",
+                    color="white" if grid.occupied[r, c] else "black", fontsize=7)
+    ax.grid(False, which="both")          # a style's axes.grid never draws over the map
+    if max(fr.rows, fr.cols) <= 25:       # small maps: a line around every cell
+        ax.set_xticks(fr.edges(fr.cols), minor=True)
+        ax.set_yticks(fr.edges(fr.rows), minor=True)
+        if not fr.metres:
+            ax.set_xticks(np.arange(fr.cols))
+            ax.set_yticks(np.arange(fr.rows))
+        ax.grid(True, which="minor", color="#9a9a9a", linewidth=0.5, linestyle="-")
+        ax.tick_params(which="minor", length=0)
+    # proxies for the legend (empty data: they do not change the limits)
+    ax.plot([], [], "s", color=CELL_COLORS["obstacle"], markersize=5, label="obstacle")
+    if show_virtual and grid.virtual.any():
+        if field is None:
+            ax.plot([], [], "s", color=CELL_COLORS["virtual"], markersize=5,
+                    label="virtual obstacle")
+        else:
+            ax.plot([], [], "s", markerfacecolor="none", markersize=5,
+                    markeredgecolor=MARK_COLORS["virtual_outline"], label="virtual obstacle")
+
+
+def _draw_paths(ax, grid, fr, paths, labels, styles, mark_min):
+    """Each path in its style, the closest cells ringed; returns the labels of missing paths."""
+    from matplotlib import patheffects
+
+    halo = [patheffects.withStroke(linewidth=3.0, foreground="white")]
+    missing, closest = [], []
+    for p, label, st in zip(paths, labels, styles, strict=True):
+        xy = _as_path(p)
+        if len(xy) == 0:
+            missing.append(label)
+            continue
+        ax.plot(fr.x(xy[:, 1]), fr.y(xy[:, 0]), color=st["color"], linestyle=st["linestyle"],
+                linewidth=1.4, solid_capstyle="round", dash_capstyle="round", label=label,
+                path_effects=halo if st.get("halo", True) else None, zorder=3)
+        if mark_min:
+            d = obstacle_distance(grid)[xy[:, 0], xy[:, 1]]
+            closest.append(xy[np.isclose(d, d.min())])
+    if closest:
+        cells = np.unique(np.concatenate(closest), axis=0)
+        ax.plot(fr.x(cells[:, 1]), fr.y(cells[:, 0]), linestyle="none", marker="o",
+                markersize=4.2, markerfacecolor="none", markeredgecolor=MARK_COLORS["closest"],
+                markeredgewidth=0.9, zorder=4, label="closest to an obstacle",
+                path_effects=[patheffects.withStroke(linewidth=2.0, foreground="white")])
+    return missing
+
+
+def _endpoints(grid, paths):
+    """Start and goal cells: the grid's, else those of the first plan or path that has them."""
+    start, goal = grid.start, grid.goal
+    for p in paths:
+        if start is not None and goal is not None:
+            break
+        xy = _as_path(p)
+        s = getattr(p, "start", None)
+        g = getattr(p, "goal", None)
+        if s is None and len(xy):
+            s, g = tuple(int(v) for v in xy[0]), tuple(int(v) for v in xy[-1])
+        start = start if start is not None else s
+        goal = goal if goal is not None else g
+    return start, goal
+
+
+def _draw_endpoints(ax, fr, start, goal):
+    for cell, marker, label, ms in ((start, "o", "start", 5.5), (goal, "*", "goal", 9)):
+        if cell is not None:
+            ax.plot(fr.x(cell[1]), fr.y(cell[0]), marker=marker, markersize=ms,
+                    markerfacecolor=MARK_COLORS[label], markeredgecolor="black",
+                    markeredgewidth=0.7, linestyle="none", label=label, zorder=5)
+
+
+def _no_path_box(ax, missing, where):
+    """Say "no path exists" in the map, at ``where`` (axes fraction, default the middle)."""
+    text = f"{missing[0]}: no path exists" if len(missing) == 1 else "no path exists"
+    x, y = where if where is not None else (0.5, 0.5)
+    ax.text(x, y, text, transform=ax.transAxes, ha="center", va="center",
+            fontsize=8, fontweight="bold",
+            bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "black",
+                  "linewidth": 0.6}, zorder=6)
+
+
+def _frame_axes(ax, fr, title):
+    extent = fr.extent
+    ax.set_xlim(extent[0], extent[1])
+    ax.set_ylim(extent[2], extent[3])
+    ax.set_aspect("equal")
+    if fr.metres:
+        ax.set_xlabel("x (m)")
+        ax.set_ylabel("y (m)")
+    else:
+        ax.set_xlabel("column (cells)")
+        ax.set_ylabel("row (cells, down)")
+    if title:
+        ax.set_title(title)
+
+
+def _map_legend(fig, ax):
+    from matplotlib.layout_engine import ConstrainedLayoutEngine
+
+    if isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):
+        figure_legend(fig, [ax])
+    else:
+        ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False,
+                  handlelength=2.2, borderaxespad=0.0)
 
 
 def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="cells",
               show_virtual=True, title=None, legend=True, annotate=False, mark_min=False,
-              styles=None, size=(3.5, 3.9)):
+              styles=None, size=(3.5, 3.9), no_path_at=None):
     """Draw a grid with its obstacles, virtual cells, start, goal and paths.
 
     Parameters
@@ -250,27 +528,29 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     grid : Grid
     paths : sequence of Plan or (n, 2) arrays, or one of them
         Paths to draw, each in its own colour and line style.  A plan that
-        found no path is announced in the middle of the map ("<label>: no
-        path exists") and gets no legend entry.
+        found no path is announced in the map ("<label>: no path exists")
+        and gets no legend entry.
     ax : matplotlib.axes.Axes, optional
-        Draw into this axes; by default a new figure of ``size`` inches
-        with constrained layout.
+        Draw into this axes; by default a new pyplot figure of ``size``
+        inches with constrained layout (:func:`new_figure`).
     labels : sequence of str, optional
         Legend labels of the paths.
     clearance : bool, Clearance or ndarray, optional
         ``True`` (or a :class:`safenav.Clearance` of this grid, as
         ``sn.clearance(grid, path)`` returns) shades every free cell by its
         *centre distance*: the Euclidean distance from the cell's centre to
-        the centre of the nearest real obstacle cell, with a colour bar.  (The
-        *body gap*, from a point on the path to the obstacle's surface, is
-        half a cell less straight on; a robot of radius ``r`` has that gap
-        minus ``r`` to spare.)  An array of the grid's shape is used as the
-        field.  Virtual cells are then outlined instead of filled.
+        the centre of the nearest real obstacle cell, with a colour bar
+        spanning the values free cells have.  (The *body gap*, from a point
+        on the path to the obstacle's surface, is half a cell less straight
+        on; a robot of radius ``r`` has that gap minus ``r`` to spare.)  An
+        array of the grid's shape is used as the field.  Virtual cells are
+        then outlined instead of filled.
     units : {"cells", "m"}
-        Axis units.  ``"m"``: x right, y up, origin at the map's bottom-left
-        corner (the ROS/MATLAB map convention), scaled by
-        ``grid.resolution``.  ``"cells"``: column right, row down (array
-        indices, row 0 on top).
+        Axis units.  ``"m"``: world coordinates in the ROS convention,
+        ``grid.origin`` (x, y) the lower-left corner of the lower-left cell,
+        x right, y up, scaled by ``grid.resolution`` (the origin's yaw is not
+        drawn).  ``"cells"``: column right, row down (array indices, row 0
+        on top).
     show_virtual : bool
         Draw the virtual cells (code 2).
     title : str, optional
@@ -291,13 +571,18 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     size : (float, float)
         Figure size in inches when ``ax`` is None; the height grows if the
         title, labels and legend need more (:func:`fit_height`).
+    no_path_at : (float, float), optional
+        Where the "no path exists" box goes, in axes fractions (default the
+        middle), to keep it off what the map shows.
 
     Returns
     -------
     matplotlib.figure.Figure
         Always the figure (``ax.figure`` when ``ax`` is given, so calls can
         be chained into an existing layout); the map's axes is ``ax``, or
-        ``fig.axes[0]`` of a new figure.
+        ``fig.axes[0]`` of a new figure.  The start and goal are the grid's
+        (codes -1 and -2), else the first plan's or path's ends.  The map's
+        axes is never gridded, whatever the style.
 
     Examples
     --------
@@ -307,130 +592,27 @@ def plot_grid(grid, paths=(), *, ax=None, labels=None, clearance=None, units="ce
     >>> fig = plot_grid(g, plan, labels=["A*"], clearance=sn.clearance(g, plan.path))
     >>> fig
     <Figure size 350x390 with 2 Axes>
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
     """
     require_grid(grid)
     if units not in ("cells", "m"):
         raise InvalidOptionError(f"units must be 'cells' or 'm', got {units!r}")
-    if hasattr(paths, "path") or (isinstance(paths, np.ndarray) and paths.ndim == 2):
-        paths = [paths]
-    paths = list(paths)
-    labels = list(labels) if labels is not None else [f"path {i + 1}" for i in range(len(paths))]
-    if len(labels) != len(paths):
-        raise InvalidOptionError(f"{len(paths)} paths but {len(labels)} labels")
-    styles = list(styles) if styles is not None else [
-        PATH_STYLES[i % len(PATH_STYLES)] for i in range(len(paths))]
-    if len(styles) != len(paths):
-        raise InvalidOptionError(f"{len(paths)} paths but {len(styles)} styles")
+    paths, labels, styles = _path_options(paths, labels, styles)
     field = _clearance_field(grid, clearance)
     own = ax is None
     if own:
         fig, ax = new_figure(*size)
     fig = ax.figure
     fr = _Frame(grid, units)
-    s = fr.s
-    rows, cols = grid.shape
-    extent = fr.extent
-    if field is not None:
-        shown = np.ma.masked_where(grid.occupied, field * s)
-        from matplotlib import colormaps
-        from matplotlib.colors import ListedColormap
-
-        # cividis without its darkest quarter: cells next to an obstacle stay
-        # distinguishable from the (near-black) obstacles in greyscale
-        cmap = ListedColormap(colormaps["cividis"](np.linspace(0.25, 1.0, 192)), name="clearance")
-        heat = ax.imshow(shown, cmap=cmap, extent=extent, interpolation="nearest",
-                         vmin=0, vmax=float(np.nanmax(np.where(np.isfinite(field), field, 0))) * s)
-        ax.set_facecolor(CELL_COLORS["obstacle"])
-        if show_virtual and grid.virtual.any():
-            rr, cc = np.mgrid[0:rows, 0:cols]
-            ax.contour(fr.x(cc), fr.y(rr), grid.virtual.astype(float), levels=[0.5],
-                       colors=[MARK_COLORS["virtual_outline"]], linewidths=1.0)
-        cb = fig.colorbar(heat, ax=ax, shrink=0.8, pad=0.02, aspect=25)
-        u = "m" if units == "m" else "cells"
-        cb.set_label(f"centre distance to an obstacle ({u})\n"
-                     f"body gap: {0.5 * s:g} {u} less (straight on)")
-        cb.outline.set_linewidth(0.5)
-    else:
-        ax.imshow(_cell_image(grid, show_virtual), extent=extent, interpolation="nearest")
-    if annotate:
-        codes = grid.codes()
-        for (r, c), v in np.ndenumerate(codes):
-            dark = grid.occupied[r, c]
-            ax.text(fr.x(c), fr.y(r), str(v), ha="center", va="center",
-                    color="white" if dark else "black", fontsize=7)
-    if max(rows, cols) <= 25:
-        if fr.metres:
-            ax.set_xticks(np.arange(cols + 1) * s, minor=True)
-            ax.set_yticks(np.arange(rows + 1) * s, minor=True)
-        else:
-            ax.set_xticks(np.arange(-0.5, cols) * s, minor=True)
-            ax.set_yticks(np.arange(-0.5, rows) * s, minor=True)
-            ax.set_xticks(np.arange(cols))
-            ax.set_yticks(np.arange(rows))
-        ax.grid(which="minor", color="#9a9a9a", linewidth=0.5)
-        ax.tick_params(which="minor", length=0)
-    # proxies for the legend (empty data: they do not change the limits)
-    ax.plot([], [], "s", color=CELL_COLORS["obstacle"], markersize=5, label="obstacle")
-    if show_virtual and grid.virtual.any():
-        if field is None:
-            ax.plot([], [], "s", color=CELL_COLORS["virtual"], markersize=5,
-                    label="virtual obstacle")
-        else:
-            ax.plot([], [], "s", markerfacecolor="none", markersize=5,
-                    markeredgecolor=MARK_COLORS["virtual_outline"], label="virtual obstacle")
-    from matplotlib import patheffects
-
-    halo = [patheffects.withStroke(linewidth=3.0, foreground="white")]
-    ring_halo = [patheffects.withStroke(linewidth=2.0, foreground="white")]
-    missing = []
-    closest = []
-    for p, label, st in zip(paths, labels, styles, strict=False):
-        xy = _as_path(p)
-        if len(xy) == 0:
-            missing.append(label)
-            continue
-        ax.plot(fr.x(xy[:, 1]), fr.y(xy[:, 0]), color=st["color"], linestyle=st["linestyle"],
-                linewidth=1.4, solid_capstyle="round", dash_capstyle="round", label=label,
-                path_effects=halo if st.get("halo", True) else None, zorder=3)
-        if mark_min:
-            d = obstacle_distance(grid)[xy[:, 0], xy[:, 1]]
-            closest.append(xy[np.isclose(d, d.min())])
-    if closest:
-        cells = np.unique(np.concatenate(closest), axis=0)
-        ax.plot(fr.x(cells[:, 1]), fr.y(cells[:, 0]), linestyle="none", marker="o",
-                markersize=4.2, markerfacecolor="none", markeredgecolor=MARK_COLORS["closest"],
-                markeredgewidth=0.9, path_effects=ring_halo, zorder=4,
-                label="closest to an obstacle")
-    for cell, marker, label, ms in ((grid.start, "o", "start", 5.5), (grid.goal, "*", "goal", 9)):
-        if cell is not None:
-            ax.plot(fr.x(cell[1]), fr.y(cell[0]), marker=marker, markersize=ms,
-                    markerfacecolor=MARK_COLORS[label], markeredgecolor="black",
-                    markeredgewidth=0.7, linestyle="none", label=label, zorder=5)
+    _draw_cells(ax, grid, fr, field, show_virtual, annotate)
+    missing = _draw_paths(ax, grid, fr, paths, labels, styles, mark_min)
+    _draw_endpoints(ax, fr, *_endpoints(grid, paths))
     if missing:
-        text = f"{missing[0]}: no path exists" if len(missing) == 1 else "no path exists"
-        ax.text(0.5, 0.5, text, transform=ax.transAxes, ha="center", va="center",
-                fontsize=8, fontweight="bold",
-                bbox={"boxstyle": "round,pad=0.3", "facecolor": "white", "edgecolor": "black",
-                      "linewidth": 0.6})
-    ax.set_xlim(extent[0], extent[1])
-    ax.set_ylim(extent[2], extent[3])
-    ax.set_aspect("equal")
-    if fr.metres:
-        ax.set_xlabel("x (m)")
-        ax.set_ylabel("y (m)")
-    else:
-        ax.set_xlabel("column (cells)")
-        ax.set_ylabel("row (cells, down)")
-    if title:
-        ax.set_title(title)
+        _no_path_box(ax, missing, no_path_at)
+    _frame_axes(ax, fr, title)
     if legend:
-        from matplotlib.layout_engine import ConstrainedLayoutEngine
-
-        if isinstance(fig.get_layout_engine(), ConstrainedLayoutEngine):
-            figure_legend(fig, [ax])
-        else:
-            ax.legend(loc="upper left", bbox_to_anchor=(1.02, 1.0), frameon=False,
-                      handlelength=2.2, borderaxespad=0.0)
+        _map_legend(fig, ax)
     if own:
         fit_height(fig)
     return fig
@@ -535,7 +717,7 @@ def _anchor(node, side):
             "r": (x + w / 2, y), "c": (x, y)}[side]
 
 
-def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5, extent=None):
+def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=7.0, extent=None):
     """Draw a flow chart of boxes and arrows (the paper's Figs. 1 and 3).
 
     Coordinates are inches from the lower-left corner of the figure.
@@ -578,15 +760,15 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5, e
     >>> len(fig.axes)
     1
     """
-    from matplotlib.figure import Figure
     from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Polygon, Rectangle
     from matplotlib.path import Path as MplPath
 
-    fig = Figure(figsize=size)
+    fig = _bare_figure(size)
     ax = fig.add_axes((0, 0, 1, 1))
     extent = size if extent is None else extent
     ax.set_xlim(0, extent[0])
     ax.set_ylim(0, extent[1])
+    ax.set_aspect("equal", anchor="C")     # a chart narrower than the figure is centred
     ax.set_axis_off()
     for reg in regions:
         ax.add_patch(Rectangle((reg["x0"], reg["y0"]), reg["x1"] - reg["x0"], reg["y1"] - reg["y0"],
@@ -623,7 +805,7 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=6.5, e
                                      shrinkA=0, shrinkB=0, joinstyle="miter"))
         if e.get("label"):
             dx, dy = e.get("label_offset", (0.04, -0.06 if sides[0] == "b" else 0.06))
-            ax.text(a[0] + dx, a[1] + dy, e["label"], fontsize=fontsize - 0.5,
+            ax.text(a[0] + dx, a[1] + dy, e["label"], fontsize=fontsize,
                     ha="left", va="center", color="#303030", zorder=3)
     return fig
 
@@ -634,6 +816,88 @@ _METADATA = {
     "pdf": {"Creator": None, "Producer": None, "CreationDate": None, "ModDate": None},
     "svg": {"Creator": None, "Date": None},
 }
+
+
+def output_files(name, *, directory=None, formats=None):
+    """The files :func:`save_figure` would write, checked before any work.
+
+    ``formats`` is a sequence or a comma-separated string (``"pdf,png"``);
+    a name with a suffix (``"map.png"``) means that one format.  Refused,
+    with an :class:`~safenav.InvalidOptionError` naming the problem: an
+    unknown suffix (``"x.jpg"``) or format, a name that is an existing
+    folder, and a target that is an existing folder (``figs.png/``).  The
+    parent folder is created by :func:`save_figure`, not here.
+
+    Returns
+    -------
+    list of pathlib.Path
+
+    Examples
+    --------
+    >>> [p.name for p in output_files("map", directory="out", formats="pdf,svg")]
+    ['map.pdf', 'map.svg']
+    >>> output_files("x.jpg")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: x.jpg: unknown figure suffix '.jpg' (use .pdf, .png or .svg, or no suffix)
+    """
+    if not isinstance(name, (str, Path)):
+        raise TypeError(f"name must be a str or path, not {type(name).__name__}")
+    target = Path(name)
+    if not target.name or target.name in (".", "..") or str(name).endswith(("/", "\\")):
+        raise InvalidOptionError(f"name must name a file, got {str(name)!r}")
+    base = Path.cwd() if directory is None else Path(directory)
+    if (base / target).is_dir():
+        raise InvalidOptionError(f"{base / target} is a folder: give a file name "
+                                 f"(e.g. {Path(name) / 'figure'}) or directory=")
+    suffix = target.suffix.lower()
+    if suffix:
+        if suffix[1:] not in _METADATA:
+            raise InvalidOptionError(f"{name}: unknown figure suffix {target.suffix!r} "
+                                     "(use .pdf, .png or .svg, or no suffix)")
+        target = target.with_suffix("")
+        if formats is None:
+            formats = (suffix[1:],)
+    formats = parse_formats(formats)
+    out = [base / target.parent / f"{target.name}.{fmt}" for fmt in formats]
+    for path in out:
+        if path.is_dir():
+            raise InvalidOptionError(f"{path} is a folder, not a file name")
+        if path.parent.exists() and not path.parent.is_dir():
+            raise InvalidOptionError(f"{path.parent} is a file, not a folder")
+    return out
+
+
+def parse_formats(formats):
+    """``("pdf", "png")`` from ``None``, ``"pdf,png"`` or a sequence; unknown formats refused.
+
+    Examples
+    --------
+    >>> parse_formats("pdf"), parse_formats("svg, PNG"), parse_formats(None)
+    (('pdf',), ('svg', 'png'), ('pdf', 'png'))
+    """
+    if formats is None:
+        return ("pdf", "png")
+    if isinstance(formats, str):
+        formats = formats.split(",")
+    try:
+        names = [str(f).strip().lower().lstrip(".") for f in formats]
+    except TypeError:
+        raise TypeError(f"formats must be a string or a sequence of strings, "
+                        f"not {type(formats).__name__}") from None
+    for fmt in names:
+        if fmt not in _METADATA:
+            raise InvalidOptionError(f"format must be one of {tuple(_METADATA)}, got {fmt!r}")
+    if not names:
+        raise InvalidOptionError("formats is empty: give one of pdf, png, svg")
+    return tuple(dict.fromkeys(names))
+
+
+def check_dpi(dpi):
+    """``dpi`` if it is a number from 10 to 5000, else :class:`~safenav.InvalidOptionError`."""
+    if isinstance(dpi, bool) or not isinstance(dpi, Real) or not 10 <= dpi <= 5000:
+        raise InvalidOptionError(f"dpi must be a number between 10 and 5000, got {dpi!r}")
+    return dpi
 
 
 def save_figure(fig, name, *, directory=None, dpi=300, formats=None):
@@ -648,16 +912,19 @@ def save_figure(fig, name, *, directory=None, dpi=300, formats=None):
     fig : matplotlib.figure.Figure
     name : str or os.PathLike
         File name without suffix, or a path such as ``"out/map"``; relative
-        names are relative to ``directory``.  A name ending in a known
-        suffix (``"map.png"``) writes that one format.
+        names are relative to ``directory``.  A name ending in ``.pdf``,
+        ``.png`` or ``.svg`` writes that one format; any other suffix
+        (``"x.jpg"``) and a name that is a folder are refused
+        (:func:`output_files`), before anything is drawn.
     directory : str or os.PathLike, optional
         Default the current directory: a user's figures go where the user
         is.  (Only :func:`safenav.figures.write_all` writes the checkout's
         ``figures/``.)  Created if missing.
     dpi : int
         Resolution of raster output (and of images inside the PDF).
-    formats : sequence of {"pdf", "png", "svg"}, optional
-        Default ``("pdf", "png")``, or the suffix of ``name``.
+    formats : str or sequence of {"pdf", "png", "svg"}, optional
+        Default ``("pdf", "png")``, or the suffix of ``name``; a string may
+        list several (``"pdf,png"``).
 
     Returns
     -------
@@ -669,34 +936,18 @@ def save_figure(fig, name, *, directory=None, dpi=300, formats=None):
     >>> import tempfile, safenav as sn
     >>> fig = plot_grid(sn.Grid.from_codes([[-1, 1, -2]]))
     >>> with tempfile.TemporaryDirectory() as d:
-    ...     [p.name for p in save_figure(fig, "tiny", directory=d)]
+    ...     [p.name for p in save_figure(fig, "tiny", directory=d, formats="pdf,png")]
     ['tiny.pdf', 'tiny.png']
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
     """
     import matplotlib as mpl
 
-    if not isinstance(name, (str, Path)):
-        raise TypeError(f"name must be a str or path, not {type(name).__name__}")
-    target = Path(name)
-    if not target.name or target.name in (".", ".."):
-        raise InvalidOptionError(f"name must name a file, got {str(name)!r}")
-    suffix = target.suffix[1:].lower()
-    if suffix in _METADATA:
-        target = target.with_suffix("")
-        if formats is None:
-            formats = (suffix,)
-    formats = ("pdf", "png") if formats is None else tuple(formats)
-    for fmt in formats:
-        if fmt not in _METADATA:
-            raise InvalidOptionError(f"format must be one of {tuple(_METADATA)}, got {fmt!r}")
-    if isinstance(dpi, bool) or not isinstance(dpi, Real) or not 10 <= dpi <= 5000:
-        raise InvalidOptionError(f"dpi must be a number between 10 and 5000, got {dpi!r}")
-    base = Path.cwd() if directory is None else Path(directory)
-    target = base / target
-    target.parent.mkdir(parents=True, exist_ok=True)
-    out = []
-    for fmt in formats:
-        path = target.parent / f"{target.name}.{fmt}"
+    out = output_files(name, directory=directory, formats=formats)
+    check_dpi(dpi)
+    out[0].parent.mkdir(parents=True, exist_ok=True)
+    for path in out:
+        fmt = path.suffix[1:]
         with mpl.rc_context({"svg.hashsalt": "safenav", "pdf.compression": 6}):
             fig.savefig(path, format=fmt, dpi=dpi, metadata=_METADATA[fmt])
-        out.append(path)
     return out
