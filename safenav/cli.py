@@ -204,6 +204,12 @@ def build_parser():
                    help="file formats (default pdf,png)")
     f.add_argument("--dpi", type=_positive_int, metavar="N", help="raster resolution (default 300)")
     f.add_argument("--out", type=Path, metavar="DIR", help="folder (default figures/)")
+    f.add_argument("--only", metavar="NAME[,NAME]",
+                   help="write only these figures: fig1 ... fig9, or file stems (fig6_one_ring_safe, "
+                   "study_success, ...)")
+    f.add_argument("--style", metavar="STYLE",
+                   help="safenav (default, the house style), a matplotlib style name (ggplot, ...) "
+                   "or a .mplstyle file")
 
     r = sub.add_parser("reproduce", help="recompute the study, execute the notebooks, write the figures",
                        description="Recompute the study's tables (where safenav.study provides "
@@ -479,7 +485,8 @@ def _draw(a, inflated, plan):
 def _figures(a, say):
     if a.out is not None and a.out.exists() and not a.out.is_dir():
         raise CommandLineError(f"--out {a.out}: not a folder")
-    files = write_figures(a.out, width=a.width, formats=a.formats, dpi=a.dpi)
+    files = write_figures(a.out, width=a.width, formats=a.formats, dpi=a.dpi, only=a.only,
+                          style=a.style)
     for path in files:
         say(f"wrote {path}")
     return 0

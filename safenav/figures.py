@@ -353,6 +353,8 @@ def fig6(grid=None, *, width="single", style="safenav"):
     (2.0, 1.5, 0, 'A')
     >>> fig6(width="double")[0]
     <Figure size 716x808.057 with 1 Axes>
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close("all")
     """
     grid = _grid(grid)
     g1 = inflate(grid, layers=1)

@@ -759,6 +759,8 @@ def plot_flowchart(nodes, edges, *, regions=(), size=(3.5, 4.0), fontsize=7.0, e
     ...                      [{"src": "a", "dst": "b", "sides": "bt"}], size=(2, 2))
     >>> len(fig.axes)
     1
+    >>> import matplotlib.pyplot as plt
+    >>> plt.close(fig)
     """
     from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Polygon, Rectangle
     from matplotlib.path import Path as MplPath

@@ -109,3 +109,13 @@ def assert_valid_path(grid, plan, *, connectivity=8, corner_cutting=False, weigh
     assert plan.length == pytest.approx(steps.sum(), abs=1e-9)
     w = 1.0 if weights is None else np.asarray(weights)[p[1:, 0], p[1:, 1]]
     assert plan.cost == pytest.approx(10 * float(np.sum(steps * w)), abs=1e-9)
+
+
+@pytest.fixture(autouse=True)
+def _close_pyplot_figures():
+    """Close the pyplot figures a test made (plot functions called without ``ax`` make them)."""
+    yield
+    import sys
+
+    if "matplotlib.pyplot" in sys.modules:
+        sys.modules["matplotlib.pyplot"].close("all")

@@ -35,12 +35,34 @@ def test_import_changes_no_global_style_and_opens_no_pyplot():
         import safenav as sn
         from safenav import plotting, figures
         g = sn.Grid.from_codes([[-1, 0, 1], [0, 0, -2]])
-        fig = plotting.plot_grid(g, [sn.astar(g)])
+        with plotting.detached():
+            fig = plotting.plot_grid(g, [sn.astar(g)])
         pyplot = "matplotlib.pyplot" in sys.modules
         after = raw()
-        print([k for k in before if before[k] != after[k]], pyplot)
+        print([k for k in before if before[k] != after[k]], pyplot, fig.canvas.manager)
     """)
-    assert out.strip() == "[] False"
+    assert out.strip() == "[] False None"
+
+
+def test_figures_are_pyplot_figures_without_ax():
+    out = _run("""
+        import warnings
+        import matplotlib
+        matplotlib.use("Agg")
+        import matplotlib.pyplot as plt
+        import safenav as sn
+        g = sn.Grid.from_codes([[-1, 0, 1], [0, 0, -2]])
+        fig = sn.plot_grid(g, sn.astar(g))
+        fig6, _ = sn.figures.fig6()
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")        # Agg: "cannot be shown"
+            fig.show()
+            plt.show()
+        print(plt.get_fignums() == [fig.number, fig6.number])
+        fig2, ax = plt.subplots()
+        print(sn.plot_grid(g, ax=ax) is fig2, len(plt.get_fignums()))
+    """)
+    assert out.split() == ["True", "True", "3"]
 
 
 def test_style_is_a_context_manager():
@@ -288,7 +310,104 @@ def test_figure_width_and_style_options():
     size = mpl.rcParams["font.size"]
     with plotting.style_context(None):
         assert mpl.rcParams["font.size"] == size
-    with pytest.raises(sn.InvalidOptionError, match="style"):
-        plotting.style_context("ggplot")
+    with plotting.style_context("ggplot"):
+        assert mpl.rcParams["axes.grid"]
+    with plotting.style_context({"font.size": 9.0}):
+        assert mpl.rcParams["font.size"] == 9.0
+    with plotting.style_context(["ggplot", "safenav"]):
+        assert mpl.rcParams["font.size"] == 7.5 and mpl.rcParams["axes.grid"]
+    assert mpl.rcParams["font.size"] == size
+    with pytest.raises(sn.InvalidOptionError, match="no_such_style"), \
+            plotting.style_context("no_such_style"):
+        pass
+    with pytest.raises(sn.InvalidOptionError, match="rc parameter"):
+        plotting.style_context({"font.sise": 9})
     with pytest.raises(TypeError):
         plotting.style_context(1)
+
+
+def test_a_style_file(tmp_path):
+    import matplotlib as mpl
+
+    path = tmp_path / "mine.mplstyle"
+    path.write_text("font.size: 11\naxes.grid: True\n")
+    with plotting.style_context(path):
+        assert mpl.rcParams["font.size"] == 11.0
+    with pytest.raises(sn.InvalidOptionError, match="missing"), \
+            plotting.style_context(str(tmp_path / "missing.mplstyle")):
+        pass
+
+
+def test_start_and_goal_drawn_from_the_plan():
+    g = sn.Grid.from_codes(np.zeros((4, 5), dtype=int))          # no -1 / -2 cells
+    plan = sn.astar(g, start=(0, 0), goal=(3, 4))
+    ax = plotting.plot_grid(g, plan).axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert tuple(lines["start"].get_xydata()[0]) == (0.0, 0.0)    # x = col, y = row
+    assert tuple(lines["goal"].get_xydata()[0]) == (4.0, 3.0)
+    ax = plotting.plot_grid(g, np.array([[1, 1], [2, 2]])).axes[0]  # a bare path: its ends
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert tuple(lines["start"].get_xydata()[0]) == (1.0, 1.0)
+    assert tuple(lines["goal"].get_xydata()[0]) == (2.0, 2.0)
+    blocked = sn.Grid.from_codes([[0, 1, 0]])
+    ax = plotting.plot_grid(blocked, sn.astar(blocked, start=(0, 0), goal=(0, 2))).axes[0]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}        # no path: still its query
+    assert tuple(lines["goal"].get_xydata()[0]) == (2.0, 0.0)
+
+
+def test_metres_are_world_coordinates_from_the_origin():
+    g = sn.Grid(np.zeros((50, 80), dtype=bool), resolution=0.05, origin=(-2.0, -1.25, 0.0))
+    plan = sn.astar(g, start=(49, 0), goal=(0, 79))
+    ax = plotting.plot_grid(g, plan, units="m").axes[0]
+    assert ax.get_xlim() == (-2.0, 2.0) and ax.get_ylim() == (-1.25, 1.25)
+    assert ax.get_images()[0].get_extent() == [-2.0, 2.0, -1.25, 1.25]
+    lines = {ln.get_label(): ln for ln in ax.get_lines()}
+    assert np.allclose(lines["start"].get_xydata()[0], (-1.975, -1.225))  # lower-left cell
+    assert np.allclose(lines["goal"].get_xydata()[0], (1.975, 1.225))     # upper-right cell
+
+
+@pytest.mark.parametrize("rc", ["ggplot", {"axes.grid": True, "axes.grid.which": "both"}])
+def test_map_axes_are_never_gridded(rc):
+    big = sn.Grid.from_codes(np.pad([[-1] + [0] * 30 + [-2]], ((15, 15), (0, 0))))
+    small = sn.Grid.from_codes([[-1, 0, 1], [0, 0, -2]])
+    with plotting.style_context(rc):
+        fig = plotting.plot_grid(big, clearance=True)
+        fig_s, _ = sn.figures.fig6(style=rc)
+        small_ax = plotting.plot_grid(small).axes[0]
+    fig.draw_without_rendering()
+    for ax in (*fig.axes, fig_s.axes[0]):                        # map and colour bar
+        for axis in (ax.xaxis, ax.yaxis):
+            assert not any(ln.get_visible() for ln in axis.get_gridlines()), ax
+            assert not any(t.gridline.get_visible() for t in axis.get_minor_ticks())
+    # a small map keeps its line around every cell, on the cell edges only
+    for axis in (small_ax.xaxis, small_ax.yaxis):
+        assert not any(t.gridline.get_visible() for t in axis.get_major_ticks())
+    assert list(small_ax.xaxis.get_minorticklocs()) == [-0.5, 0.5, 1.5, 2.5]
+
+
+def test_save_figure_refuses_bad_names_before_drawing(tmp_path, monkeypatch):
+    fig = _figure()
+    monkeypatch.chdir(tmp_path)
+    drawn = []
+    monkeypatch.setattr(fig, "savefig", lambda *a, **k: drawn.append(a))
+    with pytest.raises(sn.InvalidOptionError, match=r"x\.jpg: unknown figure suffix '\.jpg'"):
+        plotting.save_figure(fig, "x.jpg")
+    (tmp_path / "existing_dir").mkdir()
+    with pytest.raises(sn.InvalidOptionError, match="existing_dir is a folder"):
+        plotting.save_figure(fig, "existing_dir")
+    (tmp_path / "figs.png").mkdir()                              # a folder named like a file
+    with pytest.raises(sn.InvalidOptionError, match="figs.png is a folder"):
+        plotting.save_figure(fig, "figs", formats="pdf,png")
+    (tmp_path / "afile").write_text("")
+    with pytest.raises(sn.InvalidOptionError, match="afile is a file, not a folder"):
+        plotting.save_figure(fig, "afile/x.png")
+    with pytest.raises(sn.InvalidOptionError, match="format"):
+        plotting.save_figure(fig, "x", formats="pdf,gif")
+    assert drawn == [] and sorted(p.name for p in tmp_path.iterdir()) == [
+        "afile", "existing_dir", "figs.png"]
+    monkeypatch.undo()
+    names = [p.name for p in plotting.save_figure(fig, "one", directory=tmp_path, formats="pdf")]
+    assert names == ["one.pdf"]                                  # not the letters p, d, f
+    names = [p.name for p in plotting.save_figure(fig, "two", directory=tmp_path,
+                                                  formats="svg, PNG")]
+    assert names == ["two.svg", "two.png"]
