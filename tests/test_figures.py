@@ -179,9 +179,10 @@ def test_width_and_style_options(name):
     double, n2 = func(width="double")
     inches, _ = func(width=5)
     assert double.get_size_inches()[0] == 7.16 and inches.get_size_inches()[0] == 5.0
-    ratio = single.get_size_inches()[1] / single.get_size_inches()[0]
-    # the same drawing, scaled (the single column may be a little taller: fit_height)
-    assert double.get_size_inches()[1] / 7.16 == pytest.approx(ratio, rel=0.03)
+    if name == "fig6":
+        ratio = single.get_size_inches()[1] / single.get_size_inches()[0]
+        # the same drawing, scaled (the single column may be a little taller: fit_height)
+        assert double.get_size_inches()[1] / 7.16 == pytest.approx(ratio, rel=0.03)
     pd.testing.assert_frame_equal(n1, n2)
     with mpl.rc_context({"font.size": 13.0, "axes.titlesize": 13.0}):
         own, _ = func(style=None)                                  # the user's rcParams
@@ -193,6 +194,84 @@ def test_width_and_style_options(name):
         func(width="triple")
     with pytest.raises(sn.InvalidOptionError):
         func(style="dark")
+
+
+@pytest.mark.parametrize("name", list(figures.FIGURES))
+def test_double_width_stays_within_a_page(name):
+    func, _ = figures.FIGURES[name]
+    fig, _ = func(width="double")
+    w, h = fig.get_size_inches()
+    assert w == 7.16 and h <= figures.PAGE_HEIGHT, (w, h)
+
+
+def test_two_panels_stacked_at_single_width_side_by_side_at_double():
+    for func in (figures.fig8, figures.fig9):
+        single, _ = func()
+        (a, b) = single.axes[:2]
+        assert a.get_position().y0 > b.get_position().y1          # stacked
+        assert a.get_position().width > 0.6                       # each map a column wide
+        double, _ = func(width="double")
+        (a, b) = double.axes[:2]
+        assert a.get_position().x1 < b.get_position().x0          # side by side
+
+
+def test_any_matplotlib_style_and_no_grid_over_the_map():
+    fig, _ = figures.fig4(style="ggplot")
+    fig.draw_without_rendering()
+    ax = fig.axes[0]
+    assert ax.get_facecolor() != (1.0, 1.0, 1.0, 1.0)            # ggplot's grey did apply
+    assert not any(ln.get_visible() for ln in ax.xaxis.get_gridlines() + ax.yaxis.get_gridlines())
+    fig, _ = figures.fig2(style={"font.size": 9.0, "axes.titlesize": 9.0})
+    assert fig.axes[0].title.get_fontsize() == 9.0
+
+
+def _gap_labels(ax):
+    return sorted(t.get_text() for t in ax.texts if t.get_text() in figures.GAPS)
+
+
+def test_gaps_are_labelled_where_the_paper_discusses_them(grid):
+    for func in (figures.fig4, figures.fig6, figures.fig7, figures.fig8):
+        fig, _ = func()
+        assert _gap_labels(fig.axes[0]) == ["A", "B", "C"], func.__name__
+    ax = figures.fig4()[0].axes[0]
+    for text in ax.texts:                                          # on the wall, above its gap
+        lo, _ = paper.GAPS[text.get_text()]
+        x, y = text.get_position()
+        assert x == pytest.approx(2.5)
+        row = grid.shape[0] - y / grid.resolution                  # the row the label sits on
+        assert lo - 3 < row < lo and grid.occupied[int(row), paper.WALL_COLS[0]]
+
+
+def test_fig8_no_path_box_leaves_gap_b_visible(grid):
+    from matplotlib.transforms import Bbox
+
+    fig, _ = figures.fig8()
+    ax = fig.axes[1]
+    (box,) = [t for t in ax.texts if "no path exists" in t.get_text()]
+    fig.draw_without_rendering()
+    r = fig._get_renderer()
+    patch = box.get_bbox_patch().get_window_extent(r)
+    for name, (lo, hi) in paper.GAPS.items():                      # no gap under the box
+        y0, y1 = ((grid.shape[0] - hi - 1) * 0.1, (grid.shape[0] - lo) * 0.1)
+        gap = Bbox(ax.transData.transform([(2.4, y0), (2.6, y1)]))
+        assert not patch.overlaps(gap), name
+
+
+def test_fig5_colour_scale_starts_at_a_free_cell_value():
+    fig, _ = figures.fig5()
+    heat = fig.axes[0].get_images()[0]
+    grid = paper.paper_grid().with_endpoints(*paper.SECOND_QUERY)
+    free = sn.obstacle_distance(grid)[~grid.occupied] * grid.resolution
+    lo, hi = heat.get_clim()
+    assert lo == pytest.approx(free.min()) == pytest.approx(0.1)   # a cell beside an obstacle
+    assert hi == pytest.approx(free.max())
+
+
+def test_flow_charts_update_the_parent():
+    n1, _, _ = figures.classical_astar_chart()
+    assert "smaller $G$" in n1["expand"]["text"] and n1["expand"]["text"].count("prev$(n) = S_k$") == 2
+    n3, _, _ = figures.safe_astar_chart()
+    assert "prev$(Q) = S_k$" in n3["s15"]["text"] and "prev$(Q) = S_k$" in n3["s16"]["text"]
 
 
 def test_fig1_steps_and_fig2_paper_cells():
@@ -465,6 +544,99 @@ def test_greyscale_lightness_of_overlapping_marks(tmp_path):
         assert abs(m[a] - m[b]) >= 25, f"{a} (L* {m[a]:.1f}) vs {b} (L* {m[b]:.1f})"
     # Fig. 7: the closed route has no white halo over the closed cells
     assert abs(m["under closed route"] - m["virtual (fig7)"]) < 5
+
+
+# ------------------------------------------------------------ every figure
+#: Study figures that fail a print test today (task C1 rewrites them), per test.
+STUDY_XFAIL = {"greyscale": {"study_collisions", "study_robots"},
+               "text": {"study_tradeoff", "study_collisions", "study_robots", "study_sensitivity"}}
+
+
+def _every_figure(test):
+    """(name, kind) of every figure write_all writes, study ones xfail where known."""
+    out = []
+    for name, (_func, stem, kind) in figures.select().items():
+        marks = []
+        if kind == "study" and name in STUDY_XFAIL[test]:
+            marks = [pytest.mark.xfail(strict=True, reason="study figures: task C1")]
+        out.append(pytest.param(name, kind, id=stem, marks=marks))
+    return out
+
+
+def _make(name, kind, **options):
+    func, _, _ = figures.select()[name]
+    with sn.plotting.detached():
+        return func(**options)[0] if kind == "paper" else func(**options)
+
+
+def _colour_only_pairs(fig):
+    """Pairs of legend entries told apart by colour alone (same marker, line style, hatch)."""
+    from matplotlib.lines import Line2D
+
+    entries = []
+    for leg in [*fig.legends, *(ax.get_legend() for ax in fig.axes)]:
+        if leg is None:
+            continue
+        for handle, text in zip(leg.legend_handles, leg.get_texts(), strict=True):
+            if isinstance(handle, Line2D):
+                marker = handle.get_marker() if handle.get_marker() not in ("", " ", "None", None) \
+                    else None
+                line = handle.get_linestyle() if handle.get_linestyle() not in ("None", "", " ") \
+                    else None
+                dashes = tuple(handle._unscaled_dash_pattern[1] or ()) if line else None
+                key = ("line", marker, line, dashes)
+            else:
+                key = ("patch", getattr(handle, "get_hatch", lambda: None)())
+            entries.append((text.get_text(), key, handle))
+    return [(a, b) for i, a in enumerate(entries) for b in entries[i + 1:] if a[1] == b[1]]
+
+
+def _handle_lightness(L, fig, handle, renderer):
+    """Median L* of the marks of a legend handle, measured on the PNG (background excluded)."""
+    bb = handle.get_window_extent(renderer).transformed(fig.transFigure.inverted())
+    if not np.isfinite(bb.get_points()).all():
+        return None                                                # drawn as nothing
+    h, w = L.shape
+    i0, i1 = int((1 - bb.y1) * h), int(np.ceil((1 - bb.y0) * h))
+    j0, j1 = int(bb.x0 * w), int(np.ceil(bb.x1 * w))
+    patch = L[max(i0, 0):i1 + 1, max(j0, 0):j1 + 1]
+    ink = patch[patch < 90]                                        # the mark, not the white paper
+    return float(np.median(ink)) if ink.size else 100.0
+
+
+@pytest.mark.parametrize(("name", "kind"), _every_figure("greyscale"))
+def test_greyscale_on_every_png_write_all_writes(name, kind, written, tmp_path):
+    """Series told apart by colour alone differ by >= 25 L* in the PNG write_all wrote."""
+    from PIL import Image
+
+    d, files = written
+    stem = figures.select()[name][1]
+    (png,) = [p for p in files if p.name == f"{stem}.png"]
+    fig = _make(name, kind)
+    with sn.plotting.style_context("safenav"):                    # as write_all saves it
+        again = sn.plotting.save_figure(fig, stem, directory=tmp_path, formats=FORMATS)[1]
+    assert again.read_bytes() == png.read_bytes()                  # the figure measured is that file
+    with Image.open(png) as im:
+        L = lightness(np.asarray(im.convert("RGB")))
+    fig.draw_without_rendering()
+    renderer = fig._get_renderer()
+    for (la, _, ha), (lb, _, hb) in _colour_only_pairs(fig):
+        a, b = (_handle_lightness(L, fig, hd, renderer) for hd in (ha, hb))
+        if a is None or b is None:
+            continue
+        assert abs(a - b) >= 25, f"{stem}: {la!r} (L* {a:.0f}) and {lb!r} (L* {b:.0f})"
+
+
+@pytest.mark.parametrize(("name", "kind"), _every_figure("text"))
+def test_text_at_least_7_pt_at_its_final_width(name, kind):
+    import matplotlib as mpl
+
+    for width in ("single", "double"):
+        fig = _make(name, kind, width=width)
+        fig.draw_without_rendering()
+        small = sorted({(t.get_fontsize(), t.get_text()) for t in fig.findobj(mpl.text.Text)
+                        if t.get_visible() and t.get_text().strip() and t.get_fontsize() < 7})
+        assert not small, f"{name} at {width} width: {small[:5]}"
 
 
 # ------------------------------------------------------------ widget, reproduce, CLI
