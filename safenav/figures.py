@@ -547,8 +547,9 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
         for func, stem, kind in chosen.values():
             if kind == "paper":
                 fig, numbers = func(width=width, style=style)
-            else:
-                fig, numbers = func(width=width, style=style), None
+            else:   # study figures take "safenav" or None: other styles apply from here
+                own = style if isinstance(style, str) and style == "safenav" else None
+                fig, numbers = func(width=width, style=own), None
             out += plotting.save_figure(fig, stem, directory=figs, dpi=dpi, formats=formats)
             if numbers is not None:
                 out.append(_csv(numbers, tables / f"{stem}.csv"))

@@ -696,3 +696,39 @@ def test_execute_notebook(tmp_path):
     with pytest.raises(NotebookFailed, match=r"00_t\.ipynb: a cell raised ZeroDivisionError"):
         execute_notebook(path, timeout=120)
     assert path.read_bytes() == before                             # a failed run writes nothing
+
+
+def test_write_all_checks_outputs_before_any_work(tmp_path, monkeypatch):
+    drawn = []
+    monkeypatch.setattr(figures, "fig1", lambda **kw: drawn.append(kw))
+    (tmp_path / "fig6_one_ring_safe.png").mkdir()                  # a folder named like a file
+    with pytest.raises(sn.InvalidOptionError, match=r"fig6_one_ring_safe\.png is a folder"):
+        figures.write_all(tmp_path)
+    (tmp_path / "afile").write_text("")
+    with pytest.raises(sn.InvalidOptionError, match="is a file, not a folder"):
+        figures.write_all(tmp_path / "afile")
+    with pytest.raises(sn.InvalidOptionError, match="no_such_style"):
+        figures.write_all(tmp_path / "new", style="no_such_style")
+    with pytest.raises(sn.InvalidOptionError, match="unknown figure 'fig10'"):
+        figures.write_all(tmp_path / "new", only="fig10")
+    with pytest.raises(sn.InvalidOptionError, match="format"):
+        figures.write_all(tmp_path / "new", formats="pdf,jpg")
+    assert not drawn and not (tmp_path / "new").exists()
+
+
+def test_write_all_only_and_a_style(tmp_path):
+    files = figures.write_all(tmp_path, only="fig2,study_success", formats="png",
+                              style="ggplot", dpi=50)
+    assert [p.name for p in files] == ["fig2_virtual_obstacles.png", "fig2_virtual_obstacles.csv",
+                                       "study_success.png"]
+
+
+def test_cli_figures_only_and_style(tmp_path, capsys):
+    from safenav.cli import main
+
+    assert main(["figures", "--out", str(tmp_path), "--only", "fig6", "--style", "ggplot",
+                 "--format", "png", "--dpi", "50"]) == 0
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["fig6_one_ring_safe.csv",
+                                                          "fig6_one_ring_safe.png"]
+    assert main(["figures", "--out", str(tmp_path), "--only", "fig6", "--style", "nope"]) == 2
+    assert "style 'nope'" in capsys.readouterr().err
