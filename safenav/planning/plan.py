@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._shared.values import fields_equal, fields_hash
+
 __all__ = ["EMPTY_PATH", "PAPER_COST_SCALE", "Plan", "found_plan"]
 
 #: The paper's cost of a straight step (its G and H are ten times the length).
@@ -66,6 +68,12 @@ class Plan:
     escaped : int
         Virtual cells the path crosses at its ends under
         ``on_virtual="escape"`` (0 otherwise).
+
+    Notes
+    -----
+    Plans compare by value: ``a == b`` when every field is equal, the path
+    compared with :func:`numpy.array_equal`; the hash is computed from the
+    same content, so equal plans hash alike.
     """
 
     found: bool
@@ -105,6 +113,10 @@ class Plan:
 
     def __len__(self):
         return len(self.path)
+
+    # by value: the path with np.array_equal, every other field with ==; hashed on the same content
+    __eq__ = fields_equal
+    __hash__ = fields_hash
 
 
 def _weighted_length(path, weights):

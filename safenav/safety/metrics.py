@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.values import fields_equal, fields_hash
 from ..errors import InvalidGridError, InvalidQueryError
 from ..maps.grid import require_grid
 from ..maps.inflation import obstacle_distance
@@ -111,6 +112,10 @@ class Clearance:
 
     values: np.ndarray
     resolution: float = 1.0
+
+    # by value (np.array_equal on the values), hashed on the same content
+    __eq__ = fields_equal
+    __hash__ = fields_hash
 
     @property
     def min(self):

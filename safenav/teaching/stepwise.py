@@ -51,6 +51,7 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .._shared.values import fields_equal, fields_hash
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
 
@@ -203,6 +204,10 @@ class PaperResult:
     trace: list = field(repr=False)
     closed_at_start: int = 0
     ties: int = 0
+
+    # by value (np.array_equal on the path); hash() raises TypeError naming the trace (a list)
+    __eq__ = fields_equal
+    __hash__ = fields_hash
 
     def table(self):
         """The trace as a :class:`pandas.DataFrame` indexed by step."""
