@@ -13,6 +13,7 @@ Examples
     safenav plan data/paper_env.txt --layers 2 --out k2.png
     safenav plan 8room_000.map --scenario 8room_000.map.scen --row 100 --layers 0
     safenav plan office.yaml --radius-m 0.3 --start 12,40 --goal 80,7 --path-out path.csv
+    safenav plan office.yaml --robot-radius-m 0.2 --start-m -1.5,0.4 --goal-m 2.0,-0.3
     safenav figures --format pdf,svg --dpi 600 --out my_figures
     safenav reproduce
 """
@@ -71,6 +72,16 @@ def _cell(text):
     except ValueError:
         raise argparse.ArgumentTypeError(f"expected ROW,COL (two integers), got {text!r}") from None
     return (r, c)
+
+
+def _point(text):
+    try:
+        x, y = (float(v) for v in text.replace(" ", "").split(","))
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"expected X,Y (two numbers of metres), got {text!r}") from None
+    if not (math.isfinite(x) and math.isfinite(y)):
+        raise argparse.ArgumentTypeError(f"expected X,Y (two finite numbers of metres), got {text!r}")
+    return (x, y)
 
 
 def _number(kind, *, low=0.0, inclusive=False, what="a number"):
@@ -157,12 +168,17 @@ def build_parser():
     where = q.add_argument_group("query (default: the map's -1 start and -2 goal cells)")
     where.add_argument("--start", type=_cell, metavar="ROW,COL", help="start cell")
     where.add_argument("--goal", type=_cell, metavar="ROW,COL", help="goal cell")
+    where.add_argument("--start-m", type=_point, metavar="X,Y",
+                       help="start as a world point in metres (the map's ROS frame: origin = lower-left "
+                       "corner, y up)")
+    where.add_argument("--goal-m", type=_point, metavar="X,Y", help="goal as a world point in metres")
     where.add_argument("--scenario", type=Path, metavar="FILE",
                        help="a Moving AI .scen file; with --row, plan that row (its x,y are "
                        "converted to row,col; its optimal length is shown beside the result)")
     where.add_argument("--row", type=_count, metavar="N",
                        help="the scenario row, counted from 0 (line N+2 of the file)")
-    rings = q.add_argument_group("virtual obstacles (give at most one; default --layers 1)")
+    rings = q.add_argument_group("virtual obstacles (give at most one; default --layers 1, or with "
+                                 "--robot-radius-m the robot's configuration space)")
     rings.add_argument("--layers", type=_count, metavar="K",
                        help="K square rings around every real obstacle (the paper's; 0 = classical A*)")
     rings.add_argument("--radius-m", type=_positive, metavar="R",
@@ -178,7 +194,9 @@ def build_parser():
     how.add_argument("--resolution", type=_positive, metavar="M",
                      help="metres per cell (overrides the map's own)")
     how.add_argument("--robot-radius-m", type=_non_negative, metavar="R",
-                     help="check the path for a round robot of radius R metres (body clearance, "
+                     help="a round robot of radius R metres: without --layers/--radius-m, plan on its "
+                     "configuration space (every cell where the robot would touch an obstacle is "
+                     "virtual: the path never collides); with them, check the path (body clearance, "
                      "collision; exit status 1 if it collides)")
     out = q.add_argument_group("output")
     out.add_argument("--out", type=Path, metavar="FILE",
@@ -187,8 +205,8 @@ def build_parser():
                      "current folder")
     out.add_argument("--no-figure", action="store_true", help="do not draw a figure")
     out.add_argument("--path-out", type=Path, metavar="FILE",
-                     help="write the path: .csv (row, col, s_m: metres along the path) or .json "
-                     "(the same and the result's numbers)")
+                     help="write the path: .csv (row, col, x_m, y_m: world metres in the map's frame, "
+                     "s_m: metres along the path) or .json (the same and the result's numbers)")
 
     f = sub.add_parser("figures", help="write the paper's figures and their tables")
     plain_help = f.format_help
@@ -224,7 +242,7 @@ def _join_negative_cells(argv):
     out = list(argv)
     i = 0
     while i < len(out) - 1:
-        if out[i] in ("--start", "--goal") and re.match(r"^-\d", out[i + 1]):
+        if out[i] in ("--start", "--goal", "--start-m", "--goal-m") and re.match(r"^-\.?\d", out[i + 1]):
             out[i:i + 2] = [f"{out[i]}={out[i + 1]}"]
         i += 1
     return out
@@ -235,6 +253,7 @@ _KEYWORDS = (
     (re.compile(r"fewer layers, a smaller radius"), "fewer --layers, a smaller --radius-m"),
     (re.compile(r"on_virtual\s*=\s*['\"]escape['\"]"), "--on-virtual escape"),
     (re.compile(r"on_virtual\s*=\s*['\"]raise['\"]"), "--on-virtual raise"),
+    (re.compile(r"\brobot_radius_m\s*="), "--robot-radius-m "),
     (re.compile(r"\bradius_m\s*="), "--radius-m "),
     (re.compile(r"\blayers\s*=\s*"), "--layers "),
     (re.compile(r"\bresolution\s*=\s*"), "--resolution "),
@@ -292,10 +311,13 @@ def _check_plan_args(a):
     if a.scenario is not None:
         if a.row is None:
             raise CommandLineError("--scenario needs --row N (the scenario row, from 0)")
-        if a.start is not None or a.goal is not None:
+        if any(v is not None for v in (a.start, a.goal, a.start_m, a.goal_m)):
             raise CommandLineError("give --scenario/--row or --start/--goal, not both")
         if not a.scenario.is_file():
             raise CommandLineError(f"--scenario {a.scenario}: file not found")
+    for what in ("start", "goal"):
+        if getattr(a, what) is not None and getattr(a, f"{what}_m") is not None:
+            raise CommandLineError(f"give --{what} ROW,COL or --{what}-m X,Y, not both")
     suffixes = _map_suffixes()
     if a.map.suffix.lower() not in suffixes:
         got = f"suffix {a.map.suffix!r}" if a.map.suffix else "no suffix"
@@ -336,6 +358,8 @@ def _scenario_query(a, grid):
 
 # ------------------------------------------------------------------- plan
 def _rings_text(a):
+    if getattr(a, "cspace", False):
+        return f"configuration space of a robot of radius {a.robot_radius_m:g} m"
     if a.radius_m is not None:
         return f"Euclidean inflation {a.radius_m:g} m"
     return f"{a.layers} ring{'' if a.layers == 1 else 's'}"
@@ -351,6 +375,13 @@ def _no_path_text(a, grid, start, goal, inflated):
 
     if not inflated.virtual.any():
         return "no path: the real obstacles separate start and goal (no virtual obstacles were added)"
+    if a.cspace:
+        fits = _largest_robot_m(grid, start, goal)
+        if fits is None:
+            return "no path, even for a point robot: the real obstacles separate start and goal"
+        return (f"no path: a robot of radius {a.robot_radius_m:g} m cannot get from start to goal (a "
+                f"passage narrower than its diameter); robots of radius below {fits:.4g} m can "
+                "(a smaller --robot-radius-m)")
     if a.radius_m is not None:
         crit = sn.max_safe_radius(grid, start, goal).radius_m
         if crit is None or crit <= 0:
@@ -368,6 +399,27 @@ def _no_path_text(a, grid, start, goal, inflated):
     return text
 
 
+def _largest_robot_m(grid, start, goal):
+    """Metres: robots of a smaller radius have a collision-free way (None: not even a point)."""
+    import safenav as sn
+
+    d = sn.obstacle_square_distance(grid)
+    t = sn.bottleneck_value(grid, start, goal, metric="euclidean", distance=d)
+    return None if t <= 0 else t * grid.resolution
+
+
+def _safe_inflation(r_cells, resolution):
+    """``(radius_m, layers)``: inflations that block every cell of the robot's configuration space.
+
+    A cell whose centre is within ``r`` cells of an obstacle *square* is within
+    ``r + sqrt(2) / 2`` of that square's centre and ``r + 1/2`` king moves of it, so
+    these block a superset of the configuration space: plans on them never collide.
+    """
+    reach = r_cells + 1e-9
+    radius_m = math.ceil((reach + math.sqrt(0.5)) * resolution * 1e4) / 1e4
+    return radius_m, math.floor(reach + 0.5)
+
+
 def _write_path(path_out, grid, plan, a, scenario):
     import numpy as np
 
@@ -375,20 +427,25 @@ def _write_path(path_out, grid, plan, a, scenario):
     d = np.diff(cells, axis=0)
     steps = np.concatenate([[0.0], np.cumsum(np.hypot(d[:, 0], d[:, 1]))]) * grid.resolution
     steps = steps[:len(cells)].tolist()
+    xy = plan.xy.tolist()
     if path_out.suffix.lower() == ".csv":
         with path_out.open("w", newline="", encoding="utf-8") as fh:
             w = csv.writer(fh, lineterminator="\n")
-            w.writerow(["row", "col", "s_m"])
-            for (r, c), s in zip(cells.tolist(), steps, strict=True):
-                w.writerow([r, c, f"{s:.6f}"])
+            w.writerow(["row", "col", "x_m", "y_m", "s_m"])
+            for (r, c), (x, y), s in zip(cells.tolist(), xy, steps, strict=True):
+                w.writerow([r, c, f"{x:.6f}", f"{y:.6f}", f"{s:.6f}"])
         return path_out
-    doc = {"map": a.map.name, "resolution_m": grid.resolution, "start": list(plan.start),
-           "goal": list(plan.goal), "found": plan.found, "method": plan.method,
-           "layers": a.layers, "radius_m": a.radius_m,
+    doc = {"map": a.map.name, "resolution_m": grid.resolution, "origin": list(grid.origin),
+           "start": list(plan.start), "goal": list(plan.goal),
+           "start_m": list(grid.to_world(*plan.start)), "goal_m": list(grid.to_world(*plan.goal)),
+           "found": plan.found, "method": plan.method,
+           "layers": a.layers, "radius_m": a.radius_m, "robot_radius_m": a.robot_radius_m,
+           "configuration_space": a.cspace,
            "length_cells": plan.length if plan.found else None,
            "length_m": plan.length_m if plan.found else None,
            "optimal_length_cells": scenario.optimal_length if scenario else None,
-           "cells": cells.tolist(), "s_m": [round(s, 6) for s in steps]}
+           "cells": cells.tolist(), "xy_m": [[round(x, 6), round(y, 6)] for x, y in xy],
+           "s_m": [round(s, 6) for s in steps]}
     path_out.write_text(json.dumps(doc) + "\n", encoding="utf-8")
     return path_out
 
@@ -397,28 +454,46 @@ def _plan(a, say):
     import safenav as sn
 
     _check_plan_args(a)
-    if a.layers is None and a.radius_m is None:
+    a.cspace = a.layers is None and a.radius_m is None and a.robot_radius_m is not None
+    if a.layers is None and a.radius_m is None and not a.cspace:
         a.layers = 1
     grid = sn.load_map(a.map, resolution=a.resolution)
     scenario = None
     if a.scenario is not None:
         scenario = _scenario_query(a, grid)
         a.start, a.goal = scenario.start, scenario.goal
+    for what in ("start", "goal"):
+        point = getattr(a, f"{what}_m")
+        if point is not None:
+            try:
+                setattr(a, what, grid.to_cell(*point))
+            except sn.InvalidQueryError as exc:
+                raise CommandLineError(f"--{what}-m {point[0]:g},{point[1]:g}: {exc}") from None
     for what, flag, cell, code in (("start", "--start", a.start, -1), ("goal", "--goal", a.goal, -2)):
         if cell is None and getattr(grid, what) is None:
             scenario = " or --scenario FILE --row N" if a.map.suffix.lower() == ".map" else ""
             raise CommandLineError(f"{a.map.name} has no {what} cell (code {code}): "
-                                   f"pass {flag} ROW,COL{scenario}")
+                                   f"pass {flag} ROW,COL (or {flag}-m X,Y){scenario}")
     start = grid.check_endpoint(a.start if a.start is not None else grid.start, "start")
     goal = grid.check_endpoint(a.goal if a.goal is not None else grid.goal, "goal")
     grid = grid.with_endpoints(start, goal)
-    if a.radius_m is not None:
+    notes = []
+    if a.cspace:
+        import warnings
+
+        with warnings.catch_warnings(record=True) as caught:
+            warnings.simplefilter("always", UserWarning)
+            inflated = sn.inflate(grid, robot_radius_m=a.robot_radius_m)
+        notes = [str(w.message) for w in caught if issubclass(w.category, UserWarning)]
+    elif a.radius_m is not None:
         inflated = inflate_radius_m(grid, a.radius_m)
     else:
         inflated = sn.inflate(grid, layers=a.layers)
     plan = sn.shortest_path(inflated, start, goal, method=a.method, on_virtual=a.on_virtual)
     say(f"{a.map.name}: {grid.shape[0]} x {grid.shape[1]} cells of {grid.resolution:g} m, "
         f"{_rings_text(a)}, {int(inflated.virtual.sum())} virtual cells")
+    for note in notes:
+        say(f"note: {cli_words(note)}")
     if scenario is not None:
         say(f"{a.scenario.name} row {a.row}: start {start}, goal {goal} (row, col; the file's "
             f"x,y = {start[1]},{start[0]} and {goal[1]},{goal[0]})")
@@ -440,13 +515,23 @@ def _plan(a, say):
             f"mean {_cells(c.mean)} ({c.mean_m:.4g} m)")
         if a.robot_radius_m is not None:
             r_cells = a.robot_radius_m / grid.resolution
-            body = sn.body_clearance(grid, plan) * grid.resolution
-            if sn.collides(grid, plan, r_cells):
+            body = sn.body_clearance(grid, plan.path) * grid.resolution
+            if sn.collides(grid, plan.path, r_cells):
+                fits = _largest_robot_m(grid, start, goal)
+                if fits is not None and fits > a.robot_radius_m:
+                    radius, layers = _safe_inflation(r_cells, grid.resolution)
+                    fix = (f"safe for it: --robot-radius-m {a.robot_radius_m:g} alone (its configuration "
+                           f"space), --radius-m {radius:g} or --layers {layers}")
+                else:
+                    fix = "no path keeps this robot off the obstacles" + (
+                        f" (robots of radius below {fits:.4g} m have one)" if fits else "")
                 say(f"robot of radius {a.robot_radius_m:g} m: COLLIDES (its centre line passes "
-                    f"{body:.4g} m from an obstacle); inflate more (--layers or --radius-m)")
+                    f"{body:.4g} m from an obstacle: this path is safe only for robots of radius "
+                    f"below {body:.4g} m); {fix}")
                 status = 1
             else:
-                say(f"robot of radius {a.robot_radius_m:g} m: no collision (body clearance {body:.4g} m)")
+                say(f"robot of radius {a.robot_radius_m:g} m: no collision (body clearance {body:.4g} m, "
+                    f"a gap of {body - a.robot_radius_m:.4g} m to the robot's edge)")
     else:
         say(_no_path_text(a, grid, start, goal, inflated))
         status = 1
@@ -461,9 +546,14 @@ def _plan(a, say):
 def _draw(a, inflated, plan):
     from safenav import plotting
 
-    tag = f"k{a.layers}" if a.radius_m is None else f"r{a.radius_m:g}m"
+    if a.cspace:
+        tag = f"robot{a.robot_radius_m:g}m"
+    else:
+        tag = f"k{a.layers}" if a.radius_m is None else f"r{a.radius_m:g}m"
     out = a.out or Path(f"{a.map.stem}_{tag}.png")
-    if a.radius_m is not None:
+    if a.cspace:
+        label = f"robot of radius {a.robot_radius_m:g} m"
+    elif a.radius_m is not None:
         label = f"safe A*, r = {a.radius_m:g} m"
     else:
         label = "classical A*" if a.layers == 0 else f"safe A*, k = {a.layers}"

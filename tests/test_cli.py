@@ -279,7 +279,7 @@ def test_robot_radius_collision_and_body_clearance(capsys):
     plan = sn.astar(sn.inflate(grid, layers=2))
     body_m = sn.body_clearance(grid, plan) * grid.resolution
     code, out, _ = run(capsys, "plan", PAPER, "--layers", 2, "--no-figure", "--robot-radius-m", 0.9 * body_m)
-    assert code == 0 and f"no collision (body clearance {body_m:.4g} m)" in out
+    assert code == 0 and f"no collision (body clearance {body_m:.4g} m," in out
     code, out, _ = run(capsys, "plan", PAPER, "--layers", 2, "--no-figure", "--robot-radius-m", 1.1 * body_m)
     assert code == 1 and "COLLIDES" in out
 

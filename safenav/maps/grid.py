@@ -431,6 +431,120 @@ class Grid:
         return self.replace(start=self.start if start is None else start,
                             goal=self.goal if goal is None else goal)
 
+    # ------------------------------------------------------- world frame
+    def to_world(self, row, col):
+        """World coordinates ``(x, y)`` in metres of the centre of cell ``(row, col)``.
+
+        The ROS convention of ``map_server``: :attr:`origin` ``(x0, y0, yaw)``
+        is the pose of the lower-left corner of the lower-left cell (the last
+        row, column 0), x grows with the column and y *upwards*, i.e. against
+        the row; ``yaw`` (counter-clockwise, radians) turns the map about that
+        corner.  So cell ``(row, col)`` is centred on
+        ``(x0, y0) + R(yaw) @ ((col + 0.5) * res, (rows - row - 0.5) * res)``.
+
+        Parameters
+        ----------
+        row, col : int or array_like of int
+            Cells (they need not be inside the grid).
+
+        Returns
+        -------
+        (float, float) or (ndarray, ndarray)
+            Floats for scalar input, arrays (broadcast) otherwise.
+
+        Examples
+        --------
+        A ROS map of 4 x 2.5 m whose lower-left corner is at (-2, -1.25):
+
+        >>> g = Grid([[0] * 8] * 5, resolution=0.5, origin=(-2.0, -1.25, 0.0))
+        >>> g.to_world(4, 0), g.to_world(0, 7)
+        ((-1.75, -1.0), (1.75, 1.0))
+        >>> g.to_cell(*g.to_world(0, 7))
+        (0, 7)
+        """
+        r = np.asarray(row, dtype=np.float64)
+        c = np.asarray(col, dtype=np.float64)
+        if not (np.isfinite(r).all() and np.isfinite(c).all()):
+            raise InvalidQueryError(f"cells must be finite numbers, got row={row!r}, col={col!r}")
+        res = self.resolution
+        u = (c + 0.5) * res
+        v = (self.shape[0] - r - 0.5) * res
+        x0, y0, yaw = self.origin
+        if yaw:
+            cy, sy = np.cos(yaw), np.sin(yaw)
+            u, v = cy * u - sy * v, sy * u + cy * v
+        x, y = x0 + u, y0 + v
+        if x.ndim == 0:
+            return float(x), float(y)
+        return x, y
+
+    def to_cell(self, x, y):
+        """The cell ``(row, col)`` holding the world point ``(x, y)`` (metres), ROS convention.
+
+        The inverse of :meth:`to_world` (see there for the frame).  A point on
+        the edge between two cells belongs to the one of larger column and of
+        smaller row (``floor``, as ROS ``worldToMap`` does in the map frame).
+
+        Parameters
+        ----------
+        x, y : float or array_like of float
+
+        Returns
+        -------
+        (int, int) or (ndarray, ndarray)
+            Python ints for scalar input, int64 arrays otherwise.
+
+        Raises
+        ------
+        InvalidQueryError
+            For a non-finite coordinate or a point outside the map (naming
+            the point and the map's extent).
+        TypeError
+            For a coordinate that is not a number.
+
+        Examples
+        --------
+        >>> g = Grid([[0] * 8] * 5, resolution=0.5, origin=(-2.0, -1.25, 0.0))
+        >>> g.to_cell(-1.9, -1.2), g.to_cell(1.9, 1.2)
+        ((4, 0), (0, 7))
+        >>> g.to_cell(2.5, 0.0)
+        Traceback (most recent call last):
+        ...
+        safenav.errors.InvalidQueryError: point (2.5, 0) m is outside the map, which spans x -2 .. 2 m, ...
+        """
+        for name, v in (("x", x), ("y", y)):
+            if isinstance(v, (bool, np.bool_, str, bytes)):
+                raise TypeError(f"{name} must be a number of metres, got {type(v).__name__}")
+        try:
+            px = np.asarray(x, dtype=np.float64)
+            py = np.asarray(y, dtype=np.float64)
+        except (TypeError, ValueError):
+            raise TypeError(f"x and y must be numbers of metres, got {x!r}, {y!r}") from None
+        if not (np.isfinite(px).all() and np.isfinite(py).all()):
+            raise InvalidQueryError(f"world point must be finite, got ({x!r}, {y!r})")
+        x0, y0, yaw = self.origin
+        u, v = px - x0, py - y0
+        if yaw:
+            cy, sy = np.cos(yaw), np.sin(yaw)
+            u, v = cy * u + sy * v, -sy * u + cy * v
+        res = self.resolution
+        rows, cols = self.shape
+        col = np.floor(u / res)
+        row = rows - 1 - np.floor(v / res)
+        bad = (col < 0) | (col >= cols) | (row < 0) | (row >= rows)
+        if bad.any():
+            i = np.argwhere(np.atleast_1d(bad))[0][0]
+            bx, by = np.atleast_1d(np.broadcast_to(px, bad.shape))[i], np.atleast_1d(
+                np.broadcast_to(py, bad.shape))[i]
+            (ax, ay), (bx2, by2) = self.to_world(rows - 0.5, -0.5), self.to_world(-0.5, cols - 0.5)
+            span = (f"x {min(ax, bx2):.6g} .. {max(ax, bx2):.6g} m, "
+                    f"y {min(ay, by2):.6g} .. {max(ay, by2):.6g} m")
+            raise InvalidQueryError(f"point ({bx:.6g}, {by:.6g}) m is outside the map, which spans {span}")
+        row, col = row.astype(np.int64), col.astype(np.int64)
+        if row.ndim == 0:
+            return int(row), int(col)
+        return row, col
+
     def cell(self, cell, what="cell"):
         """Validate ``cell`` as an in-bounds ``(row, col)`` and return it."""
         return _as_cell(cell, self.shape, what)

@@ -68,6 +68,10 @@ class Plan:
     escaped : int
         Virtual cells the path crosses at its ends under
         ``on_virtual="escape"`` (0 otherwise).
+    xy : ndarray of float64, shape (n, 2)
+        The path in world metres: ``(x, y)`` of each cell centre in the
+        grid's ROS frame (:meth:`safenav.Grid.to_world`); ``(0, 2)`` when no
+        path exists.  Read-only; only plans made by a search have it.
 
     Notes
     -----
@@ -98,6 +102,13 @@ class Plan:
             value = _found_message(self)
         elif name == "cost" and "_weights" in d:
             value = PAPER_COST_SCALE * _weighted_length(self.path, d["_weights"])
+        elif name == "xy" and "_grid" in d:
+            x, y = d["_grid"].to_world(self.path[:, 0], self.path[:, 1])
+            value = np.column_stack([x, y]) if len(self.path) else np.zeros((0, 2))
+            value.setflags(write=False)
+        elif name == "xy":
+            raise AttributeError("this Plan was not made by a search on a grid, so it has no world "
+                                 "coordinates; use grid.to_world(*plan.path.T)")
         else:
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
         object.__setattr__(self, name, value)
@@ -106,6 +117,8 @@ class Plan:
     def __getstate__(self):
         # what pickles is the finished result: cost and message written, the weights dropped
         state = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        if "_grid" in self.__dict__ or "xy" in self.__dict__:
+            state["xy"] = self.xy
         return state
 
     def __bool__(self):

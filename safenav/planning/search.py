@@ -49,7 +49,7 @@ grid costs about what a reused :class:`Planner` does.
 
 import numpy as np
 
-from ..errors import InvalidOptionError, check_choice
+from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
 from ._prepared import PreparedSearch, tables_of
 from .plan import PAPER_COST_SCALE, Plan
@@ -114,9 +114,44 @@ def _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtu
     return PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual, resolved)
 
 
+def _in_metres(grid, start, goal, start_m, goal_m):
+    """``start``/``goal`` as cells, from ``start_m``/``goal_m`` (world metres) when those are given."""
+    out = []
+    for name, cell, metres in (("start", start, start_m), ("goal", goal, goal_m)):
+        if metres is not None:
+            if cell is not None:
+                raise InvalidQueryError(f"give {name}= (row, col) or {name}_m= (x, y in metres), not both")
+            if not isinstance(grid, Grid):
+                raise TypeError(f"grid must be a safenav.Grid, got {type(grid).__name__}")
+            try:
+                x, y = metres
+            except (TypeError, ValueError):
+                raise InvalidQueryError(f"{name}_m must be an (x, y) pair of metres, got {metres!r}") from None
+            try:
+                cell = grid.to_cell(x, y)
+            except InvalidQueryError as exc:
+                raise InvalidQueryError(f"{name}_m: {exc}") from None
+        out.append(cell)
+    return out
+
+
+def _framed(plan, grid):
+    """``plan`` knowing its grid, for :attr:`Plan.xy`."""
+    plan.__dict__["_grid"] = grid
+    return plan
+
+
 def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights, on_virtual,
-              method):
+              method, start_m=None, goal_m=None):
     """One query through the search kept with ``grid`` for these options (made on first use)."""
+    if start_m is not None or goal_m is not None:
+        start, goal = _in_metres(grid, start, goal, start_m, goal_m)
+    return _framed(_one_query(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+                              on_virtual, method), grid)
+
+
+def _one_query(grid, start, goal, connectivity, corner_cutting, heuristic, weights, on_virtual,
+               method):
     if weights is not None or not isinstance(grid, Grid):
         return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
                            method).plan(grid, start, goal)
@@ -243,7 +278,7 @@ class Planner:
         """Bytes held by this planner's work arrays (mask, g, parent, state, open list, bitsets)."""
         return self._search.work_bytes()
 
-    def plan(self, start=None, goal=None):
+    def plan(self, start=None, goal=None, *, start_m=None, goal_m=None):
         """Search one path.
 
         Parameters
@@ -251,6 +286,9 @@ class Planner:
         start, goal : (int, int), optional
             ``(row, col)``; default the grid's own start and goal (codes -1
             and -2).
+        start_m, goal_m : (float, float), optional
+            The start or goal as world ``(x, y)`` in metres instead
+            (:meth:`safenav.Grid.to_cell`, ROS frame).
 
         Returns
         -------
@@ -262,16 +300,19 @@ class Planner:
             For a start or goal that is missing, outside the grid, on a real
             obstacle, or on a virtual cell with ``on_virtual="raise"``.
         """
-        return self._search.plan(self.grid, start, goal)
+        if start_m is not None or goal_m is not None:
+            start, goal = _in_metres(self.grid, start, goal, start_m, goal_m)
+        return _framed(self._search.plan(self.grid, start, goal), self.grid)
 
     def plan_many(self, pairs):
-        """Answer many ``(start, goal)`` queries on this map, reusing its work arrays."""
+        """Answer many ``(start, goal)`` queries (cells) on this map, reusing its work arrays."""
         search, grid = self._search, self.grid
-        return [search.plan(grid, s, g) for s, g in pairs]
+        return [_framed(search.plan(grid, s, g), grid) for s, g in pairs]
 
 
 def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
-          heuristic="euclidean", weights=None, on_virtual="raise", method=None):
+          heuristic="euclidean", weights=None, on_virtual="raise", method=None, start_m=None,
+          goal_m=None):
     """Shortest path on ``grid`` with A*, the paper's planner.
 
     Always A* (``Plan.method == "astar"``), whatever faster method
@@ -290,6 +331,10 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
         Not an option of this function (it always runs A*); kept only so
         that old calls such as ``astar(grid, method="jps")`` fail with a
         message naming :func:`shortest_path` instead of silently running A*.
+    start_m, goal_m : (float, float), optional
+        The start or goal as world ``(x, y)`` in metres instead of a cell
+        (:meth:`safenav.Grid.to_cell`, ROS frame); read the path back in
+        metres from :attr:`Plan.xy`.
 
     Returns
     -------
@@ -331,11 +376,12 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
             f"sn.astar always runs A* and takes no method (got method={method!r}); "
             f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
-                     on_virtual, "astar")
+                     on_virtual, "astar", start_m, goal_m)
 
 
 def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
-                  corner_cutting=False, heuristic="euclidean", weights=None, on_virtual="raise"):
+                  corner_cutting=False, heuristic="euclidean", weights=None, on_virtual="raise",
+                  start_m=None, goal_m=None):
     """Shortest path on ``grid`` by the fastest optimal method for the options.
 
     The front door for planning: ``method="auto"`` runs jump point search
@@ -354,6 +400,8 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
         As for :class:`Planner`.
     connectivity, corner_cutting, heuristic, weights, on_virtual
         As for :class:`Planner`.
+    start_m, goal_m : (float, float), optional
+        The start or goal as world ``(x, y)`` in metres (as for :func:`astar`).
 
     Returns
     -------
@@ -372,4 +420,4 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     'astar'
     """
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
-                     on_virtual, method)
+                     on_virtual, method, start_m, goal_m)
