@@ -14,7 +14,7 @@ from .maps.costmap import soft_costmap
 from .maps.formats import load_map, load_scenarios, save_map
 from .maps.generators import random_map, random_queries
 from .maps.grid import Grid
-from .maps.inflation import inflate, obstacle_distance
+from .maps.inflation import inflate, obstacle_distance, obstacle_square_distance
 from .planning.bottleneck import max_safe_inflation, max_safe_radius
 from .planning.plan import Plan
 from .planning.search import Planner, astar, shortest_path
@@ -52,6 +52,7 @@ __all__ = [
     "max_safe_inflation",
     "max_safe_radius",
     "obstacle_distance",
+    "obstacle_square_distance",
     "paper",
     "path_length",
     "planning",

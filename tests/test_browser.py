@@ -14,6 +14,7 @@ through physical pixels).  Screenshots before and after go to ``test-output/brow
 are killed in a ``finally``; without Chromium or Playwright the tests skip, saying why.
 """
 
+import importlib.util
 import json
 import os
 import secrets
@@ -53,10 +54,8 @@ def _skip_reason():
         import playwright.sync_api  # noqa: F401
     except ImportError:
         return "playwright (Python) is not installed: pip install -e .[test]"
-    for mod in ("jupyterlab", "voila", "ipympl"):
-        try:
-            __import__(mod)
-        except ImportError:
+    for mod in ("jupyterlab", "voila", "ipympl"):  # found, not imported: ipympl's import switches pyplot's backend
+        if importlib.util.find_spec(mod) is None:
             return f"{mod} is not installed: pip install -e .[notebooks]"
     return None
 

@@ -609,7 +609,7 @@ def test_greyscale_on_every_png_write_all_writes(name, kind, written, tmp_path):
     """Series told apart by colour alone differ by >= 25 L* in the PNG write_all wrote."""
     from PIL import Image
 
-    d, files = written
+    _, files = written
     stem = figures.select()[name][1]
     (png,) = [p for p in files if p.name == f"{stem}.png"]
     fig = _make(name, kind)

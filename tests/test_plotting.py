@@ -396,7 +396,7 @@ def test_save_figure_refuses_bad_names_before_drawing(tmp_path, monkeypatch):
     with pytest.raises(sn.InvalidOptionError, match="existing_dir is a folder"):
         plotting.save_figure(fig, "existing_dir")
     (tmp_path / "figs.png").mkdir()                              # a folder named like a file
-    with pytest.raises(sn.InvalidOptionError, match="figs.png is a folder"):
+    with pytest.raises(sn.InvalidOptionError, match=r"figs\.png is a folder"):
         plotting.save_figure(fig, "figs", formats="pdf,png")
     (tmp_path / "afile").write_text("")
     with pytest.raises(sn.InvalidOptionError, match="afile is a file, not a folder"):

@@ -253,3 +253,15 @@ def test_old_static_view_still_works(paper):
     assert numbers.loc["k=2", "gap"] == "B"
     box = widgets.inflation_explorer(paper, max_layers=3)
     assert box.children[0].children[0].max == 3
+
+
+def test_building_an_explorer_keeps_the_users_pyplot_backend():
+    """ipympl's first import switches pyplot's backend; the explorer puts the user's back."""
+    import subprocess
+    import sys
+
+    code = ("import matplotlib; matplotlib.use('Agg'); import matplotlib.pyplot as plt; "
+            "import safenav as sn; sn.explorer(); print(matplotlib.get_backend(), "
+            "type(plt.figure().canvas).__name__)")
+    out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True)
+    assert out.stdout.split() == ["Agg", "FigureCanvasAgg"], out.stdout + out.stderr

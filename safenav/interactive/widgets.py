@@ -204,12 +204,22 @@ def explorer_figure(grid=None, *, shape="rings", amount=1, robot_radius_m=None, 
 
 def _canvas(fig):
     """An ipympl canvas for ``fig`` (no pyplot, no toolbar), or None without ipympl."""
+    import sys
     import warnings
 
+    import matplotlib
+
+    # importing ipympl the first time switches pyplot's backend (ipympl/__init__.py calls
+    # matplotlib.use); the user's own backend is kept, so their pyplot figures are unchanged
+    first = "ipympl" not in sys.modules
+    backend = matplotlib.get_backend() if first else None
     try:
         from ipympl.backend_nbagg import Canvas, FigureManager
     except ImportError:
         return None
+    finally:
+        if first and matplotlib.get_backend() != backend:
+            matplotlib.use(backend)
     canvas = Canvas(fig)
     with warnings.catch_warnings():  # ipympl 0.10's Toolbar passes its canvas on to traitlets
         warnings.filterwarnings("ignore", message="Passing unrecognized arguments",

@@ -20,6 +20,8 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
+from .._shared.values import fields_equal, fields_hash
+
 __all__ = ["EMPTY_PATH", "PAPER_COST_SCALE", "Plan", "found_plan"]
 
 #: The paper's cost of a straight step (its G and H are ten times the length).
@@ -66,6 +68,16 @@ class Plan:
     escaped : int
         Virtual cells the path crosses at its ends under
         ``on_virtual="escape"`` (0 otherwise).
+    xy : ndarray of float64, shape (n, 2)
+        The path in world metres: ``(x, y)`` of each cell centre in the
+        grid's ROS frame (:meth:`safenav.Grid.to_world`); ``(0, 2)`` when no
+        path exists.  Read-only; only plans made by a search have it.
+
+    Notes
+    -----
+    Plans compare by value: ``a == b`` when every field is equal, the path
+    compared with :func:`numpy.array_equal`; the hash is computed from the
+    same content, so equal plans hash alike.
 
     Examples
     --------
@@ -97,6 +109,13 @@ class Plan:
             value = _found_message(self)
         elif name == "cost" and "_weights" in d:
             value = PAPER_COST_SCALE * _weighted_length(self.path, d["_weights"])
+        elif name == "xy" and "_grid" in d:
+            x, y = d["_grid"].to_world(self.path[:, 0], self.path[:, 1])
+            value = np.column_stack([x, y]) if len(self.path) else np.zeros((0, 2))
+            value.setflags(write=False)
+        elif name == "xy":
+            raise AttributeError("this Plan was not made by a search on a grid, so it has no world "
+                                 "coordinates; use grid.to_world(*plan.path.T)")
         else:
             raise AttributeError(f"{type(self).__name__!r} object has no attribute {name!r}")
         object.__setattr__(self, name, value)
@@ -105,6 +124,8 @@ class Plan:
     def __getstate__(self):
         # what pickles is the finished result: cost and message written, the weights dropped
         state = {f: getattr(self, f) for f in self.__dataclass_fields__}
+        if "_grid" in self.__dict__ or "xy" in self.__dict__:
+            state["xy"] = self.xy
         return state
 
     def __bool__(self):
@@ -112,6 +133,10 @@ class Plan:
 
     def __len__(self):
         return len(self.path)
+
+    # by value: the path with np.array_equal, every other field with ==; hashed on the same content
+    __eq__ = fields_equal
+    __hash__ = fields_hash
 
 
 def _weighted_length(path, weights):

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.contact import CONTACT_TOL
 from .._shared.deprecation import REMOVAL, deprecate_parameter, warn_moved
 from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
@@ -76,8 +77,8 @@ def __getattr__(name):
         return getattr(_geometry, name)
     raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
 
-#: Contact tolerance in cells: a body gap (clearance minus radius) ``<= CONTACT_TOL`` is a collision.
-CONTACT_TOL = 1e-9
+# CONTACT_TOL (1e-9 cells; a body gap <= CONTACT_TOL is a collision) lives in safenav._shared.contact,
+# shared with the maps wing's configuration-space inflation; it stays public here.
 
 
 def _real(value, name, *, positive=False):
