@@ -11,8 +11,8 @@ from numba import njit
 from numba import uint64 as U
 
 from safenav.planning._kernel import DONE_MOVES, trace_path
-from safenav.planning._moves import DC, DR, ctz
-from safenav.planning._openlist import prefetch
+from safenav.planning._moves import DC, DR
+from safenav.planning._openlist import ctz, prefetch
 
 __all__ = ["astar_inlined"]
 

@@ -252,7 +252,7 @@ def test_plan_prints_writes_the_figure_and_the_path(capsys, tmp_path):
 
 def test_path_out_json_and_method_auto(capsys, tmp_path):
     code, out, _ = run(capsys, "plan", PAPER, "--no-figure", "--path-out", "p.json")
-    assert code == 0 and "[jps]" in out and not (tmp_path / "paper_env_k1.png").exists()
+    assert code == 0 and "[astar]" in out and not (tmp_path / "paper_env_k1.png").exists()
     doc = json.loads((tmp_path / "p.json").read_text())
     plan = sn.astar(sn.inflate(sn.load_map(PAPER), layers=1))
     assert doc["found"] and doc["layers"] == 1 and doc["resolution_m"] == 0.1

@@ -212,15 +212,19 @@ def test_forced_neighbours_without_corner_cutting():
 
 
 # ------------------------------------------------------------------ methods
-def test_auto_picks_jps_only_when_valid():
-    g = sn.Grid(np.zeros((5, 5), bool))
+def test_auto_picks_jps_only_when_valid_and_the_grid_is_not_small():
+    g = sn.Grid(np.zeros((130, 130), bool))
     assert sn.Planner(g).method == "jps"
     assert sn.shortest_path(g, (0, 0), (4, 4)).method == "jps"
     assert sn.Planner(g, corner_cutting=True).method == "astar"
     assert sn.Planner(g, connectivity=4).method == "astar"
-    assert sn.Planner(g, weights=np.ones((5, 5))).method == "astar"
+    assert sn.Planner(g, weights=np.ones((130, 130))).method == "astar"
     assert sn.Planner(g, method="astar").method == "astar"
     assert sn.shortest_path(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
+    # at most 128 x 128 cells: A* (served without a compiler until the kernels are loaded)
+    assert sn.Planner(sn.Grid(np.zeros((128, 128), bool))).method == "astar"
+    assert sn.Planner(sn.Grid(np.zeros((5, 5), bool))).method == "astar"
+    assert sn.Planner(sn.Grid(np.zeros((5, 5), bool)), method="jps").method == "jps"
 
 
 @pytest.mark.parametrize(("kwargs", "fragment"), [
@@ -248,21 +252,21 @@ def test_jps_start_is_goal_and_blocked_ends():
 def test_jps_respects_virtual_cells_and_escape_falls_back_to_astar():
     base = sn.Grid.from_codes([[0] * 9, [0, 1] + [0] * 7] + [[0] * 9] * 3)
     g = sn.inflate(base, layers=1)
-    p = sn.shortest_path(g, (4, 0), (0, 8))
+    p = sn.shortest_path(g, (4, 0), (0, 8), method="jps")
     assert p.method == "jps" and p.found
     assert not g.virtual[p.path[:, 0], p.path[:, 1]].any()
     assert_valid_path(g, p)
     with pytest.raises(sn.InvalidQueryError):
         sn.shortest_path(g, (1, 2), (4, 8))
-    e = sn.shortest_path(g, (1, 2), (4, 8), on_virtual="escape")
+    e = sn.shortest_path(g, (1, 2), (4, 8), on_virtual="escape", method="jps")
     assert e.found and e.method == "astar" and e.escaped >= 1
     # escape allowed but not needed: JPS still runs
-    assert sn.shortest_path(g, (4, 0), (0, 8), on_virtual="escape").method == "jps"
+    assert sn.shortest_path(g, (4, 0), (0, 8), on_virtual="escape", method="jps").method == "jps"
 
 
 def test_expanded_counts_jump_points_and_message_says_so():
     g = sn.Grid(np.zeros((50, 50), bool))
-    p = sn.shortest_path(g, (0, 0), (49, 20))
+    p = sn.shortest_path(g, (0, 0), (49, 20), method="jps")
     q = sn.astar(g, (0, 0), (49, 20))
     assert p.expanded < q.expanded and "jump points" in p.message
 

@@ -183,7 +183,8 @@ def test_invalid_options(kwargs, fragment):
 def test_astar_always_runs_astar_and_refuses_another_method():
     g = grid_from_text("S...G")
     assert sn.astar(g).method == "astar"
-    assert sn.shortest_path(g).method == "jps"
+    assert sn.shortest_path(g).method == "astar"  # a small grid: auto runs A*
+    assert sn.shortest_path(sn.Grid(np.zeros((130, 130), bool)), (0, 0), (9, 9)).method == "jps"
     with pytest.raises(sn.InvalidOptionError, match="shortest_path"):
         sn.astar(g, method="jps")
 
@@ -355,10 +356,10 @@ def test_one_call_reuses_the_preparation_and_matches_a_planner():
             assert np.array_equal(a.path, b.path)
     for s, t in pairs:
         a, b = sn.shortest_path(g, start=s, goal=t), sn.Planner(g).plan(s, t)
-        assert a.method == "jps" and np.array_equal(a.path, b.path)
+        assert a.method == b.method == "astar" and np.array_equal(a.path, b.path)
     tables = _prepared.tables_of(g)
     kept = dict(tables.searches)
-    assert len(kept) == 3  # one per set of options: euclidean A*, octile A*, JPS
+    assert len(kept) == 3  # one per set of options: euclidean A*, octile A*, auto
     sn.astar(g, start=pairs[0][0], goal=pairs[0][1])
     assert tables.searches == kept  # the same prepared searches, not new ones
     # the masks are shared by every search of the map with the same moves

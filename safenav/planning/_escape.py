@@ -23,7 +23,12 @@ descent into the goal's zone (phase 0 may turn into phase 2 directly).
 from heapq import heappop, heappush
 
 import numpy as np
-from numba import njit
+
+try:
+    from numba import njit
+except ImportError:  # numba not installed: the same code runs as plain Python (slower)
+    def njit(**_options):
+        return lambda function: function
 
 from ._moves import DC, DR
 

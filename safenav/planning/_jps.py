@@ -53,8 +53,8 @@ import numpy as np
 from numba import njit
 from numba import uint64 as U  # unsigned indices: no negative-index wrap-around code
 
-from ._moves import DC, DR, HORZ, VERT, ctz
-from ._openlist import open_init, open_pop, open_push
+from ._moves import DC, DR, HORZ, VERT
+from ._openlist import ctz, open_init, open_pop, open_push
 
 __all__ = ["JUMP_POINT", "STOP", "SUCC", "jps_kernel", "jps_margin", "jps_tables"]
 

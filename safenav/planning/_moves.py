@@ -7,9 +7,8 @@ Moves, in the order of their bits in a move mask::
 
 ``DR[d], DC[d]`` is the row and column step of move ``d``; the first four are
 straight, the last four diagonal, and diagonal ``d`` is the sum of its
-straight components ``VERT[d]`` and ``HORZ[d]``.  :func:`ctz` (count
-trailing zeros, one instruction) walks the set bits of a mask inside compiled
-code.
+straight components ``VERT[d]`` and ``HORZ[d]``.  This module imports no
+compiler: the pure-Python engine (:mod:`safenav.planning._twin`) uses it too.
 
 Examples
 --------
@@ -22,11 +21,8 @@ True
 """
 
 import numpy as np
-from llvmlite import ir
-from numba import types
-from numba.extending import intrinsic
 
-__all__ = ["DC", "DR", "HORZ", "STEPS", "VERT", "ctz"]
+__all__ = ["DC", "DR", "HORZ", "STEPS", "VERT"]
 
 #: Row step of each move.
 DR = np.array([-1, 0, 1, 0, -1, 1, 1, -1], dtype=np.int64)
@@ -42,13 +38,3 @@ STEPS = tuple((int(r), int(c)) for r, c in zip(DR, DC, strict=False))
 for _a in (DR, DC, VERT, HORZ):
     _a.setflags(write=False)
 
-
-@intrinsic
-def ctz(typingctx, x):
-    """Count trailing zeros of a non-zero int64 (LLVM ``cttz``), in compiled code only."""
-    sig = types.int64(types.int64)
-
-    def codegen(context, builder, signature, args):
-        return builder.cttz(args[0], ir.Constant(ir.IntType(1), 0))
-
-    return sig, codegen

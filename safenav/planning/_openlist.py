@@ -53,10 +53,21 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from numba.core import cgutils
 from numba.extending import intrinsic
 
-__all__ = ["FAST", "open_init", "open_pop", "open_push", "prefetch"]
+__all__ = ["FAST", "ctz", "open_init", "open_pop", "open_push", "prefetch"]
 
 #: Compile options of the helpers (see the module docstring for ``_nrt``).
 FAST = {"cache": True, "nogil": True, "_nrt": False}
+
+
+@intrinsic
+def ctz(typingctx, x):
+    """Count trailing zeros of a non-zero int64 (LLVM ``cttz``), in compiled code only."""
+    sig = types.int64(types.int64)
+
+    def codegen(context, builder, signature, args):
+        return builder.cttz(args[0], ir.Constant(ir.IntType(1), 0))
+
+    return sig, codegen
 
 
 @intrinsic

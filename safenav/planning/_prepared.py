@@ -12,23 +12,31 @@
 """
 
 import functools
+import importlib.util
+import sys
 import threading
 import weakref
 
 import numpy as np
 
 from ..errors import InvalidQueryError
+from ._tables import H_EUCLIDEAN, H_MANHATTAN, H_OCTILE, H_ZERO, move_masks_numpy
+from ._twin import astar_twin
 from .plan import EMPTY_PATH, Plan, found_plan
 
 __all__ = [
     "MAPS",
     "POOL",
+    "SMALL_CELLS",
     "MapTables",
     "PreparedSearch",
     "WorkArrays",
     "fixed_point_units",
     "give_back",
     "grown",
+    "is_small",
+    "kernels_loaded",
+    "numba_available",
     "tables_of",
     "take_work",
 ]
@@ -36,6 +44,29 @@ __all__ = [
 _INF = float("inf")
 _SQRT2 = float(np.sqrt(2.0))
 _ONE = np.ones(1)
+
+
+#: Grids of at most this many cells are small: ``method="auto"`` runs A* on them (JPS
+#: saves nothing there), and the pure-Python twin of the A* kernel serves them until the
+#: compiled kernels are loaded (importing numba takes longer than the whole search).
+SMALL_CELLS = 128 * 128
+
+
+def is_small(shape):
+    """Whether a grid of ``shape`` is small (see :data:`SMALL_CELLS`)."""
+    return shape[0] * shape[1] <= SMALL_CELLS
+
+
+@functools.lru_cache(maxsize=1)
+def numba_available():
+    """Whether numba can be imported (found without importing it)."""
+    return importlib.util.find_spec("numba") is not None
+
+
+def kernels_loaded():
+    """Whether this process has loaded a compiled A* kernel already."""
+    kernel = sys.modules.get("safenav.planning._kernel")
+    return kernel is not None and bool(kernel.astar_kernel.signatures)
 
 
 # ------------------------------------------------------------ per-map memo
@@ -63,11 +94,15 @@ class MapTables:
         key = (connectivity, corner_cutting)
         m = self.masks.get(key)
         if m is None:
-            from . import _kernel
+            if is_small(grid.shape) or not numba_available():  # no compiler needed
+                m = move_masks_numpy(~(grid.occupied | grid.virtual),
+                                     connectivity=connectivity, corner_cutting=corner_cutting)
+            else:
+                from . import _kernel
 
-            m = self.masks.setdefault(key, _kernel.layer_masks(
-                grid.occupied, grid.virtual, connectivity=connectivity,
-                corner_cutting=corner_cutting))
+                m = _kernel.layer_masks(grid.occupied, grid.virtual, connectivity=connectivity,
+                                        corner_cutting=corner_cutting)
+            m = self.masks.setdefault(key, m)
         return m
 
     def jps_bits(self, grid):
@@ -132,15 +167,13 @@ class PreparedSearch:
         self.lock = threading.Lock()
         rows_p, cols_p = tables.rows_p, tables.cols_p
         self.rows_p, self.cols_p = rows_p, cols_p
-        from . import _kernel
-
-        self.kernel = _kernel
-        hk = {"zero": _kernel.H_ZERO, "euclidean": _kernel.H_EUCLIDEAN,
-              "octile": _kernel.H_OCTILE, "manhattan": _kernel.H_MANHATTAN}
+        self.small = is_small(grid.shape)
+        hk = {"zero": H_ZERO, "euclidean": H_EUCLIDEAN, "octile": H_OCTILE,
+              "manhattan": H_MANHATTAN}
         # JPS searches with the octile heuristic (the exact obstacle-free distance: the same
         # optimal length, far fewer expansions) unless asked for none at all
         if method == "jps":
-            self.hkind = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
+            self.hkind = H_ZERO if heuristic == "zero" else H_OCTILE
         else:
             self.hkind = hk[heuristic]
         self.mask = tables.mask(grid, connectivity, corner_cutting)
@@ -155,16 +188,20 @@ class PreparedSearch:
             self.w = wp.ravel()
             self.unit, self.diag = 1.0, _SQRT2
             key = np.float64
-        margin = 16  # free entries the kernel keeps for one expansion's pushes
+        self.margin = 16  # free entries the kernel keeps for one expansion's pushes
+        self.key = key
         self.bits = self.buf = None
+        self.work = None  # on grids the twin may serve: made on the first compiled search
+        self.twin_args = None  # (mask, weights) as lists, for the twin
         if method == "jps":
             from . import _jps
 
             self.jps = _jps
             self.bits = tables.jps_bits(grid)
-            margin = _jps.jps_margin(rows_p, cols_p)
-            self.buf = np.empty(3 * margin, np.int64)
-        self.work = take_work(n, key, rows_p + cols_p, margin)
+            self.margin = _jps.jps_margin(rows_p, cols_p)
+            self.buf = np.empty(3 * self.margin, np.int64)
+        if method == "jps" or not (self.small or not numba_available()):
+            self.work = take_work(n, key, rows_p + cols_p, self.margin)
 
     def __del__(self):
         work = getattr(self, "work", None)
@@ -173,7 +210,9 @@ class PreparedSearch:
 
     def work_bytes(self):
         w = self.work
-        arrays = [self.mask, w.g, w.parent, w.state, *w.heap, *w.stack]
+        arrays = [self.mask]
+        if w is not None:
+            arrays += [w.g, w.parent, w.state, *w.heap, *w.stack]
         if self.bits is not None:
             arrays += [self.bits, self.buf]
         return int(sum(a.nbytes for a in arrays))
@@ -223,6 +262,14 @@ class PreparedSearch:
                 return self.escape(grid, s, t, start, goal)
             # an end with no legal move
             return self.result(grid, False, 0, None, 0, start, goal, self.method)
+        if self.method == "astar" and (not numba_available()
+                                       or (self.small and not kernels_loaded())):
+            return self.twin_plan(grid, s, t, start, goal)
+        from . import _kernel
+
+        if self.work is None:
+            n = self.rows_p * self.cols_p
+            self.work = take_work(n, self.key, self.rows_p + self.cols_p, self.margin)
         work = self.work
         work.stamp += 2
         if work.stamp >= 2**31 - 4:
@@ -238,7 +285,7 @@ class PreparedSearch:
                     self.diag, work.g, work.parent, work.state, work.stamp,
                     hf, hg, hn, sf, sg, sn, self.buf, resume)
             else:
-                status, size, ssize, expanded, path, diagonals = self.kernel.astar_kernel(
+                status, size, ssize, expanded, path, diagonals = _kernel.astar_kernel(
                     mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,
                     self.unit, self.diag, work.g, work.parent, work.state, work.stamp,
                     hf, hg, hn, sf, sg, sn, resume)
@@ -249,6 +296,17 @@ class PreparedSearch:
             work.stack = grown(work.stack, ssize)
             resume = (size, ssize, expanded)
         return self.result(grid, status == 1, expanded, path, diagonals, start, goal, self.method)
+
+    def twin_plan(self, grid, s, t, start, goal):
+        """:meth:`plan` by :func:`safenav.planning._twin.astar_twin` (no compiler)."""
+        args = self.twin_args
+        if args is None:
+            args = (self.mask.tolist(), None if self.weights is None else self.w.tolist())
+            if self.small:  # a few list entries per cell: kept for small grids only
+                self.twin_args = args
+        found, expanded, path, diagonals = astar_twin(
+            args[0], args[1], self.cols_p, s, t, self.hkind, self.unit, self.diag)
+        return self.result(grid, found, expanded, path, diagonals, start, goal, "astar")
 
     def escape(self, grid, s, t, start, goal):
         tables = self.tables
@@ -296,10 +354,10 @@ class PreparedSearch:
 
 @functools.lru_cache(maxsize=1024)
 def fixed_point_units(n_cells, span):
-    """:func:`safenav.planning._kernel.fixed_point_units`, remembered (a study prepares many maps of one size)."""
-    from . import _kernel
+    """:func:`safenav.planning._tables.fixed_point_units`, remembered (a study prepares many maps of one size)."""
+    from . import _tables
 
-    return _kernel.fixed_point_units(n_cells, span)
+    return _tables.fixed_point_units(n_cells, span)
 
 
 class WorkArrays:

@@ -28,9 +28,10 @@ Three front doors, named for what they run:
   cells A* expands, the tie rule above picks among equally short paths).
 * :func:`shortest_path` picks the fastest optimal method for the options
   (``method="auto"``): unweighted 8-connected searches without corner
-  cutting run **jump point search** (:mod:`safenav.planning._jps`), the same optimal
-  length as A* with far fewer cells touched, but among equally short paths
-  it may return another one, and ``Plan.expanded`` counts jump points.
+  cutting on grids of more than 128 x 128 cells run **jump point search**
+  (:mod:`safenav.planning._jps`), the same optimal length as A* with far
+  fewer cells touched, but among equally short paths it may return another
+  one, and ``Plan.expanded`` counts jump points; smaller grids run A*.
 * :class:`Planner` prepares a map once for many queries, with the same
   ``method`` choice.
 
@@ -38,7 +39,11 @@ Three front doors, named for what they run:
 
 The kernels are compiled by numba on first use (cached on disk afterwards);
 ``import safenav`` and ``import safenav.planning.search`` import neither them nor
-numba, and a call compiles only the kernel it runs.  A :class:`Planner`
+numba, and a call compiles only the kernel it runs.  A* on a small grid (at
+most 128 x 128 cells) runs in plain Python (:mod:`safenav.planning._twin`,
+the exact twin of the compiled kernel: the same path and expansions) until
+the compiled kernels are loaded, so a first plan needs no compiler; without
+numba installed every A* runs there (``method="jps"`` needs numba).  A :class:`Planner`
 prepares a map once (legal-move masks, JPS bitsets, work arrays) and answers
 many queries on it.  :func:`astar` and :func:`shortest_path` prepare a map
 only on their first call with it: the legal-move masks and bitsets are kept
@@ -51,7 +56,7 @@ import numpy as np
 
 from ..errors import InvalidOptionError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
-from ._prepared import PreparedSearch, tables_of
+from ._prepared import PreparedSearch, is_small, numba_available, tables_of
 from .plan import PAPER_COST_SCALE, Plan
 
 __all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
@@ -102,7 +107,12 @@ def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
     if method == "jps" and why:
         raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
                                  + ". Use method='astar' or method='auto'.")
-    resolved = "astar" if method == "astar" or why else "jps"
+    if method == "jps" and not numba_available():
+        raise ImportError("method='jps' needs numba (pip install numba); "
+                          "method='astar' and method='auto' run without it")
+    # auto: JPS where it is valid and pays (a grid above SMALL_CELLS cells, numba present)
+    resolved = "jps" if method == "jps" or not (
+        method == "astar" or why or is_small(grid.shape) or not numba_available()) else "astar"
     rows, cols = grid.shape
     check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=18)
     return int(connectivity), bool(corner_cutting), weights, resolved
@@ -179,8 +189,9 @@ class Planner:
         paper).  ``"jps"`` is jump point search (:mod:`safenav.planning._jps`): the
         same optimal lengths, much faster on open maps; only for unweighted
         8-connected grids without corner cutting.  ``"auto"`` (default) uses
-        JPS when it is valid for the options and A* otherwise; ``Plan.method``
-        says which ran.  A query that has to escape from a virtual cell
+        JPS when it is valid for the options and the grid has more than
+        128 x 128 cells (and numba is installed), A* otherwise;
+        ``Plan.method`` says which ran.  A query that has to escape from a virtual cell
         (``on_virtual="escape"``) always runs the escape A*.
 
     Notes
@@ -215,10 +226,10 @@ class Planner:
     >>> planner = sn.Planner(grid)
     >>> [round(p.length, 3) for p in planner.plan_many([((0, 0), (2, 3)), ((2, 0), (0, 3))])]
     [5.0, 5.0]
-    >>> planner.method
-    'jps'
-    >>> sn.Planner(grid, corner_cutting=True).method
+    >>> planner.method  # a small grid: A*
     'astar'
+    >>> sn.Planner(grid, method="jps").method
+    'jps'
     """
 
     def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
@@ -366,9 +377,12 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     ...                            [ 0, 1, 1, 0],
     ...                            [ 0, 0, 0, -2]])
     >>> plan = sn.shortest_path(grid)
-    >>> plan.method, round(plan.length, 4)
-    ('jps', 5.0)
-    >>> sn.shortest_path(grid, corner_cutting=True).method
+    >>> plan.method, round(plan.length, 4)  # a small grid: A*
+    ('astar', 5.0)
+    >>> big = sn.Grid.from_codes([[0] * 200] * 200)
+    >>> sn.shortest_path(big, (0, 0), (199, 150)).method
+    'jps'
+    >>> sn.shortest_path(big, (0, 0), (199, 150), corner_cutting=True).method
     'astar'
     """
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,

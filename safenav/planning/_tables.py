@@ -1,0 +1,138 @@
+"""The tables of a grid search that need no compiler (NumPy only).
+
+The heuristic codes ``H_*`` the kernels take, :func:`done_moves` (the moves an
+expansion need not look at), :func:`move_masks_numpy` (the legal-move masks,
+the same bytes as the compiled :func:`safenav.planning._kernel.move_masks`) and
+:func:`fixed_point_units` (the exact integer step costs).  The compiled kernels
+(:mod:`safenav.planning._kernel`) and the pure-Python engine
+(:mod:`safenav.planning._twin`) both read them, so importing this module never
+imports numba.
+"""
+
+import numpy as np
+
+from ..errors import MapTooLargeError
+from ._moves import DC, DR
+
+__all__ = [
+    "DONE_MOVES",
+    "H_EUCLIDEAN",
+    "H_MANHATTAN",
+    "H_OCTILE",
+    "H_ZERO",
+    "done_moves",
+    "fixed_point_units",
+    "move_masks_numpy",
+]
+
+H_ZERO, H_EUCLIDEAN, H_OCTILE, H_MANHATTAN = 0, 1, 2, 3
+
+
+def done_moves():
+    """The moves a cell need not look at, by how it was entered (unweighted grids).
+
+    When ``u`` is expanded after being entered from ``p`` by move ``d``, every
+    move of ``u`` to a cell ``v`` that ``p`` reaches in one legal step (or to
+    ``p`` itself) cannot lower ``g(v)``: ``p`` was expanded first, so ``g(v) <=
+    g(p) + cost(p, v) <= g(p) + cost(p, u) + cost(u, v) = g(u) + cost(u, v)``
+    (a step costs 1 or sqrt 2, and sqrt 2 < 2, also in the fixed-point units).
+    The kernel would find ``g(v)`` no larger and skip the move; leaving those
+    moves out changes nothing but the time.
+
+    Returns
+    -------
+    ndarray of uint8, shape (2048,)
+        Entry ``(d << 8) | mask_p``, ``mask_p`` the legal moves of ``p`` (bits as
+        in :mod:`safenav.planning._moves`): the bits of the moves of ``u`` to leave out.
+
+    Examples
+    --------
+    Entered going east (move 1) from a cell with every move legal: north,
+    south, west, south-west and north-west need no look.
+
+    >>> f"{done_moves()[(1 << 8) | 0xFF]:08b}"
+    '11001101'
+    >>> f"{done_moves()[(1 << 8) | 0x00]:08b}"  # p had no other move: only back to p
+    '00001000'
+    """
+    mp = np.arange(256)
+    done = np.zeros((8, 256), np.uint8)
+    step = {(int(DR[e]), int(DC[e])): e for e in range(8)}
+    for d in range(8):
+        for e in range(8):
+            t = (int(DR[d] + DR[e]), int(DC[d] + DC[e]))
+            if t == (0, 0):
+                done[d] |= np.uint8(1 << e)
+            elif t in step:
+                done[d] |= (((mp >> step[t]) & 1) << e).astype(np.uint8)
+    done = done.ravel()
+    done.setflags(write=False)
+    return done
+
+
+#: :func:`done_moves`, computed once (a compile-time constant of the kernels).
+DONE_MOVES = done_moves()
+
+
+def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
+    """Reference (numpy) version of :func:`move_masks`, kept for the tests."""
+    rows, cols = passable.shape
+    p = np.zeros((rows + 2, cols + 2), dtype=bool)
+    p[1:-1, 1:-1] = passable
+    inner = p[1:-1, 1:-1]
+
+    def shifted(d):
+        return p[1 + DR[d]:rows + 1 + DR[d], 1 + DC[d]:cols + 1 + DC[d]]
+
+    mask = np.zeros((rows + 2, cols + 2), dtype=np.uint8)
+    m = mask[1:-1, 1:-1]
+    for d in range(4):
+        m |= ((inner & shifted(d)).astype(np.uint8) << d)
+    if connectivity == 8:
+        # diagonal d = 4..7 is the sum of two straight moves a and b
+        parts = {4: (0, 1), 5: (2, 1), 6: (2, 3), 7: (0, 3)}
+        for d, (a, b) in parts.items():
+            ok = inner & shifted(d)
+            if not corner_cutting:
+                ok &= shifted(a) & shifted(b)
+            m |= (ok.astype(np.uint8) << d)
+    return mask.ravel()
+
+
+
+def fixed_point_units(n_cells, span):
+    """``(unit, diag)``: the integer costs of a straight and a diagonal step.
+
+    ``diag / unit`` is a convergent ``p / q`` of sqrt 2 (1/1, 3/2, 7/5, 17/12,
+    41/29, ... the Pell numbers), the largest with ``q <= 2**40`` for which no
+    ``f = g + h`` on a map of ``n_cells`` padded cells and ``span = rows +
+    cols`` can overflow an int64 (a path visits a cell at most once).  For
+    such a convergent ``|p - q sqrt 2| < 1 / (2 sqrt 2 q)``, so ``k`` diagonal
+    steps cost ``k p``, within ``k / (2.8 q)`` units of ``k sqrt 2`` cells:
+
+    * lengths compare exactly as the real numbers ``a + b sqrt 2`` (two
+      different ones differ by more than ``1 / (3 b)`` cells, far more than
+      the error for any ``b`` below ``q``);
+    * ``round(q * sqrt(2 k**2)) == k p``, so the octile heuristic and the
+      Euclidean one on straight and diagonal lines are exact in these units,
+      and nodes whose ``f`` is mathematically equal compare equal: ties are
+      real ties (they often are not in floating point).
+
+    Examples
+    --------
+    >>> fixed_point_units(514 * 514, 1028)
+    (627013566048, 886731088897)
+    >>> fixed_point_units(12, 7)
+    (627013566048, 886731088897)
+    """
+    bound = (1 << 62) // (2 * (int(n_cells) + int(span) + 1))
+    q, p = 1, 1
+    while True:
+        q2, p2 = p + q, p + 2 * q  # next convergent of sqrt 2
+        if q2 > min(bound, 1 << 40):
+            break
+        q, p = q2, p2
+    if q < 1000:
+        raise MapTooLargeError(
+            f"a map of {n_cells} padded cells is too large for the fixed-point search")
+    return q, p
