@@ -104,6 +104,9 @@ from .planning.search import (
     astar as astar,
 )
 from .planning.search import (
+    clear_caches as clear_caches,
+)
+from .planning.search import (
     shortest_path as shortest_path,
 )
 from .plotting import (
@@ -196,6 +199,7 @@ __all__ = [
     "body_clearance",
     "bottleneck_value",
     "bottleneck_values",
+    "clear_caches",
     "clearance",
     "cli",
     "collides",

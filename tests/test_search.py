@@ -357,11 +357,13 @@ def test_one_call_reuses_the_preparation_and_matches_a_planner():
     for s, t in pairs:
         a, b = sn.shortest_path(g, start=s, goal=t), sn.Planner(g).plan(s, t)
         assert a.method == b.method == "astar" and np.array_equal(a.path, b.path)
+    from safenav.planning._memo import MEMO
+
     tables = _prepared.tables_of(g)
-    kept = dict(tables.searches)
+    kept = {k: v[0] for k, v in MEMO.items.items() if k[0] == tables.key}
     assert len(kept) == 3  # one per set of options: euclidean A*, octile A*, auto
     sn.astar(g, start=pairs[0][0], goal=pairs[0][1])
-    assert tables.searches == kept  # the same prepared searches, not new ones
+    assert {k: v[0] for k, v in MEMO.items.items() if k[0] == tables.key} == kept  # not new ones
     # the masks are shared by every search of the map with the same moves
     assert len(tables.masks) == 1
 
@@ -423,33 +425,60 @@ def test_plan_fields_are_frozen_like_a_dataclass():
     assert not p.path.flags.writeable
 
 
-def test_work_arrays_of_a_dropped_planner_serve_the_next_map_correctly():
-    """A planner of a new map may take the work arrays (and their stamp) of a dropped one;
-    the stale entries they hold from the other map never leak into its answers."""
+def test_the_memo_is_bounded_in_bytes_and_cleared_by_clear_caches(monkeypatch):
+    """One-call searches live in one LRU store bounded in bytes over all grids: the oldest
+    go first, one larger than the bound is not kept, the answers stay the same, and
+    sn.clear_caches() empties it (and the per-grid tables)."""
+    from safenav.planning import _memo as _memo
     from safenav.planning import _prepared as _prepared
 
-    rng = np.random.default_rng(11)
-    grids = [sn.Grid(rng.random((30, 30)) < 0.3) for _ in range(6)]
-    queries = []
-    for g in grids:
-        free = [tuple(int(x) for x in c) for c in np.argwhere(g.free)]
-        queries.append([(free[i], free[j]) for i, j in rng.integers(0, len(free), (15, 2))])
-    for method in ("astar", "jps"):
-        _prepared.POOL.clear()
-        fresh = []
-        for g, qs in zip(grids, queries, strict=True):
-            planner = sn.Planner(g, method=method)
-            fresh.append(planner.plan_many(qs))
-            _prepared.POOL.clear()  # no reuse: every planner starts on new arrays
-        seen = set()
-        for g, qs, want in zip(grids, queries, fresh, strict=True):
-            planner = sn.Planner(g, method=method)
-            seen.add(id(planner._search.work))
-            for p, q in zip(planner.plan_many(qs), want, strict=True):
-                assert (p.found, p.length, p.expanded) == (q.found, q.length, q.expanded)
-                assert np.array_equal(p.path, q.path)
-            del planner
-        assert len(seen) == 1  # every planner after the first reused the same arrays
+    lru = _memo.ByteLRU(1 << 30)
+    monkeypatch.setattr(_memo, "MEMO", lru)
+    monkeypatch.setattr(_prepared, "MEMO", lru)
+    from safenav.planning import search as search
+
+    monkeypatch.setattr(search, "MEMO", lru)
+    rng = np.random.default_rng(8)
+    grids = []
+    for _ in range(5):
+        occ = rng.random((298, 298)) < 0.2
+        occ[0, 0] = occ[-1, -1] = False
+        grids.append(sn.Grid(occ))
+    empty = sn.Grid(np.zeros((298, 298), bool))
+    sn.astar(empty, (0, 0), (297, 297))
+    lru.max_bytes = int(3.5 * lru.nbytes)  # room for three searches of such a grid
+    lru.clear()
+    first = [sn.astar(g, (0, 0), (297, 297)) for g in grids]
+    assert len(lru) == 3 and lru.nbytes <= lru.max_bytes  # the two oldest went
+    kept = {k[0] for k in lru.items}
+    assert kept == {_prepared.tables_of(g).key for g in grids[2:]}
+    again = [sn.astar(g, (0, 0), (297, 297)) for g in grids]
+    for a, b in zip(first, again, strict=True):
+        assert a.expanded == b.expanded and np.array_equal(a.path, b.path)
+    big = sn.Grid(np.zeros((700, 700), bool))  # 16 bytes x 490,000 cells: over the bound
+    assert 16 * 702 * 702 > lru.max_bytes
+    sn.astar(big, (0, 0), (699, 699))
+    assert _prepared.tables_of(big).key not in {k[0] for k in lru.items}
+    sn.clear_caches()
+    assert len(lru) == 0 and lru.nbytes == 0 and len(_prepared.MAPS) == 0
+    assert sn.astar(grids[4], (0, 0), (297, 297)).expanded == first[4].expanded
+
+
+def test_dropping_every_grid_empties_the_memo():
+    import gc
+
+    from safenav.planning import _memo as _memo
+    from safenav.planning import _prepared as _prepared
+
+    sn.clear_caches()
+    g = sn.Grid(np.zeros((200, 200), bool))
+    for kw in ({}, {"heuristic": "octile"}, {"corner_cutting": True}):
+        sn.astar(g, (0, 0), (199, 150), **kw)
+    sn.shortest_path(g, (0, 0), (199, 150))
+    assert len(_memo.MEMO) == 4 and _memo.MEMO.nbytes > 4 * 200 * 200 * 16 * 0.9
+    del g
+    gc.collect()
+    assert len(_memo.MEMO) == 0 and _memo.MEMO.nbytes == 0 and len(_prepared.MAPS) == 0
 
 
 def test_found_message_is_written_on_first_read_and_survives_pickle():

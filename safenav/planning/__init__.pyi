@@ -45,6 +45,9 @@ from .search import (
     astar as astar,
 )
 from .search import (
+    clear_caches as clear_caches,
+)
+from .search import (
     shortest_path as shortest_path,
 )
 
@@ -61,6 +64,7 @@ __all__ = [
     "bottleneck",
     "bottleneck_value",
     "bottleneck_values",
+    "clear_caches",
     "found_plan",
     "max_safe_inflation",
     "max_safe_radius",

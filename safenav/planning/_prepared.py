@@ -1,14 +1,15 @@
 """What a search keeps of a map between queries (private to :mod:`safenav.planning.search`).
 
-* :class:`MapTables` -- per grid, the same for every query: the legal-move
-  masks per ``(connectivity, corner_cutting)``, the JPS bitsets, the escape
-  search's classes and distances, and the one-call searches per set of
-  options; found with :func:`tables_of`, kept while the grid's arrays live.
+* :class:`MapTables` -- per grid, the same for every query and cheap to keep:
+  the legal-move masks per ``(connectivity, corner_cutting)`` and the JPS
+  bitsets; found with :func:`tables_of`, kept while the grid's arrays live.
+  The larger things of a map (the one-call searches, the escape search's
+  tables, the obstacle rings) are in the byte-bounded
+  :data:`safenav.planning._memo.MEMO`, under the map's key.
 * :class:`PreparedSearch` -- a map prepared for one set of options, with
   its kernel and work arrays; ``plan`` answers one query.
 * :class:`WorkArrays` -- ``g``, ``parent``, ``state``, the open list and the
-  generation ``stamp``; a dropped search's arrays serve the next search of a
-  map with as many cells (:func:`take_work`, :func:`give_back`).
+  generation ``stamp``, owned by one search.
 """
 
 import functools
@@ -20,25 +21,24 @@ import weakref
 import numpy as np
 
 from ..errors import InvalidQueryError
+from ._memo import MEMO
 from ._tables import H_EUCLIDEAN, H_MANHATTAN, H_OCTILE, H_ZERO, move_masks_numpy
 from ._twin import astar_twin
 from .plan import EMPTY_PATH, Plan, found_plan
 
 __all__ = [
     "MAPS",
-    "POOL",
     "SMALL_CELLS",
     "MapTables",
     "PreparedSearch",
     "WorkArrays",
+    "clear",
     "fixed_point_units",
-    "give_back",
     "grown",
     "is_small",
     "kernels_loaded",
     "numba_available",
     "tables_of",
-    "take_work",
 ]
 
 _INF = float("inf")
@@ -71,24 +71,30 @@ def kernels_loaded():
 
 # ------------------------------------------------------------ per-map memo
 class MapTables:
-    """What a search needs of one map and is the same for every query: the
-    legal-move masks per ``(connectivity, corner_cutting)``, the JPS bitsets,
-    the escape search's classes and distances, and the one-call searches per
-    set of options.  Holds no reference to the grid or its arrays (it is kept
-    alive by them, see :func:`tables_of`).
+    """What a search needs of one map, is the same for every query and is cheap to
+    keep: the legal-move masks per ``(connectivity, corner_cutting)`` and the JPS
+    bitsets.  ``key`` names the map's entries in :data:`safenav.planning._memo.MEMO`.
+    Holds no reference to the grid or its arrays (it is kept alive by them, see
+    :func:`tables_of`).
     """
 
-    def __init__(self, occ, virt):
+    def __init__(self, occ, virt, key):
         self.occ = weakref.ref(occ)
         self.virt = weakref.ref(virt)
+        self.key = key
         rows, cols = occ.shape
         self.rows_p, self.cols_p = rows + 2, cols + 2
         self.masks = {}
         self.bits = None
-        self.escape = None  # (cls, dist) for the escape search
-        self.rings = None
-        self.searches = {}  # option key -> PreparedSearch, for astar() and shortest_path()
         self.lock = threading.Lock()
+
+    def memo(self, item, make):
+        """``make()``'s ``(value, nbytes)`` for this map, kept in the bounded memo; returns the value."""
+        value = MEMO.get((self.key, item))
+        if value is None:
+            value, nbytes = make()
+            MEMO.put((self.key, item), value, nbytes)
+        return value
 
     def mask(self, grid, connectivity, corner_cutting):
         key = (connectivity, corner_cutting)
@@ -121,6 +127,15 @@ def _forget(key, tables):
     with _MAPS_LOCK:
         if MAPS.get(key) is tables:
             del MAPS[key]
+            MEMO.drop_map(key)
+
+
+def clear():
+    """Forget every map's tables and everything in the memo (live planners keep theirs)."""
+    with _MAPS_LOCK:
+        MAPS.clear()
+        MEMO.clear()
+    fixed_point_units.cache_clear()
 
 
 def tables_of(grid):
@@ -140,7 +155,8 @@ def tables_of(grid):
     with _MAPS_LOCK:
         t = MAPS.get(key)
         if t is None or t.occ() is not occ or t.virt() is not virt:
-            t = MAPS[key] = MapTables(occ, virt)
+            MEMO.drop_map(key)  # entries of a dead map whose arrays had these ids
+            t = MAPS[key] = MapTables(occ, virt, key)
             for layer in (occ, virt):
                 weakref.finalize(layer, _forget, key, t).atexit = False
     return t
@@ -201,12 +217,16 @@ class PreparedSearch:
             self.margin = _jps.jps_margin(rows_p, cols_p)
             self.buf = np.empty(3 * self.margin, np.int64)
         if method == "jps" or not (self.small or not numba_available()):
-            self.work = take_work(n, key, rows_p + cols_p, self.margin)
+            self.work = WorkArrays(n, key, rows_p + cols_p, self.margin)
 
-    def __del__(self):
-        work = getattr(self, "work", None)
-        if work is not None and give_back is not None:  # None: the interpreter is shutting down
-            give_back(work)
+    def nbytes(self):
+        """Bytes this search holds beyond its map's tables (what the memo counts)."""
+        n = 0 if self.work is None else self.work.nbytes()
+        if self.buf is not None:
+            n += self.buf.nbytes
+        if self.twin_args is not None:
+            n += 8 * sum(len(a) for a in self.twin_args if a is not None)
+        return n
 
     def work_bytes(self):
         w = self.work
@@ -242,12 +262,13 @@ class PreparedSearch:
         return cell, flat, bool(self.mask[flat])
 
     def ring_of(self, grid, cell):
-        t = self.tables
-        if t.rings is None:
+        def make():
             from ..maps.inflation import obstacle_distance
 
-            t.rings = obstacle_distance(grid, metric="chebyshev")
-        d = t.rings[cell]
+            rings = obstacle_distance(grid, metric="chebyshev")
+            return rings, rings.nbytes
+
+        d = self.tables.memo("rings", make)[cell]
         return int(d) if np.isfinite(d) else None
 
     def plan(self, grid, start, goal):
@@ -269,7 +290,7 @@ class PreparedSearch:
 
         if self.work is None:
             n = self.rows_p * self.cols_p
-            self.work = take_work(n, self.key, self.rows_p + self.cols_p, self.margin)
+            self.work = WorkArrays(n, self.key, self.rows_p + self.cols_p, self.margin)
         work = self.work
         work.stamp += 2
         if work.stamp >= 2**31 - 4:
@@ -309,8 +330,7 @@ class PreparedSearch:
         return self.result(grid, found, expanded, path, diagonals, start, goal, "astar")
 
     def escape(self, grid, s, t, start, goal):
-        tables = self.tables
-        if tables.escape is None:
+        def make():
             from ..maps.inflation import obstacle_distance
 
             rows_p, cols_p = self.rows_p, self.cols_p
@@ -318,10 +338,11 @@ class PreparedSearch:
             cls[1:-1, 1:-1] = np.where(grid.occupied, 0, np.where(grid.virtual, 2, 1))
             dist = np.zeros((rows_p, cols_p))
             dist[1:-1, 1:-1] = obstacle_distance(grid, metric="euclidean")
-            tables.escape = (cls.ravel(), dist.ravel())
+            return (cls.ravel(), dist.ravel()), cls.nbytes + dist.nbytes
+
         from ._escape import escape_kernel
 
-        cls, dist = tables.escape
+        cls, dist = self.tables.memo("escape", make)
         found, expanded, flat = escape_kernel(
             cls, dist, self.w, self.weights is not None, self.cols_p, self.connectivity,
             self.corner_cutting, s, t, self.heuristic != "zero")
@@ -385,40 +406,6 @@ class WorkArrays:
 
     def nbytes(self):
         return sum(a.nbytes for a in (self.g, self.parent, self.state, *self.heap, *self.stack))
-
-
-#: Work arrays of searches that were dropped, kept for the next search of a map with as
-#: many cells (a study or a loop over maps prepares one planner per map): ``state`` needs
-#: no clearing, because the arrays keep their ``stamp``.  At most _POOL_SETS sets of at
-#: most _POOL_SET_BYTES each.  No lock: :meth:`PreparedSearch.__del__` may run inside any
-#: allocation (a garbage collection), so the pool only uses list operations that are
-#: atomic (``append``, ``pop``, ``remove`` of an object without ``__eq__``).
-POOL = []
-_POOL_SETS = 4
-_POOL_SET_BYTES = 16 << 20
-
-
-def take_work(n, key, span, margin):
-    """Work arrays for ``n`` padded cells and keys of type ``key``: pooled ones if any fit."""
-    for w in reversed(POOL[:]):
-        if w.n == n and w.key is key and w.fits(span, margin):
-            try:
-                POOL.remove(w)
-            except ValueError:  # another thread took it first
-                continue
-            return w
-    return WorkArrays(n, key, span, margin)
-
-
-def give_back(work):
-    """Keep ``work`` for a later search (the newest _POOL_SETS sets are kept)."""
-    if work.nbytes() <= _POOL_SET_BYTES:
-        POOL.append(work)
-        while len(POOL) > _POOL_SETS:
-            try:
-                POOL.pop(0)
-            except IndexError:
-                break
 
 
 def grown(arrays, keep):

@@ -56,10 +56,12 @@ import numpy as np
 
 from ..errors import InvalidOptionError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
+from ._memo import MEMO
 from ._prepared import PreparedSearch, is_small, numba_available, tables_of
 from .plan import PAPER_COST_SCALE, Plan
 
-__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
+__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "clear_caches",
+           "shortest_path"]
 
 #: Heuristics accepted by :class:`Planner`.
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
@@ -131,17 +133,17 @@ def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weight
         return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
                            method).plan(grid, start, goal)
     tables = tables_of(grid)
-    key = (connectivity, corner_cutting, heuristic, on_virtual, method)
+    key = (tables.key, ("search", connectivity, corner_cutting, heuristic, on_virtual, method))
     try:
-        search = tables.searches.get(key)
+        search = MEMO.get(key)
     except TypeError:  # an unhashable option value: let the validation name it
         search = None
         key = None
     if search is None:
         search = _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
                              method)
-        if key is not None and type(connectivity) is int and type(corner_cutting) is bool:
-            search = tables.searches.setdefault(key, search)
+        if type(connectivity) is not int or type(corner_cutting) is not bool:
+            key = None  # (a numpy integer, say): validated every time, not kept
     if not search.lock.acquire(blocking=False):  # in use by another thread: a private one
         return _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
                            method).plan(grid, start, goal)
@@ -149,6 +151,8 @@ def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weight
         return search.plan(grid, start, goal)
     finally:
         search.lock.release()
+        if key is not None:  # (again: its open list may have grown)
+            MEMO.put(key, search, search.nbytes())
 
 
 class Planner:
@@ -209,13 +213,10 @@ class Planner:
     Work arrays are allocated once per planner and reused by every query:
     17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
     1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
-    when a query needs more and is kept (:attr:`work_bytes`).  When a
-    planner is dropped, its work arrays (up to 16 MB, the last four sets)
-    serve the next planner of a map with as many cells, so a loop over
-    maps allocates and clears them once.  The move
-    masks and bitsets are computed once per grid and shared by every planner
-    of that grid.  A planner answers one query at a time: give each thread
-    its own.
+    when a query needs more and is kept (:attr:`work_bytes`); they go with
+    the planner.  The move masks and bitsets are computed once per grid,
+    shared by every planner of that grid and dropped with the grid.  A
+    planner answers one query at a time: give each thread its own.
 
     Examples
     --------
@@ -387,3 +388,28 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     """
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
                      on_virtual, method)
+
+
+def clear_caches():
+    """Forget everything safenav's planning keeps between calls.
+
+    :func:`astar` and :func:`shortest_path` keep, per grid, the legal-move
+    masks and JPS bitsets (1.5 bytes per cell, dropped with the grid) and,
+    in one least-recently-used store bounded at 64 MB over all grids, the
+    prepared searches of each set of options with their work arrays (about
+    16 bytes per cell; a search larger than the bound is not kept).  This
+    empties both; the next call prepares again.  A :class:`Planner` keeps
+    its own arrays until it is dropped.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[-1, 0, 0], [0, 0, -2]])
+    >>> before = sn.astar(grid)
+    >>> sn.clear_caches()
+    >>> sn.astar(grid).path.tolist() == before.path.tolist()
+    True
+    """
+    from . import _prepared
+
+    _prepared.clear()
