@@ -463,9 +463,12 @@ def part_inflate(args, occ):
                        lambda: ndimage.maximum_filter(occ, size=7, mode="constant", cval=False)),
                       ("scipy distance_transform_edt (previous radius path)",
                        lambda: ndimage.distance_transform_edt(~occ))):
-        t1 = time.perf_counter()
-        fn()
-        rows.append((label, time.perf_counter() - t1))
+        times = []
+        for _ in range(3):  # the same count as sn.inflate's, median too
+            t1 = time.perf_counter()
+            fn()
+            times.append(time.perf_counter() - t1)
+        rows.append((label, statistics.median(times)))
     return rows
 
 

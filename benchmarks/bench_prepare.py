@@ -9,7 +9,9 @@ turns ``--rounds`` times so that both see the same machine load; it prints
 the median of each and their ratio (goal: the preparation >= 3x cheaper).
 
 Maps: 512 x 512 with 10 % random obstacles (a new ``Grid`` per timing, so no
-memo helps), and the paper's size, 50 x 50.  Each timing is the median over
+memo helps), and the paper's size, 50 x 50.  Every planner is kept alive until
+the size is done, as a user's planners would be (none hands its arrays to the
+next).  Each timing is the median over
 ``--maps`` grids after one warm-up (numba compile and cache load excluded).
 
 Run::
@@ -46,11 +48,13 @@ for size in (512, 50):
     for method in ("jps", "astar"):
         sn.Planner(sn.Grid(occs[0]), method=method)  # compile / load the kernels
         times = []
+        kept = []  # planners stay alive, as a user's would: no dropped planner's arrays serve
         for occ in occs[1:]:
             grid = sn.Grid(occ)  # a grid never seen: nothing memoised
             t0 = time.perf_counter()
-            sn.Planner(grid, method=method)
+            kept.append(sn.Planner(grid, method=method))
             times.append(time.perf_counter() - t0)
+        del kept
         out[f"{size}x{size} {method}"] = statistics.median(times)
 print(json.dumps({"file": sn.__file__, "times": out}))
 """
