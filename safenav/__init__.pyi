@@ -14,10 +14,10 @@ from .maps.costmap import soft_costmap
 from .maps.formats import load_map, load_scenarios, save_map
 from .maps.generators import random_map, random_queries
 from .maps.grid import Grid
-from .maps.inflation import inflate, obstacle_distance, obstacle_square_distance
+from .maps.inflation import inflate, obstacle_distance
 from .planning.bottleneck import max_safe_inflation, max_safe_radius
 from .planning.plan import Plan
-from .planning.search import Planner, astar, shortest_path
+from .planning.search import Planner, astar, clear_caches, shortest_path
 from .plotting import plot_grid, save_figure, style
 from .safety.metrics import clearance, path_length
 from .safety.robot import DiscRobot, body_clearance, collides, collision_probability
@@ -37,6 +37,7 @@ __all__ = [
     "__version__",
     "astar",
     "body_clearance",
+    "clear_caches",
     "clearance",
     "cli",
     "collides",
@@ -52,7 +53,6 @@ __all__ = [
     "max_safe_inflation",
     "max_safe_radius",
     "obstacle_distance",
-    "obstacle_square_distance",
     "paper",
     "path_length",
     "planning",

@@ -387,7 +387,7 @@ def _largest_robot_m(grid, start, goal):
     """Metres: robots of a smaller radius have a collision-free way (None: not even a point)."""
     import safenav as sn
 
-    d = sn.obstacle_square_distance(grid)
+    d = sn.maps.obstacle_square_distance(grid)
     t = sn.planning.bottleneck_values(grid, [(start, goal)], metric="euclidean", distance=d)[0]
     return None if t <= 0 else t * grid.resolution
 

@@ -347,7 +347,7 @@ def fig6(grid=None, *, width="single", style="safenav"):
     --------
     >>> fig, numbers = fig6()
     >>> fig
-    <Figure size 350x402 with 1 Axes>
+    <Figure size 350x403 with 1 Axes>
     >>> row = numbers.loc["one ring"]
     >>> float(row["clear_min"]), float(row["body_gap_min"]), int(row["adjacent"]), row["gap"]
     (2.0, 1.5, 0, 'A')

@@ -9,7 +9,6 @@ them.  They are looked up by :func:`safenav._shared.paths.shared_dir`:
 
 import math
 
-import matplotlib
 import numpy as np
 import pytest
 
@@ -112,18 +111,9 @@ def assert_valid_path(grid, plan, *, connectivity=8, corner_cutting=False, weigh
     assert plan.cost == pytest.approx(10 * float(np.sum(steps * w)), abs=1e-9)
 
 
-#: The backend the run was started with (MPLBACKEND=Agg in tools/test.sh and CI).
-_BACKEND = matplotlib.get_backend()
-
-
 @pytest.fixture(autouse=True)
 def _close_pyplot_figures():
-    """Close the pyplot figures a test made (plot functions called without ``ax`` make them),
-    and keep the run's backend: a first ``import ipympl`` anywhere (a module's importorskip)
-    switches pyplot's backend to ipympl's.
-    """
-    if matplotlib.get_backend() != _BACKEND:
-        matplotlib.use(_BACKEND)
+    """Close the pyplot figures a test made (plot functions called without ``ax`` make them)."""
     yield
     import sys
 

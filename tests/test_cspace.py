@@ -26,7 +26,7 @@ def test_square_distance_is_exact_on_random_maps():
     rng = np.random.default_rng(11)
     for _ in range(40):
         occ = rng.random((rng.integers(1, 12), rng.integers(1, 12))) < rng.uniform(0.02, 0.4)
-        got = sn.obstacle_square_distance(sn.Grid(occ))
+        got = sn.maps.obstacle_square_distance(sn.Grid(occ))
         want = _square_distance_brute(occ)
         assert np.array_equal(np.isinf(got), np.isinf(want))
         fin = np.isfinite(want)
@@ -37,7 +37,7 @@ def test_square_distance_is_not_the_centre_distance():
     # an obstacle two cells down and two across is nearer (as a square) than one three cells down
     occ = np.zeros((4, 4), bool)
     occ[3, 0] = occ[2, 2] = True
-    d = sn.obstacle_square_distance(sn.Grid(occ))
+    d = sn.maps.obstacle_square_distance(sn.Grid(occ))
     assert d[0, 0] == pytest.approx(math.hypot(1.5, 1.5))
     assert sn.obstacle_distance(sn.Grid(occ))[0, 0] == pytest.approx(math.hypot(2, 2))
 

@@ -16,7 +16,7 @@ def test_plans_compare_and_hash_by_value():
     assert a is not b and a.path is not b.path
     assert a == b and not (a != b) and hash(a) == hash(b) and len({a, b}) == 1
     assert a != sn.astar(paper_grid())                               # another path
-    jps = sn.shortest_path(sn.inflate(paper_grid(), layers=1))
+    jps = sn.shortest_path(sn.inflate(paper_grid(), layers=1), method="jps")
     assert jps.length == pytest.approx(a.length) and jps != a       # same length, another method
     assert (a == "a plan") is False
     none1, none2 = _twice(lambda: sn.astar(sn.Grid.from_codes([[-1, 1, -2]])))

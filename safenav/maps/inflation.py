@@ -205,7 +205,7 @@ def obstacle_square_distance(grid):
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[1, 0, 0],
     ...                         [0, 0, 0]])
-    >>> sn.obstacle_square_distance(g).round(4).tolist()
+    >>> sn.maps.obstacle_square_distance(g).round(4).tolist()
     [[0.0, 0.5, 1.5], [0.5, 0.7071, 1.5811]]
     """
     require_grid(grid)

@@ -5,7 +5,7 @@ largest inflation or robot that still leaves a path (bottleneck).
 from . import bottleneck, plan, search
 from .bottleneck import InflationLimit, RadiusLimit, bottleneck_values, max_safe_inflation, max_safe_radius
 from .plan import Plan
-from .search import Planner, astar, shortest_path
+from .search import Planner, astar, clear_caches, shortest_path
 
 __all__ = [
     "InflationLimit",
@@ -15,6 +15,7 @@ __all__ = [
     "astar",
     "bottleneck",
     "bottleneck_values",
+    "clear_caches",
     "max_safe_inflation",
     "max_safe_radius",
     "plan",

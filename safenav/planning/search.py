@@ -28,9 +28,10 @@ Three front doors, named for what they run:
   cells A* expands, the tie rule above picks among equally short paths).
 * :func:`shortest_path` picks the fastest optimal method for the options
   (``method="auto"``): unweighted 8-connected searches without corner
-  cutting run **jump point search** (:mod:`safenav.planning._jps`), the same optimal
-  length as A* with far fewer cells touched, but among equally short paths
-  it may return another one, and ``Plan.expanded`` counts jump points.
+  cutting on grids of more than 128 x 128 cells run **jump point search**
+  (:mod:`safenav.planning._jps`), the same optimal length as A* with far
+  fewer cells touched, but among equally short paths it may return another
+  one, and ``Plan.expanded`` counts jump points; smaller grids run A*.
 * :class:`Planner` prepares a map once for many queries, with the same
   ``method`` choice.
 
@@ -38,7 +39,11 @@ Three front doors, named for what they run:
 
 The kernels are compiled by numba on first use (cached on disk afterwards);
 ``import safenav`` and ``import safenav.planning.search`` import neither them nor
-numba, and a call compiles only the kernel it runs.  A :class:`Planner`
+numba, and a call compiles only the kernel it runs.  A* on a small grid (at
+most 128 x 128 cells) runs in plain Python (:mod:`safenav.planning._twin`,
+the exact twin of the compiled kernel: the same path and expansions) until
+the compiled kernels are loaded, so a first plan needs no compiler; without
+numba installed every A* runs there (``method="jps"`` needs numba).  A :class:`Planner`
 prepares a map once (legal-move masks, JPS bitsets, work arrays) and answers
 many queries on it.  :func:`astar` and :func:`shortest_path` prepare a map
 only on their first call with it: the legal-move masks and bitsets are kept
@@ -54,10 +59,12 @@ import numpy as np
 from .._shared.deprecation import REMOVAL, warn_moved
 from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
-from ._prepared import PreparedSearch, tables_of
+from ._memo import MEMO
+from ._prepared import PreparedSearch, is_small, numba_available, tables_of
 from .plan import PAPER_COST_SCALE, Plan
 
-__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
+__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "clear_caches",
+           "shortest_path"]
 
 #: Heuristics accepted by :class:`Planner`, :func:`astar` and the teaching step-through (one table).
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
@@ -105,7 +112,12 @@ def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
     if method == "jps" and why:
         raise InvalidOptionError("method='jps' is not valid with " + "; ".join(why)
                                  + ". Use method='astar' or method='auto'.")
-    resolved = "astar" if method == "astar" or why else "jps"
+    if method == "jps" and not numba_available():
+        raise ImportError("method='jps' needs numba (pip install numba); "
+                          "method='astar' and method='auto' run without it")
+    # auto: JPS where it is valid and pays (a grid above SMALL_CELLS cells, numba present)
+    resolved = "jps" if method == "jps" or not (
+        method == "astar" or why or is_small(grid.shape) or not numba_available()) else "astar"
     rows, cols = grid.shape
     check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=18)
     return int(connectivity), bool(corner_cutting), weights, resolved
@@ -159,17 +171,17 @@ def _one_query(grid, start, goal, connectivity, corner_cutting, heuristic, weigh
         return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
                            method).plan(grid, start, goal)
     tables = tables_of(grid)
-    key = (connectivity, corner_cutting, heuristic, on_virtual, method)
+    key = (tables.key, ("search", connectivity, corner_cutting, heuristic, on_virtual, method))
     try:
-        search = tables.searches.get(key)
+        search = MEMO.get(key)
     except TypeError:  # an unhashable option value: let the validation name it
         search = None
         key = None
     if search is None:
         search = _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
                              method)
-        if key is not None and type(connectivity) is int and type(corner_cutting) is bool:
-            search = tables.searches.setdefault(key, search)
+        if type(connectivity) is not int or type(corner_cutting) is not bool:
+            key = None  # (a numpy integer, say): validated every time, not kept
     if not search.lock.acquire(blocking=False):  # in use by another thread: a private one
         return _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
                            method).plan(grid, start, goal)
@@ -177,6 +189,8 @@ def _one_query(grid, start, goal, connectivity, corner_cutting, heuristic, weigh
         return search.plan(grid, start, goal)
     finally:
         search.lock.release()
+        if key is not None:  # (again: its open list may have grown)
+            MEMO.put(key, search, search.nbytes())
 
 
 class Planner:
@@ -224,8 +238,9 @@ class Planner:
         paper).  ``"jps"`` is jump point search (:mod:`safenav.planning._jps`): the
         same optimal lengths, much faster on open maps; only for unweighted
         8-connected grids without corner cutting.  ``"auto"`` (default) uses
-        JPS when it is valid for the options and A* otherwise; ``Plan.method``
-        says which ran.  A query that has to escape from a virtual cell
+        JPS when it is valid for the options and the grid has more than
+        128 x 128 cells (and numba is installed), A* otherwise;
+        ``Plan.method`` says which ran.  A query that has to escape from a virtual cell
         (``on_virtual="escape"``) always runs the escape A*.
 
     Notes
@@ -243,13 +258,10 @@ class Planner:
     Work arrays are allocated once per planner and reused by every query:
     17 bytes per padded cell (``g`` 8, ``parent`` 4, ``state`` 4, move mask
     1; JPS adds 0.5 for its stop bitsets), plus the open list, which grows
-    when a query needs more and is kept (:attr:`work_bytes`).  When a
-    planner is dropped, its work arrays (up to 16 MB, the last four sets)
-    serve the next planner of a map with as many cells, so a loop over
-    maps allocates and clears them once.  The move
-    masks and bitsets are computed once per grid and shared by every planner
-    of that grid.  A planner answers one query at a time: give each thread
-    its own.
+    when a query needs more and is kept (:attr:`work_bytes`); they go with
+    the planner.  The move masks and bitsets are computed once per grid,
+    shared by every planner of that grid and dropped with the grid.  A
+    planner answers one query at a time: give each thread its own.
 
     Examples
     --------
@@ -260,10 +272,10 @@ class Planner:
     >>> planner = sn.Planner(grid)
     >>> [round(p.length, 3) for p in planner.plan_many([((0, 0), (2, 3)), ((2, 0), (0, 3))])]
     [5.0, 5.0]
-    >>> planner.method
-    'jps'
-    >>> sn.Planner(grid, corner_cutting=True).method
+    >>> planner.method  # a small grid: A*
     'astar'
+    >>> sn.Planner(grid, method="jps").method
+    'jps'
     >>> paper = sn.Planner(grid, method="astar").plan((0, 0), (2, 3))
     >>> a = sn.astar(grid, (0, 0), (2, 3))
     >>> paper.path.tolist() == a.path.tolist(), paper.expanded == a.expanded
@@ -441,10 +453,38 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     ...                            [ 0, 1, 1, 0],
     ...                            [ 0, 0, 0, -2]])
     >>> plan = sn.shortest_path(grid)
-    >>> plan.method, round(plan.length, 4)
-    ('jps', 5.0)
-    >>> sn.shortest_path(grid, corner_cutting=True).method
+    >>> plan.method, round(plan.length, 4)  # a small grid: A*
+    ('astar', 5.0)
+    >>> big = sn.Grid.from_codes([[0] * 200] * 200)
+    >>> sn.shortest_path(big, (0, 0), (199, 150)).method
+    'jps'
+    >>> sn.shortest_path(big, (0, 0), (199, 150), corner_cutting=True).method
     'astar'
     """
     return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
                      on_virtual, method, start_m, goal_m)
+
+
+def clear_caches():
+    """Forget everything safenav's planning keeps between calls.
+
+    :func:`astar` and :func:`shortest_path` keep, per grid, the legal-move
+    masks and JPS bitsets (1.5 bytes per cell, dropped with the grid) and,
+    in one least-recently-used store bounded at 64 MB over all grids, the
+    prepared searches of each set of options with their work arrays (about
+    16 bytes per cell; a search larger than the bound is not kept).  This
+    empties both; the next call prepares again.  A :class:`Planner` keeps
+    its own arrays until it is dropped.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> grid = sn.Grid.from_codes([[-1, 0, 0], [0, 0, -2]])
+    >>> before = sn.astar(grid)
+    >>> sn.clear_caches()
+    >>> sn.astar(grid).path.tolist() == before.path.tolist()
+    True
+    """
+    from . import _prepared
+
+    _prepared.clear()
