@@ -100,8 +100,11 @@ def part_startup(args):
     rows = []
     cases = [("sn.astar", PAPER), ("sn.shortest_path", PAPER),
              ("sn.astar", big), ("sn.shortest_path", big)]
+    scen = sn.load_scenarios(str(big) + ".scen")
+    row = scen[len(scen) // 2]  # a query of middling length
     for door, path in cases:
-        code = (f"import safenav as sn\ng = sn.load_map({str(path)!r})\np = {door}(g)\n"
+        ends = "" if path == PAPER else f", {tuple(row.start)}, {tuple(row.goal)}"
+        code = (f"import safenav as sn\ng = sn.load_map({str(path)!r})\np = {door}(g{ends})\n"
                 "import time\nprint(p.method, p.length, time.time())")
         cold = []
         for _ in range(n_cold):
@@ -146,17 +149,17 @@ OPTIONS = [
 
 
 def _option_code(call, first):
-    pre = "sn.shortest_path(g, s, t)\n" if first else ""
-    return textwrap.dedent(f"""\
-        import time
-        import numpy as np, safenav as sn
-        g = sn.load_map({str(_movingai.movingai_dir() / BIG)!r})
-        free = np.argwhere(g.free)
-        s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])
-        w = np.where(g.free, 1.5, 1.0)
-        {pre}t0 = time.perf_counter()
-        {call}
-        print(time.perf_counter() - t0)""")
+    return "\n".join([
+        "import time",
+        "import numpy as np, safenav as sn",
+        f"g = sn.load_map({str(_movingai.movingai_dir() / BIG)!r})",
+        "free = np.argwhere(g.free)",
+        "s, t = tuple(int(x) for x in free[0]), tuple(int(x) for x in free[-1])",
+        "w = np.where(g.free, 1.5, 1.0)",
+        "sn.shortest_path(g, s, t)" if first else "",
+        "t0 = time.perf_counter()",
+        call,
+        "print(time.perf_counter() - t0)"])
 
 
 def part_options(args):

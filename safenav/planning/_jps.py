@@ -56,7 +56,7 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from ._moves import DC, DR, HORZ, VERT
 from ._openlist import ctz, open_init, open_pop, open_push
 
-__all__ = ["JUMP_POINT", "STOP", "SUCC", "jps_kernel", "jps_margin", "jps_tables"]
+__all__ = ["JUMP_POINT", "STOP", "SUCC", "jps_kernel", "jps_margin", "jps_tables", "tables_compiled"]
 
 # Directions as in safenav.planning._moves: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
 _DR = tuple(int(x) for x in DR)
@@ -141,6 +141,11 @@ _OPTS = {"cache": True, "nogil": True, "error_model": "numpy"}
 #: the compiled :func:`_fill_tables`.  Its compilation (about a second in a fresh
 #: environment) would cost a small map far more than it ever saves.
 NUMPY_TABLE_CELLS = 1 << 15
+
+
+def tables_compiled():
+    """Whether the compiled :func:`_fill_tables` is loaded in this process."""
+    return bool(_fill_tables.signatures)
 
 
 def jps_tables(mask, rows_p, cols_p, *, compiled=None):

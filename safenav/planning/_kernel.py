@@ -63,6 +63,7 @@ __all__ = [
     "done_moves",
     "fixed_point_units",
     "layer_masks",
+    "masks_compiled",
     "move_masks",
     "move_masks_numpy",
     "trace_path",
@@ -110,6 +111,13 @@ def _move_masks(occupied, virtual, diagonal, corner_cutting):
                 m |= (ne << 4) | (se << 5) | (sw << 6) | (nw << 7)
             mask[U(u)] = m * p[U(u)]
     return mask
+
+
+def masks_compiled():
+    """Whether the compiled mask builder is loaded in this process (its first call costs
+    a compilation or a cache load, far more than the NumPy builder on most maps).
+    """
+    return bool(_move_masks.signatures)
 
 
 def move_masks(passable, *, connectivity=8, corner_cutting=False):

@@ -28,6 +28,7 @@ from .plan import EMPTY_PATH, Plan, found_plan
 
 __all__ = [
     "MAPS",
+    "NUMPY_FIRST_CELLS",
     "SMALL_CELLS",
     "MapTables",
     "PreparedSearch",
@@ -50,6 +51,28 @@ _ONE = np.ones(1)
 #: saves nothing there), and the pure-Python twin of the A* kernel serves them until the
 #: compiled kernels are loaded (importing numba takes longer than the whole search).
 SMALL_CELLS = 128 * 128
+
+
+#: Maps of at most this many padded cells get their masks and JPS bitsets from NumPy
+#: (10-30 ms at 512 x 512) while the compiled builders are not loaded yet (loading one
+#: costs about 0.3 s from the cache, a second or more to compile); larger ones always
+#: from the compiled builders.
+NUMPY_FIRST_CELLS = 1 << 21
+
+
+def _numpy_tables(cells, loaded):
+    """Whether to build a map's tables with NumPy: ``loaded`` says if the compiled builder is."""
+    return not numba_available() or (cells <= NUMPY_FIRST_CELLS and not loaded())
+
+
+def _masks_loaded():
+    kernel = sys.modules.get("safenav.planning._kernel")
+    return kernel is not None and kernel.masks_compiled()
+
+
+def _bits_loaded():
+    jps = sys.modules.get("safenav.planning._jps")
+    return jps is not None and jps.tables_compiled()
 
 
 def is_small(shape):
@@ -100,7 +123,7 @@ class MapTables:
         key = (connectivity, corner_cutting)
         m = self.masks.get(key)
         if m is None:
-            if is_small(grid.shape) or not numba_available():  # no compiler needed
+            if is_small(grid.shape) or _numpy_tables(self.rows_p * self.cols_p, _masks_loaded):
                 m = move_masks_numpy(~(grid.occupied | grid.virtual),
                                      connectivity=connectivity, corner_cutting=corner_cutting)
             else:
@@ -115,7 +138,10 @@ class MapTables:
         if self.bits is None:
             from . import _jps
 
-            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p)
+            cells = self.rows_p * self.cols_p
+            compiled = cells > _jps.NUMPY_TABLE_CELLS and not _numpy_tables(cells, _bits_loaded)
+            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p,
+                                        compiled=compiled)
         return self.bits
 
 
