@@ -1,7 +1,7 @@
 """Planning: the result of a search (Plan), the front doors astar / shortest_path / Planner, the
 prepared search and its numba kernels, and the largest inflation that still leaves a path.
 """
-from . import bottleneck, plan, planning, search
+from . import bottleneck, diagonal, plan, planning, search
 from .bottleneck import (
     InflationLimit as InflationLimit,
 )
@@ -19,6 +19,12 @@ from .bottleneck import (
 )
 from .bottleneck import (
     max_safe_radius as max_safe_radius,
+)
+from .diagonal import (
+    DIAGONALS as DIAGONALS,
+)
+from .diagonal import (
+    diagonal_allowed as diagonal_allowed,
 )
 from .plan import (
     EMPTY_PATH as EMPTY_PATH,
@@ -49,6 +55,7 @@ from .search import (
 )
 
 __all__ = [
+    "DIAGONALS",
     "EMPTY_PATH",
     "HEURISTICS",
     "METHODS",
@@ -61,6 +68,8 @@ __all__ = [
     "bottleneck",
     "bottleneck_value",
     "bottleneck_values",
+    "diagonal",
+    "diagonal_allowed",
     "found_plan",
     "max_safe_inflation",
     "max_safe_radius",

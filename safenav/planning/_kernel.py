@@ -4,7 +4,7 @@ The grid is searched as a flat array with a one-cell blocked border, so a
 neighbour is ``u + offset[d]`` with no bounds check.  Which of the eight moves
 are legal from each cell is precomputed once per map as a bit mask
 (:func:`move_masks`), so the inner loop visits only the set bits of one byte;
-the corner-cutting rule lives entirely in that mask.
+the diagonal policy (:mod:`safenav.planning.diagonal`) lives entirely in that mask.
 
 The moves and the order of their bits are those of :mod:`safenav.planning._moves`.
 
@@ -42,6 +42,7 @@ from numba.extending import overload
 
 from ._moves import DC, DR, ctz
 from ._openlist import open_init, open_pop, open_push, prefetch
+from .diagonal import POLICY_CODES, resolve_diagonal
 
 __all__ = [
     "DONE_MOVES",
@@ -107,8 +108,9 @@ def done_moves():
 DONE_MOVES = done_moves()
 
 
-def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
+def move_masks_numpy(passable, *, connectivity=None, corner_cutting=None, diagonal=None):
     """Reference (numpy) version of :func:`move_masks`, kept for the tests."""
+    policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     rows, cols = passable.shape
     p = np.zeros((rows + 2, cols + 2), dtype=bool)
     p[1:-1, 1:-1] = passable
@@ -121,19 +123,23 @@ def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
     m = mask[1:-1, 1:-1]
     for d in range(4):
         m |= ((inner & shifted(d)).astype(np.uint8) << d)
-    if connectivity == 8:
+    if policy != "never":
         # diagonal d = 4..7 is the sum of two straight moves a and b
         parts = {4: (0, 1), 5: (2, 1), 6: (2, 3), 7: (0, 3)}
         for d, (a, b) in parts.items():
             ok = inner & shifted(d)
-            if not corner_cutting:
+            if policy == "if_both_free":
                 ok &= shifted(a) & shifted(b)
+            elif policy == "if_one_free":
+                ok &= shifted(a) | shifted(b)
             m |= (ok.astype(np.uint8) << d)
     return mask.ravel()
 
 
 @njit(cache=True, nogil=True)
-def _move_masks(occupied, virtual, diagonal, corner_cutting):
+def _move_masks(occupied, virtual, policy):
+    # policy: POLICY_CODES of safenav.planning.diagonal (0 never, 1 always, 2 if_one_free,
+    # 3 if_both_free)
     rows, cols = occupied.shape
     cols_p = cols + 2
     n = (rows + 2) * cols_p
@@ -161,30 +167,38 @@ def _move_masks(occupied, virtual, diagonal, corner_cutting):
             ps = p[U(u + cols_p)]
             pw = p[U(u - 1)]
             m = pn | (pe << 1) | (ps << 2) | (pw << 3)
-            if diagonal:
+            if policy != 0:
                 ne = p[U(u - cols_p + 1)]
                 se = p[U(u + cols_p + 1)]
                 sw = p[U(u + cols_p - 1)]
                 nw = p[U(u - cols_p - 1)]
-                if not corner_cutting:
+                if policy == 3:
                     ne &= pn & pe
                     se &= ps & pe
                     sw &= ps & pw
                     nw &= pn & pw
+                elif policy == 2:
+                    ne &= pn | pe
+                    se &= ps | pe
+                    sw &= ps | pw
+                    nw &= pn | pw
                 m |= (ne << 4) | (se << 5) | (sw << 6) | (nw << 7)
             mask[U(u)] = m * p[U(u)]
     return mask
 
 
-def move_masks(passable, *, connectivity=8, corner_cutting=False):
+def move_masks(passable, *, connectivity=None, corner_cutting=None, diagonal=None):
     """Per-cell bit mask of legal moves on the padded grid.
 
     Parameters
     ----------
     passable : ndarray of bool, shape (rows, cols)
-    connectivity : {4, 8}
-    corner_cutting : bool
-        If False a diagonal move needs both orthogonal neighbours passable.
+    connectivity : {4, 8}, optional
+    corner_cutting : bool, optional
+        The older names of ``diagonal`` (:func:`safenav.planning.diagonal.resolve_diagonal`).
+    diagonal : {"always", "if_one_free", "if_both_free", "never"}, optional
+        When a diagonal move is legal (:mod:`safenav.planning.diagonal`);
+        default ``"if_both_free"``.
 
     Returns
     -------
@@ -193,16 +207,17 @@ def move_masks(passable, *, connectivity=8, corner_cutting=False):
     """
     passable = np.asarray(passable, dtype=np.bool_)
     return layer_masks(~passable, np.zeros_like(passable), connectivity=connectivity,
-                       corner_cutting=corner_cutting)
+                       corner_cutting=corner_cutting, diagonal=diagonal)
 
 
-def layer_masks(occupied, virtual, *, connectivity=8, corner_cutting=False):
+def layer_masks(occupied, virtual, *, connectivity=None, corner_cutting=None, diagonal=None):
     """:func:`move_masks` of the cells that are neither ``occupied`` nor ``virtual``
     (a grid's two layers), in one compiled pass.
     """
+    policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     occupied = np.ascontiguousarray(occupied, dtype=np.bool_)
     virtual = np.ascontiguousarray(virtual, dtype=np.bool_)
-    return _move_masks(occupied, virtual, connectivity == 8, bool(corner_cutting))
+    return _move_masks(occupied, virtual, POLICY_CODES[policy])
 
 
 def fixed_point_units(n_cells, span):

@@ -41,7 +41,7 @@ _ONE = np.ones(1)
 # ------------------------------------------------------------ per-map memo
 class MapTables:
     """What a search needs of one map and is the same for every query: the
-    legal-move masks per ``(connectivity, corner_cutting)``, the JPS bitsets,
+    legal-move masks per diagonal policy, the JPS bitsets,
     the escape search's classes and distances, and the one-call searches per
     set of options.  Holds no reference to the grid or its arrays (it is kept
     alive by them, see :func:`tables_of`).
@@ -59,22 +59,20 @@ class MapTables:
         self.searches = {}  # option key -> PreparedSearch, for astar() and shortest_path()
         self.lock = threading.Lock()
 
-    def mask(self, grid, connectivity, corner_cutting):
-        key = (connectivity, corner_cutting)
-        m = self.masks.get(key)
+    def mask(self, grid, diagonal):
+        m = self.masks.get(diagonal)
         if m is None:
             from . import _kernel
 
-            m = self.masks.setdefault(key, _kernel.layer_masks(
-                grid.occupied, grid.virtual, connectivity=connectivity,
-                corner_cutting=corner_cutting))
+            m = self.masks.setdefault(diagonal, _kernel.layer_masks(
+                grid.occupied, grid.virtual, diagonal=diagonal))
         return m
 
     def jps_bits(self, grid):
         if self.bits is None:
             from . import _jps
 
-            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p)
+            self.bits = _jps.jps_tables(self.mask(grid, "if_both_free"), self.rows_p, self.cols_p)
         return self.bits
 
 
@@ -120,11 +118,12 @@ class PreparedSearch:
     at once (``lock`` guards the one-call searches).
     """
 
-    def __init__(self, grid, tables, connectivity, corner_cutting, heuristic, weights,
-                 on_virtual, method):
+    def __init__(self, grid, tables, diagonal, heuristic, weights, on_virtual, method):
         self.tables = tables
-        self.connectivity = connectivity
-        self.corner_cutting = corner_cutting
+        self.diagonal = diagonal
+        # the older names of the policy (the escape search reads them)
+        self.connectivity = 4 if diagonal == "never" else 8
+        self.corner_cutting = diagonal in ("always", "if_one_free")
         self.heuristic = heuristic
         self.on_virtual = on_virtual
         self.weights = weights
@@ -143,7 +142,7 @@ class PreparedSearch:
             self.hkind = _kernel.H_ZERO if heuristic == "zero" else _kernel.H_OCTILE
         else:
             self.hkind = hk[heuristic]
-        self.mask = tables.mask(grid, connectivity, corner_cutting)
+        self.mask = tables.mask(grid, diagonal)
         n = rows_p * cols_p
         if weights is None:
             self.w = _ONE

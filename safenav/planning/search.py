@@ -9,10 +9,13 @@ blocked like real obstacles.
 Two rules the paper leaves open are fixed here, and documented because they
 change paths:
 
-* **Corner cutting.**  By default (``corner_cutting=False``) a diagonal step
-  needs both orthogonally adjacent cells free: a robot that is not a point
-  cannot squeeze between two obstacles that touch at a corner.  The paper's
-  literal rule checks only the target cell (``corner_cutting=True``).
+* **Diagonal steps.**  By default (``diagonal="if_both_free"``, the older
+  ``corner_cutting=False``) a diagonal step needs both orthogonally adjacent
+  cells free: a robot that is not a point cannot squeeze between two
+  obstacles that touch at a corner.  The paper's literal rule checks only the
+  target cell (``diagonal="always"``, ``corner_cutting=True``);
+  ``"if_one_free"`` and ``"never"`` (4-connected) are the other policies of
+  :mod:`safenav.planning.diagonal`.
 * **Ties.**  Among open cells of equal ``F = G + H`` the one with the larger
   ``G`` (nearer the goal) is expanded first; cells equal in both are taken
   last-in first-out while they sit on the tie stack and otherwise in the
@@ -52,9 +55,10 @@ import numpy as np
 from ..errors import InvalidOptionError, check_choice
 from ..maps.grid import Grid, check_size, require_grid
 from ._prepared import PreparedSearch, tables_of
+from .diagonal import DIAGONALS, resolve_diagonal
 from .plan import PAPER_COST_SCALE, Plan
 
-__all__ = ["HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
+__all__ = ["DIAGONALS", "HEURISTICS", "METHODS", "PAPER_COST_SCALE", "Plan", "Planner", "astar", "shortest_path"]
 
 #: Heuristics accepted by :class:`Planner`.
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
@@ -79,24 +83,29 @@ def _check_weights(weights, shape):
     return w
 
 
-def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
-    """Validated options: ``(connectivity, corner_cutting, weights, method)``, the method resolved."""
+def _options(grid, diagonal, connectivity, corner_cutting, heuristic, weights, on_virtual,
+             method):
+    """Validated options: ``(diagonal policy, weights, method)``, the method resolved."""
     require_grid(grid)
-    if connectivity not in (4, 8) or isinstance(connectivity, bool):
-        raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
+    policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     check_choice(heuristic, HEURISTICS, "heuristic")
-    if heuristic == "manhattan" and connectivity == 8:
-        raise InvalidOptionError("the manhattan heuristic overestimates on an 8-connected grid; "
-                                 "use connectivity=4 or the euclidean/octile heuristic")
+    if heuristic == "manhattan" and policy != "never":
+        raise InvalidOptionError("the manhattan heuristic overestimates when diagonal steps are "
+                                 "allowed; use diagonal='never' (connectivity=4) or the "
+                                 "euclidean/octile heuristic")
     check_choice(on_virtual, _ON_VIRTUAL, "on_virtual")
+    if on_virtual == "escape" and policy == "if_one_free":
+        raise InvalidOptionError("on_virtual='escape' supports diagonal='always', 'if_both_free' "
+                                 "or 'never', not 'if_one_free'")
     check_choice(method, METHODS, "method")
     weights = _check_weights(weights, grid.shape)
     why = []
-    if connectivity != 8:
-        why.append("connectivity=4 (JPS needs the 8-connected grid)")
-    if corner_cutting:
-        why.append("corner_cutting=True (this JPS's pruning rules assume a diagonal needs "
-                   "both orthogonal neighbours free)")
+    if policy != "if_both_free":
+        named = (f"connectivity={connectivity}" if diagonal is None and connectivity == 4 else
+                 f"corner_cutting={corner_cutting}" if diagonal is None else "")
+        named = f"diagonal={policy!r}" + (f" ({named})" if named else "")
+        why.append(f"{named}: this JPS's pruning rules assume a diagonal step needs both "
+                   "side cells free (diagonal='if_both_free')")
     if weights is not None:
         why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
     if method == "jps" and why:
@@ -105,36 +114,36 @@ def _options(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
     resolved = "astar" if method == "astar" or why else "jps"
     rows, cols = grid.shape
     check_size((rows + 2, cols + 2), what=grid.name or "grid", bytes_per_cell=18)
-    return int(connectivity), bool(corner_cutting), weights, resolved
+    return policy, weights, resolved
 
 
-def _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual, method):
-    conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic, weights,
-                                     on_virtual, method)
-    return PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual, resolved)
+def _new_search(grid, policy, heuristic, weights, on_virtual, method):
+    policy, w, resolved = _options(grid, policy, None, None, heuristic, weights, on_virtual,
+                                   method)
+    return PreparedSearch(grid, tables_of(grid), policy, heuristic, w, on_virtual, resolved)
 
 
-def _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights, on_virtual,
-              method):
+def _one_call(grid, start, goal, diagonal, connectivity, corner_cutting, heuristic, weights,
+              on_virtual, method):
     """One query through the search kept with ``grid`` for these options (made on first use)."""
+    policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     if weights is not None or not isinstance(grid, Grid):
-        return _new_search(grid, connectivity, corner_cutting, heuristic, weights, on_virtual,
-                           method).plan(grid, start, goal)
+        return _new_search(grid, policy, heuristic, weights, on_virtual, method).plan(
+            grid, start, goal)
     tables = tables_of(grid)
-    key = (connectivity, corner_cutting, heuristic, on_virtual, method)
+    key = (policy, heuristic, on_virtual, method)
     try:
         search = tables.searches.get(key)
     except TypeError:  # an unhashable option value: let the validation name it
         search = None
         key = None
     if search is None:
-        search = _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
-                             method)
-        if key is not None and type(connectivity) is int and type(corner_cutting) is bool:
+        search = _new_search(grid, policy, heuristic, None, on_virtual, method)
+        if key is not None:
             search = tables.searches.setdefault(key, search)
     if not search.lock.acquire(blocking=False):  # in use by another thread: a private one
-        return _new_search(grid, connectivity, corner_cutting, heuristic, None, on_virtual,
-                           method).plan(grid, start, goal)
+        return _new_search(grid, policy, heuristic, None, on_virtual, method).plan(
+            grid, start, goal)
     try:
         return search.plan(grid, start, goal)
     finally:
@@ -148,11 +157,16 @@ class Planner:
     ----------
     grid : Grid
         The map; real and virtual obstacles are blocked.
-    connectivity : {8, 4}
-        Moves allowed: the eight king moves (default) or the four straight.
-    corner_cutting : bool
-        Allow a diagonal step past an obstacle corner (the paper's literal
-        rule).  Default False: both orthogonal neighbours must be free.
+    diagonal : {"if_both_free", "if_one_free", "always", "never"}, optional
+        When a diagonal step is legal (:mod:`safenav.planning.diagonal`):
+        both side cells free (the default, no corner cutting), at least one,
+        always (the paper's literal rule), or never (4-connected).
+    connectivity : {8, 4}, optional
+        The older name of ``diagonal="never"`` (4); kept, and must agree
+        with ``diagonal`` when both are given.
+    corner_cutting : bool, optional
+        The older name of ``diagonal="always"`` (True) or
+        ``"if_both_free"`` (False); kept, and must agree with ``diagonal``.
     heuristic : {"euclidean", "octile", "manhattan", "zero"}
         ``"euclidean"`` is the paper's ``H``; ``"octile"`` is the exact
         obstacle-free distance on an 8-connected grid and expands fewer
@@ -178,7 +192,7 @@ class Planner:
         options given (the ``expanded`` counts and the tie rule of the
         paper).  ``"jps"`` is jump point search (:mod:`safenav.planning._jps`): the
         same optimal lengths, much faster on open maps; only for unweighted
-        8-connected grids without corner cutting.  ``"auto"`` (default) uses
+        grids with ``diagonal="if_both_free"``.  ``"auto"`` (default) uses
         JPS when it is valid for the options and A* otherwise; ``Plan.method``
         says which ran.  A query that has to escape from a virtual cell
         (``on_virtual="escape"``) always runs the escape A*.
@@ -221,18 +235,21 @@ class Planner:
     'astar'
     """
 
-    def __init__(self, grid, *, connectivity=8, corner_cutting=False, heuristic="euclidean",
-                 weights=None, on_virtual="raise", method="auto"):
-        conn, cc, w, resolved = _options(grid, connectivity, corner_cutting, heuristic,
-                                         weights, on_virtual, method)
+    def __init__(self, grid, *, diagonal=None, connectivity=None, corner_cutting=None,
+                 heuristic="euclidean", weights=None, on_virtual="raise", method="auto"):
+        policy, w, resolved = _options(grid, diagonal, connectivity, corner_cutting, heuristic,
+                                       weights, on_virtual, method)
         self.grid = grid
-        self._search = PreparedSearch(grid, tables_of(grid), conn, cc, heuristic, w, on_virtual,
+        self._search = PreparedSearch(grid, tables_of(grid), policy, heuristic, w, on_virtual,
                                       resolved)
 
     # the options, as validated, read from the prepared search (changing them would not
     # change the search, so they cannot be set)
-    connectivity = property(lambda self: self._search.connectivity, doc="4 or 8.")
-    corner_cutting = property(lambda self: self._search.corner_cutting, doc="bool.")
+    diagonal = property(lambda self: self._search.diagonal, doc="The diagonal policy.")
+    connectivity = property(lambda self: self._search.connectivity,
+                            doc='4 (diagonal="never") or 8.')
+    corner_cutting = property(lambda self: self._search.corner_cutting,
+                              doc='Whether a step may cut a corner ("always", "if_one_free").')
     heuristic = property(lambda self: self._search.heuristic, doc="The heuristic's name.")
     on_virtual = property(lambda self: self._search.on_virtual, doc='"raise" or "escape".')
     weights = property(lambda self: self._search.weights, doc="The cell weights (float64), or None.")
@@ -270,7 +287,7 @@ class Planner:
         return [search.plan(grid, s, g) for s, g in pairs]
 
 
-def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
+def astar(grid, start=None, goal=None, *, diagonal=None, connectivity=None, corner_cutting=None,
           heuristic="euclidean", weights=None, on_virtual="raise", method=None):
     """Shortest path on ``grid`` with A*, the paper's planner.
 
@@ -284,7 +301,7 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
         Real and virtual obstacles are blocked.
     start, goal : (int, int), optional
         ``(row, col)``; default ``grid.start`` and ``grid.goal``.
-    connectivity, corner_cutting, heuristic, weights, on_virtual
+    diagonal, connectivity, corner_cutting, heuristic, weights, on_virtual
         As for :class:`Planner`.
     method : None
         Not an option of this function (it always runs A*); kept only so
@@ -319,8 +336,14 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
 
     With the paper's literal rule the path squeezes past the corners:
 
-    >>> round(sn.astar(grid, corner_cutting=True).length, 4)
+    >>> round(sn.astar(grid, diagonal="always").length, 4)
     4.8284
+
+    Between two obstacles that touch at a corner only ``"always"`` steps:
+
+    >>> gap = sn.Grid.from_codes([[-1, 1], [1, -2]])
+    >>> [sn.astar(gap, diagonal=d).found for d in sn.planning.DIAGONALS]
+    [True, False, False, False]
     >>> grid2 = sn.Grid.from_codes([[-1, 1, -2]])
     >>> p = sn.astar(grid2)
     >>> p.found, p.reason, p.path.shape
@@ -330,12 +353,12 @@ def astar(grid, start=None, goal=None, *, connectivity=8, corner_cutting=False,
         raise InvalidOptionError(
             f"sn.astar always runs A* and takes no method (got method={method!r}); "
             f"call sn.shortest_path(grid, method={method!r}) to choose the algorithm")
-    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+    return _one_call(grid, start, goal, diagonal, connectivity, corner_cutting, heuristic, weights,
                      on_virtual, "astar")
 
 
-def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
-                  corner_cutting=False, heuristic="euclidean", weights=None, on_virtual="raise"):
+def shortest_path(grid, start=None, goal=None, *, method="auto", diagonal=None, connectivity=None,
+                  corner_cutting=None, heuristic="euclidean", weights=None, on_virtual="raise"):
     """Shortest path on ``grid`` by the fastest optimal method for the options.
 
     The front door for planning: ``method="auto"`` runs jump point search
@@ -352,7 +375,7 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
         ``(row, col)``; default ``grid.start`` and ``grid.goal``.
     method : {"auto", "astar", "jps"}
         As for :class:`Planner`.
-    connectivity, corner_cutting, heuristic, weights, on_virtual
+    diagonal, connectivity, corner_cutting, heuristic, weights, on_virtual
         As for :class:`Planner`.
 
     Returns
@@ -370,6 +393,8 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", connectivity=8,
     ('jps', 5.0)
     >>> sn.shortest_path(grid, corner_cutting=True).method
     'astar'
+    >>> sn.shortest_path(grid, diagonal="never").length
+    5.0
     """
-    return _one_call(grid, start, goal, connectivity, corner_cutting, heuristic, weights,
+    return _one_call(grid, start, goal, diagonal, connectivity, corner_cutting, heuristic, weights,
                      on_virtual, method)

@@ -23,10 +23,16 @@ The neighbours are numbered clockwise from north::
 
 Points the paper leaves open are settled like this:
 
-* ``corner_cutting=False`` (default, as in :mod:`safenav.planning.search`): a
-  diagonal neighbour counts as inaccessible in Step 10 unless both cells
-  beside the diagonal step are free; ``True`` is the paper's literal rule
-  (only the neighbour is checked).
+* ``diagonal="if_both_free"`` (default, as in :mod:`safenav.planning.search`):
+  a diagonal neighbour counts as inaccessible in Step 10 unless both cells
+  beside the diagonal step are free; ``"always"`` is the paper's literal rule
+  (only the neighbour is checked), ``"if_one_free"`` and ``"never"`` the
+  other policies of :mod:`safenav.planning.diagonal` (one rule, shared with
+  the compiled planner).
+* **Other algorithms.**  ``algorithm=`` changes what Step 7 minimises
+  (:data:`ALGORITHMS`: Dijkstra, weighted A*, greedy best-first), and
+  :class:`safenav.teaching.bidirectional.BidirectionalSearch` runs A* from
+  both ends; :meth:`PaperSearch.plot` draws any step on the grid.
 * **Exact costs.**  ``F``, ``G`` and ``H`` are compared in the same exact
   fixed-point units as the compiled kernel (a straight step :data:`UNIT`, a
   diagonal :data:`DIAG`, ``DIAG / UNIT`` a convergent of sqrt 2; ``H``
@@ -53,20 +59,25 @@ import numpy as np
 
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
+from ..planning.diagonal import diagonal_allowed, resolve_diagonal
 
 __all__ = [
+    "ALGORITHMS",
     "DIAG",
     "HEURISTICS",
     "NEIGHBOURS",
     "UNIT",
+    "ClosedList",
     "OpenEntry",
     "PaperResult",
     "PaperSearch",
     "Step",
+    "algorithm_label",
     "backtrack",
     "check_against_astar",
     "paper_astar",
     "paper_steps",
+    "teaching_search",
 ]
 
 #: ``(d_row, d_col)`` of the neighbours Q = 1..8 (clockwise from north).
@@ -77,6 +88,18 @@ UNIT = 627013566048
 DIAG = 886731088897
 #: Named heuristics :class:`PaperSearch` accepts (a callable is accepted too).
 HEURISTICS = ("euclidean", "octile", "manhattan", "zero")
+#: The teaching algorithms: name -> (label, whether it always returns a shortest path).
+#: Step 7 picks the open node of smallest priority ``F``: ``G + H`` (A*), ``G``
+#: (Dijkstra), ``G + w H`` (weighted A*, ``weight=w``), ``H`` (greedy best-first);
+#: bidirectional A* (:class:`safenav.teaching.bidirectional.BidirectionalSearch`) runs
+#: an A* from each end and stops when no shorter meeting is possible.
+ALGORITHMS = {
+    "astar": ("A*", True),
+    "dijkstra": ("Dijkstra", True),
+    "weighted_astar": ("weighted A*", False),
+    "greedy": ("greedy best-first", False),
+    "bidirectional": ("bidirectional A*", True),
+}
 _SCALE = 10.0  # the paper's costs are ten times the distances, Eqs. (3) and (4)
 _R2 = _SCALE * math.sqrt(2.0)
 
@@ -99,9 +122,22 @@ def _h_exact(kind, dr, dc):
     return 0, 0.0
 
 
-@dataclass(frozen=True)
+def _r(x):
+    """A cost as printed by the reprs: two decimals (the values themselves stay exact)."""
+    return "None" if x is None else repr(round(float(x), 2))
+
+
+@dataclass(frozen=True, repr=False)
 class OpenEntry:
-    """One node on the open list: its costs (paper units) and its ``prev``."""
+    """One node on the open list: its costs (paper units) and its ``prev``.
+
+    Its repr rounds the costs to two decimals; the attributes are exact.
+
+    Examples
+    --------
+    >>> OpenEntry((0, 1), 32.3606797749979, 10.0, 22.360679774997898, (0, 0))
+    OpenEntry(node=(0, 1), F=32.36, G=10.0, H=22.36, parent=(0, 0))
+    """
 
     node: tuple
     F: float
@@ -109,10 +145,33 @@ class OpenEntry:
     H: float
     parent: tuple
 
+    def __repr__(self):
+        return (f"OpenEntry(node={self.node}, F={_r(self.F)}, G={_r(self.G)}, H={_r(self.H)}, "
+                f"parent={self.parent})")
 
-@dataclass(frozen=True)
+
+class ClosedList(tuple):
+    """``S_1 .. S_k``, the nodes Step 7 closed, in pick order (a tuple of ``(row, col)``).
+
+    Examples
+    --------
+    >>> ClosedList([(0, 0), (0, 1)])
+    ClosedList(2 nodes: S_1=(0, 0), S_2=(0, 1))
+    """
+
+    __slots__ = ()
+
+    def __repr__(self):
+        shown = ", ".join(f"S_{i}={n}" for i, n in enumerate(self[:8], 1))
+        more = f", ... {len(self) - 8} more" if len(self) > 8 else ""
+        return f"ClosedList({len(self)} node{'s' * (len(self) != 1)}: {shown}{more})"
+
+
+@dataclass(frozen=True, repr=False)
 class Step:
     """One Step-7 pick of :class:`PaperSearch`.
+
+    Its repr rounds the costs to two decimals; the attributes are exact.
 
     Attributes
     ----------
@@ -121,7 +180,8 @@ class Step:
     node : (int, int)
         ``S_k``, the open node of smallest ``F`` (ties: see the module).
     F, G, H : float
-        Its costs in the paper's units (10 per straight step).
+        Its costs in the paper's units (10 per straight step); ``F`` is the
+        priority Step 7 compares (``G + H`` for A*, see :data:`ALGORITHMS`).
     parent : (int, int) or None
         ``prev(S_k)`` (None for the start).
     goal : bool
@@ -136,10 +196,13 @@ class Step:
     open : tuple of OpenEntry or None
         The open list after the step, in the order Step 7 would pick them
         (None with ``detail=False``).
-    closed : tuple of (int, int) or None
+    closed : ClosedList or None
         ``S_1 .. S_k``: the nodes closed by Step 7 so far.  The obstacles and
         virtual obstacles put on the closed list in Step 4 are not repeated
         (:attr:`PaperSearch.closed_at_start` counts them).
+    side : str
+        ``"forward"`` (from the start), or ``"backward"`` for the search from
+        the goal of bidirectional A*.
     """
 
     k: int
@@ -154,6 +217,13 @@ class Step:
     ties: int
     open: tuple = field(repr=False, default=None)
     closed: tuple = field(repr=False, default=None)
+    side: str = "forward"
+
+    def __repr__(self):
+        side = "" if self.side == "forward" else f", side={self.side!r}"
+        return (f"Step(k={self.k}, node={self.node}, F={_r(self.F)}, G={_r(self.G)}, "
+                f"H={_r(self.H)}, parent={self.parent}, goal={self.goal}, added={self.added}, "
+                f"updated={self.updated}, ties={self.ties}{side})")
 
     def open_table(self):
         """The open list after this step as a :class:`pandas.DataFrame` (pick order)."""
@@ -229,6 +299,41 @@ def backtrack(prev, start, goal):
     return p[::-1]                   # Step 5: stop
 
 
+def _check_algorithm(algorithm, weight):
+    """``(algorithm, weight)`` validated: ``weight`` only with ``"weighted_astar"`` (default 2)."""
+    if not isinstance(algorithm, str) or algorithm not in ALGORITHMS:
+        raise InvalidOptionError(f"algorithm must be one of {tuple(ALGORITHMS)}, got {algorithm!r}")
+    if algorithm != "weighted_astar":
+        if weight is not None:
+            raise InvalidOptionError(f"weight= is the option of algorithm='weighted_astar', "
+                                     f"not of {algorithm!r}")
+        return algorithm, 1.0
+    weight = 2.0 if weight is None else weight
+    if isinstance(weight, bool) or not isinstance(weight, (int, float, np.integer, np.floating)):
+        raise TypeError(f"weight must be a number >= 1, got {type(weight).__name__}")
+    if not (math.isfinite(weight) and weight >= 1):
+        raise InvalidOptionError(f"weight must be a finite number >= 1, got {weight!r}")
+    return algorithm, float(weight)
+
+
+def algorithm_label(algorithm, weight=None):
+    """The honest label of a teaching algorithm: its name, and whether it is optimal.
+
+    Examples
+    --------
+    >>> algorithm_label("weighted_astar", 1.5)
+    'weighted A* (w = 1.5, not always shortest)'
+    >>> algorithm_label("dijkstra")
+    'Dijkstra (shortest)'
+    """
+    algorithm, weight = _check_algorithm(algorithm, weight)
+    name, optimal = ALGORITHMS[algorithm]
+    if algorithm == "weighted_astar":
+        name = f"{name} (w = {weight:g}"
+        return f"{name}, not always shortest)"
+    return f"{name} ({'shortest' if optimal else 'not always shortest'})"
+
+
 class PaperSearch:
     """The paper's modified A* (Steps 1-18), one Step-7 pick at a time.
 
@@ -239,13 +344,25 @@ class PaperSearch:
         placed (``safenav.inflate(grid, layers=k)``).
     start, goal : (int, int), optional
         Default the grid's own (codes -1 and -2).
-    corner_cutting : bool
-        As in :func:`safenav.astar` (default False; True is the literal rule).
+    diagonal : {"if_both_free", "if_one_free", "always", "never"}, optional
+        When Step 10 lets a diagonal neighbour in, as for
+        :func:`safenav.astar` (:mod:`safenav.planning.diagonal`; default
+        ``"if_both_free"``, ``"always"`` is the paper's literal rule).
+    corner_cutting : bool, optional
+        The older name: True is ``diagonal="always"``, False ``"if_both_free"``.
     heuristic : {"euclidean", "octile", "manhattan", "zero"} or callable
         ``H`` of Eq. (4): the paper's ``"euclidean"`` (default), or a
         function ``h(cell, goal)`` returning paper units (10 per cell), for
         experiments with other, possibly inadmissible, heuristics.  A
         callable's ``F`` is compared in floating point.
+    algorithm : {"astar", "dijkstra", "weighted_astar", "greedy"}
+        What Step 7 minimises (:data:`ALGORITHMS`): ``G + H`` (default),
+        ``G`` (Dijkstra: ``H`` is shown but not used), ``G + weight * H``,
+        or ``H`` (greedy best-first).  Weighted A* and greedy best-first are
+        teaching algorithms that may return a longer path.  Bidirectional A*
+        is :class:`safenav.teaching.bidirectional.BidirectionalSearch`.
+    weight : float, optional
+        ``w >= 1`` of weighted A* (default 2).
     detail : bool
         Put the open and closed lists into every :class:`Step` (default
         True; False is faster on large maps).
@@ -257,6 +374,7 @@ class PaperSearch:
         The search has ended (goal picked, or the open list is empty).
     closed_at_start : int
         Obstacle and virtual cells put on the closed list in Step 4.
+    diagonal, algorithm, weight, label
 
     Raises
     ------
@@ -271,24 +389,33 @@ class PaperSearch:
     ...                         [ 1, 1, 0],
     ...                         [-2, 0, 0]])
     >>> search = PaperSearch(g)
+    >>> search
+    PaperSearch(A* (shortest), 3 x 3 grid, start (0, 0), goal (2, 0), diagonal='if_both_free': 0 picks, 1 open)
     >>> s = search.step()
-    >>> s.k, s.node, s.F, s.G, s.H, s.added
-    (1, (0, 0), 20.0, 0.0, 20.0, ((0, 1),))
-    >>> [(e.node, e.F, e.G, e.H) for e in s.open]
-    [((0, 1), 32.3606797749979, 10.0, 22.360679774997898)]
+    >>> s
+    Step(k=1, node=(0, 0), F=20.0, G=0.0, H=20.0, parent=None, goal=False, added=((0, 1),), updated=(), ties=0)
+    >>> s.open
+    (OpenEntry(node=(0, 1), F=32.36, G=10.0, H=22.36, parent=(0, 0)),)
     >>> [s.node for s in search][-1]      # the remaining picks
     (2, 0)
     >>> r = search.result()
     >>> r.path.tolist(), r.cost
     ([[0, 0], [0, 1], [0, 2], [1, 2], [2, 2], [2, 1], [2, 0]], 60.0)
+    >>> round(PaperSearch(g, diagonal="always").result().cost, 2)   # the literal rule cuts corners
+    48.28
     """
 
-    def __init__(self, grid, start=None, goal=None, *, corner_cutting=False,
-                 heuristic="euclidean", detail=True):
+    def __init__(self, grid, start=None, goal=None, *, diagonal=None, corner_cutting=None,
+                 heuristic="euclidean", algorithm="astar", weight=None, detail=True):
         require_grid(grid)
         if not callable(heuristic) and heuristic not in HEURISTICS:
             raise InvalidOptionError(f"heuristic must be one of {', '.join(map(repr, HEURISTICS))} "
                                      f"or a function h(cell, goal), got {heuristic!r}")
+        if algorithm == "bidirectional":
+            raise InvalidOptionError("PaperSearch runs one search; use teaching_search(..., "
+                                     "algorithm='bidirectional') or BidirectionalSearch")
+        self.algorithm, self.weight = _check_algorithm(algorithm, weight)
+        self.diagonal = resolve_diagonal(diagonal, corner_cutting=corner_cutting)
         start = grid.check_endpoint(grid.start if start is None else start, "start")
         goal = grid.check_endpoint(grid.goal if goal is None else goal, "goal")
         for cell, what in ((start, "start"), (goal, "goal")):
@@ -296,23 +423,46 @@ class PaperSearch:
                 raise InvalidQueryError(f"{what} {cell} is on a virtual obstacle; Step 4 puts it "
                                         "on the closed list. Use fewer layers.")
         self.grid, self.start, self.goal = grid, start, goal
-        self.corner_cutting, self.heuristic, self.detail = bool(corner_cutting), heuristic, detail
+        self.heuristic, self.detail = heuristic, detail
         # Steps 1-2: the map with walkable nodes, obstacles '1' and virtual obstacles '2'.
         self._blocked = grid.blocked
         # Step 3: empty open and closed lists.
-        # open: node -> [F key, G key, order, straight steps, diagonal steps, H]
+        # open: node -> [priority key, G key, order, straight steps, diagonal steps, H, H key]
         self._open, self._prev, self._picked = {}, {}, []
+        self._gof = {start: (0, 0, 0)}  # node -> (G key, straight, diagonal), open or closed
         # Step 4: non-walkable and virtual nodes on the closed list; the start on the open list.
         self._closed = set(map(tuple, np.argwhere(self._blocked).tolist()))
         self.closed_at_start = len(self._closed)
         hk, hv = self._h(start)
-        self._open[start] = [hk, 0, 0, 0, 0, hv]
+        self._open[start] = [self._priority(0, 0, 0, hk), 0, 0, 0, 0, hv, hk]
         self._order = 1
         self._ties = 0
         self._end = None
+        self._history = None  # the Steps with detail, made by plot() on first use
+        #: The open list before the first pick (the start alone).
+        self.initial_open = self.open_list()
         # Step 5: is the goal on the open list?  (only when start == goal)
         if goal in self._open:
             self._end = "start_is_goal"
+
+    @property
+    def corner_cutting(self):
+        """Whether a diagonal step may cut a corner (``"always"`` or ``"if_one_free"``)."""
+        return self.diagonal in ("always", "if_one_free")
+
+    @property
+    def label(self):
+        """The algorithm's honest label (:func:`algorithm_label`)."""
+        return algorithm_label(self.algorithm, None if self.algorithm != "weighted_astar"
+                               else self.weight)
+
+    def __repr__(self):
+        g = self.grid
+        state = f"{len(self._picked)} pick{'s' * (len(self._picked) != 1)}, {len(self._open)} open"
+        if self._end is not None:
+            state += f", {self._end}"
+        return (f"PaperSearch({self.label}, {g.shape[0]} x {g.shape[1]} grid, start {self.start}, "
+                f"goal {self.goal}, diagonal={self.diagonal!r}: {state})")
 
     @property
     def done(self):
@@ -331,12 +481,32 @@ class PaperSearch:
             return value, value
         return _h_exact(self.heuristic, dr, dc)
 
+    def _priority(self, g_key, straight, diagonal, h_key):
+        """Step 7's key of a node (exact units for named heuristics, floats for a callable)."""
+        if callable(self.heuristic):
+            g_key = self._g(straight, diagonal)
+        if self.algorithm == "dijkstra":
+            return g_key
+        if self.algorithm == "greedy":
+            return h_key
+        if self.algorithm == "weighted_astar" and self.weight != 1.0:
+            return g_key + self.weight * h_key
+        return g_key + h_key
+
+    def _shown_f(self, g, h):
+        """The priority in paper units (what :attr:`Step.F` reports)."""
+        if self.algorithm == "dijkstra":
+            return g
+        if self.algorithm == "greedy":
+            return h
+        return g + self.weight * h
+
     def _g(self, straight, diagonal):
         return _SCALE * straight + _R2 * diagonal
 
     def _entry(self, node, e):
         g = self._g(e[3], e[4])
-        return OpenEntry(node, g + e[5], g, e[5], self._prev.get(node))
+        return OpenEntry(node, self._shown_f(g, e[5]), g, e[5], self._prev.get(node))
 
     def _key(self, e):
         # smallest F, then largest G, then the most recently opened or improved
@@ -349,7 +519,11 @@ class PaperSearch:
 
     def closed_list(self):
         """``S_1 .. S_k``: the nodes closed by Step 7 so far (obstacles excluded)."""
-        return tuple(self._picked)
+        return ClosedList(self._picked)
+
+    def min_key(self):
+        """The smallest priority key on the open list (exact units), None when it is empty."""
+        return min((e[0] for e in self._open.values()), default=None)
 
     def step(self):
         """Carry out one Step-7 pick and the Steps 8-16 that follow it.
@@ -379,8 +553,8 @@ class PaperSearch:
         else:
             self._end = "found"
         g = self._g(e[3], e[4])
-        step = Step(len(self._picked), sk, g + e[5], g, e[5], self._prev.get(sk), sk == self.goal,
-                    tuple(added), tuple(updated), ties)
+        step = Step(len(self._picked), sk, self._shown_f(g, e[5]), g, e[5], self._prev.get(sk),
+                    sk == self.goal, tuple(added), tuple(updated), ties)
         if self.detail:
             step = replace(step, open=self.open_list(), closed=self.closed_list())
         if self._end is None and not self._open:
@@ -390,35 +564,35 @@ class PaperSearch:
     def _expand(self, sk, e, added, updated):
         rows, cols = self._blocked.shape
         blocked, closed, open_list = self._blocked, self._closed, self._open
+        policy = self.diagonal
         # Steps 9-12: Q = 1..8
         for dr, dc in NEIGHBOURS:
             q = (sk[0] + dr, sk[1] + dc)
             # Step 10: Q in close list, obstacle list or virtual list?  Then Step 11.
             if not (0 <= q[0] < rows and 0 <= q[1] < cols) or q in closed:
                 continue
-            if dr and dc and not self.corner_cutting and (blocked[sk[0] + dr, sk[1]]
-                                                          or blocked[sk[0], sk[1] + dc]):
-                continue
             diag = bool(dr and dc)
+            if diag and not diagonal_allowed(policy, not blocked[sk[0] + dr, sk[1]],
+                                             not blocked[sk[0], sk[1] + dc]):
+                continue
             straight, diagonal = e[3] + (not diag), e[4] + diag      # Eqs. (2), (3)
             g_new = UNIT * straight + DIAG * diagonal
             if q in open_list:                                       # Step 14
                 entry = open_list[q]
                 if g_new < entry[1]:                                 # Step 15: update F(n)
-                    if callable(self.heuristic):
-                        entry[0] = self._g(straight, diagonal) + entry[5]
-                    else:
-                        entry[0] = g_new + (entry[0] - entry[1])
+                    entry[0] = self._priority(g_new, straight, diagonal, entry[6])
                     entry[1:5] = [g_new, self._order, straight, diagonal]
                     self._order += 1
                     self._prev[q] = sk
+                    self._gof[q] = (g_new, straight, diagonal)
                     updated.append(q)
             else:                                                    # Step 16: onto the open list
                 hk, hv = self._h(q)                                  # Eq. (4)
-                fk = self._g(straight, diagonal) + hk if callable(self.heuristic) else g_new + hk
-                open_list[q] = [fk, g_new, self._order, straight, diagonal, hv]
+                open_list[q] = [self._priority(g_new, straight, diagonal, hk), g_new, self._order,
+                                straight, diagonal, hv, hk]
                 self._order += 1
                 self._prev[q] = sk
+                self._gof[q] = (g_new, straight, diagonal)
                 added.append(q)
 
     def __iter__(self):
@@ -439,6 +613,57 @@ class PaperSearch:
         """Nodes on the open list now."""
         return len(self._open)
 
+    @property
+    def picks(self):
+        """Step-7 picks made so far."""
+        return len(self._picked)
+
+    def options(self):
+        """The keyword options that make the same search again (start and goal included)."""
+        return {"start": self.start, "goal": self.goal, "diagonal": self.diagonal,
+                "heuristic": self.heuristic, "algorithm": self.algorithm,
+                "weight": self.weight if self.algorithm == "weighted_astar" else None}
+
+    def history(self):
+        """Every :class:`Step` of the whole search, with detail (made once, by a fresh search)."""
+        if self._history is None:
+            opts = self.options()
+            start, goal = opts.pop("start"), opts.pop("goal")
+            self._history = PaperSearch(self.grid, start, goal, detail=True, **opts).run()
+        return self._history
+
+    def plot(self, step=None, *, ax=None, numbers=True, arrows=True):
+        """Draw the search after ``step`` picks: open and closed sets, G/H/F, parent arrows.
+
+        Parameters
+        ----------
+        step : int, optional
+            Picks made (0: only the start on the open list); default the
+            picks this search has made so far.  Past the end: the last.
+        ax : matplotlib.axes.Axes, optional
+        numbers : bool
+            Write G (top left), H (top right) and F (bottom) on each open and
+            closed cell, rounded to whole paper units.
+        arrows : bool
+            An arrow from each open and closed cell to its parent.
+
+        Returns
+        -------
+        matplotlib.figure.Figure
+
+        Examples
+        --------
+        >>> import safenav as sn
+        >>> s = PaperSearch(sn.Grid.from_codes([[-1, 0, -2]]))
+        >>> fig = s.plot(step=1)
+        >>> sorted(t.get_text() for t in fig.axes[0].texts if t.get_text().startswith("F"))
+        ['F 20', 'F 20']
+        """
+        from .stepview import plot_search
+
+        return plot_search(self, step=self.picks if step is None else step, ax=ax,
+                           numbers=numbers, arrows=arrows)
+
     def result(self, trace=None):
         """The :class:`PaperResult` (runs the search to its end first).
 
@@ -452,14 +677,42 @@ class PaperSearch:
                                "start_is_goal", trace, self.closed_at_start, 0)
         n = len(self._picked)
         if self._end == "found":
-            path = np.array(backtrack(self._prev, self.start, self.goal), dtype=np.int64)
-            d = np.abs(np.diff(path, axis=0))
-            diagonal = int(np.count_nonzero(d[:, 0] & d[:, 1]))
-            cost = self._g(len(path) - 1 - diagonal, diagonal)
-            return PaperResult(True, path, cost, cost / _SCALE, n, "found", trace,
-                               self.closed_at_start, self._ties)
+            return _found_result(backtrack(self._prev, self.start, self.goal), n, trace,
+                                 self.closed_at_start, self._ties)
         return PaperResult(False, np.zeros((0, 2), dtype=np.int64), math.inf, math.inf, n,
                            "no_path", trace, self.closed_at_start, self._ties)
+
+
+def _found_result(cells, expanded, trace, closed_at_start, ties):
+    """A found :class:`PaperResult` for the cells of a path (its cost from its steps)."""
+    path = np.array(cells, dtype=np.int64)
+    d = np.abs(np.diff(path, axis=0))
+    diagonal = int(np.count_nonzero(d[:, 0] & d[:, 1]))
+    cost = _SCALE * (len(path) - 1 - diagonal) + _R2 * diagonal
+    return PaperResult(True, path, cost, cost / _SCALE, expanded, "found", trace, closed_at_start,
+                       ties)
+
+
+def teaching_search(grid, start=None, goal=None, *, algorithm="astar", **options):
+    """A step-through search of any teaching algorithm (:data:`ALGORITHMS`).
+
+    ``"bidirectional"`` gives a
+    :class:`safenav.teaching.bidirectional.BidirectionalSearch`, the others a
+    :class:`PaperSearch`; ``options`` are theirs (``diagonal``, ``heuristic``,
+    ``weight``, ``detail``).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, -2]])
+    >>> [teaching_search(g, algorithm=a).result().expanded for a in ALGORITHMS]
+    [5, 5, 5, 5, 4]
+    """
+    if algorithm == "bidirectional":
+        from .bidirectional import BidirectionalSearch
+
+        return BidirectionalSearch(grid, start, goal, **options)
+    return PaperSearch(grid, start, goal, algorithm=algorithm, **options)
 
 
 def paper_steps(grid, start=None, goal=None, **options):
@@ -477,7 +730,7 @@ def paper_steps(grid, start=None, goal=None, **options):
     yield from PaperSearch(grid, start, goal, **options)
 
 
-def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=True,
+def paper_astar(grid, start=None, goal=None, *, diagonal=None, corner_cutting=None, record=True,
                 heuristic="euclidean"):
     """Run the paper's modified A* (Steps 1-18) literally on ``grid``.
 
@@ -488,8 +741,9 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
         placed (``safenav.inflate(grid, layers=k)``).
     start, goal : (int, int), optional
         Default the grid's own (codes -1 and -2).
-    corner_cutting : bool
-        As in :func:`safenav.astar` (default False; True is the literal rule).
+    diagonal, corner_cutting
+        As for :class:`PaperSearch` (default ``"if_both_free"``; ``"always"``,
+        the older ``corner_cutting=True``, is the literal rule).
     record : bool
         Keep the step-by-step trace.
     heuristic : str or callable
@@ -518,8 +772,8 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
     >>> first["node"], first["G"], first["H"], first["F"], first["added"]
     ((0, 0), 0.0, 20.0, 20.0, ((0, 1),))
     """
-    search = PaperSearch(grid, start, goal, corner_cutting=corner_cutting, heuristic=heuristic,
-                         detail=False)
+    search = PaperSearch(grid, start, goal, diagonal=diagonal, corner_cutting=corner_cutting,
+                         heuristic=heuristic, detail=False)
     if not record:
         return search.result()
     trace = [{"step": s.k, "node": s.node, "G": s.G, "H": s.H, "F": s.F,
@@ -528,7 +782,7 @@ def paper_astar(grid, start=None, goal=None, *, corner_cutting=False, record=Tru
 
 
 def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
-                        corner_cutting=False, method="astar"):
+                        diagonal=None, corner_cutting=None, method="astar"):
     """Run :func:`paper_astar` and :func:`safenav.shortest_path` on ``n`` random maps.
 
     Each map has obstacles with probability ``density`` per cell, ``layers``
@@ -543,7 +797,8 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
     shape : (int, int)
     density : float
     layers : int
-    corner_cutting : bool
+    diagonal, corner_cutting
+        As for :class:`PaperSearch`, passed to both searches.
     method : str
         The method of :func:`safenav.shortest_path` to compare with (default
         plain A*, the paper's algorithm).
@@ -576,8 +831,10 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
         if len(free) < 2:
             continue
         s, g = (tuple(int(v) for v in free[i]) for i in rng.choice(len(free), 2, replace=False))
-        slow = paper_astar(grid, s, g, corner_cutting=corner_cutting, record=False)
-        fast = shortest_path(grid, s, g, corner_cutting=corner_cutting, method=method)
+        slow = paper_astar(grid, s, g, diagonal=diagonal, corner_cutting=corner_cutting,
+                           record=False)
+        fast = shortest_path(grid, s, g, diagonal=diagonal, corner_cutting=corner_cutting,
+                             method=method)
         agree = slow.found == fast.found and (not slow.found or abs(slow.cost - fast.cost) <= 1e-9)
         rows.append({"start": s, "goal": g, "found": slow.found, "cost_stepwise": slow.cost,
                      "cost_astar": fast.cost, "agree": bool(agree), "ties": slow.ties,
