@@ -161,6 +161,9 @@ from .teaching.stepwise import (
     PaperSearch as PaperSearch,
 )
 from .teaching.stepwise import (
+    Step as Step,
+)
+from .teaching.stepwise import (
     paper_astar as paper_astar,
 )
 from .teaching.stepwise import (
@@ -190,6 +193,7 @@ __all__ = [
     "RadiusLimit",
     "SafenavError",
     "Scenario",
+    "Step",
     "__version__",
     "animate_search",
     "astar",

@@ -351,3 +351,141 @@ def test_detail_off_and_start_is_goal():
     assert s.open is None and s.closed is None and s.added
     search = PaperSearch(g, (3, 1), (3, 1))
     assert search.done and search.step() is None and search.result().reason == "start_is_goal"
+
+
+# ------------------------------------------------------------ the step-through drawn, and reprs
+def _texts(fig):
+    """The text artists of the step-through's axes, by gid (``"F (r, c)"`` ...)."""
+    return {t.get_gid(): t.get_text() for t in fig.axes[0].texts if t.get_gid()}
+
+
+def test_plot_shows_the_hand_computed_numbers_of_lab_1():
+    from matplotlib.figure import Figure
+
+    from safenav.teaching.checks import LAB_COSTS_MAP, lab_grid
+
+    search = PaperSearch(lab_grid(LAB_COSTS_MAP))       # start (3, 0), goal (0, 5)
+    assert (search.start, search.goal) == ((3, 0), (0, 5))
+    # by hand: G = 10 per straight step, 14.1 per diagonal; H = 10 * sqrt(d_row^2 + d_col^2)
+    # pick 1 closes the start (G 0, H 10 sqrt 34 = 58.3) and opens (2, 0), (2, 1), (3, 1)
+    fig = search.plot(step=1)
+    t = _texts(fig)
+    assert (t["G (3, 0)"], t["H (3, 0)"], t["F (3, 0)"]) == ("0", "58.3", "F 58.3")
+    assert (t["G (2, 0)"], t["H (2, 0)"], t["F (2, 0)"]) == ("10", "53.9", "F 63.9")   # sqrt 29
+    assert (t["G (2, 1)"], t["H (2, 1)"], t["F (2, 1)"]) == ("14.1", "44.7", "F 58.9")  # sqrt 20
+    assert (t["G (3, 1)"], t["H (3, 1)"], t["F (3, 1)"]) == ("10", "50", "F 60")        # sqrt 25
+    assert len(t) == 4 * 3                              # one closed and three open cells
+    # pick 3 (after (2, 1) and (3, 1)): (2, 2) has G 10 + 14.1 = 24.1, H 10 sqrt 13 = 36.1
+    fig = Figure()
+    search.plot(step=3, ax=fig.add_subplot())
+    t = _texts(fig)
+    assert (t["G (2, 2)"], t["H (2, 2)"], t["F (2, 2)"]) == ("24.1", "36.1", "F 60.2")
+    assert (t["G (3, 2)"], t["H (3, 2)"], t["F (3, 2)"]) == ("20", "42.4", "F 62.4")
+    # the current pick S_3 = (3, 1) is outlined, and every open or closed cell but the start
+    # has an arrow to its parent
+    [box] = [p for p in fig.axes[0].patches if p.get_gid() == "current forward"]
+    assert box.get_xy() == (0.5, 2.5)
+    [arrows] = fig.axes[0].collections[-1:]
+    assert len(arrows.get_offsets()) == len(t) // 3 - 1
+
+
+def test_plot_at_step_zero_and_past_the_end():
+    g = _g([[-1, 0, 0, -2]])
+    search = PaperSearch(g)
+    assert set(_texts(search.plot(step=0))) == {"G (0, 0)", "H (0, 0)", "F (0, 0)"}
+    assert search.picks == 0                             # plotting does not advance the search
+    end = _texts(search.plot(step=99))
+    assert end["F (0, 3)"] == "F 30" and len(end) == 4 * 3
+    with pytest.raises(InvalidOptionError):
+        search.plot(step=-1)
+    with pytest.raises(TypeError):
+        search.plot(step=1.5)
+
+
+def test_reprs_round_and_the_closed_list_is_readable():
+    from safenav.teaching.stepwise import ClosedList
+
+    search = PaperSearch(_g([[-1, 0, 0], [1, 1, 0], [-2, 0, 0]]))
+    assert repr(search).startswith("PaperSearch(A* (shortest), 3 x 3 grid, start (0, 0)")
+    s = search.step()
+    s2 = search.step()
+    assert "F=32.36" in repr(s2) and "32.3606" not in repr(s2)
+    assert repr(s.open[0]) == "OpenEntry(node=(0, 1), F=32.36, G=10.0, H=22.36, parent=(0, 0))"
+    assert s2.F == pytest.approx(10 + 10 * math.sqrt(5))     # the attributes stay exact
+    assert isinstance(s2.closed, ClosedList) and s2.closed == ((0, 0), (0, 1))
+    assert repr(s2.closed) == "ClosedList(2 nodes: S_1=(0, 0), S_2=(0, 1))"
+    assert sn.Step is type(s)
+
+
+# ------------------------------------------------------------ the teaching algorithms
+def test_algorithm_options_are_checked():
+    from safenav.teaching.stepwise import teaching_search
+
+    g = _g([[-1, 0, -2]])
+    with pytest.raises(InvalidOptionError, match="algorithm"):
+        PaperSearch(g, algorithm="bfs")
+    with pytest.raises(InvalidOptionError, match="BidirectionalSearch"):
+        PaperSearch(g, algorithm="bidirectional")
+    with pytest.raises(InvalidOptionError, match="weighted_astar"):
+        PaperSearch(g, weight=2.0)
+    with pytest.raises(InvalidOptionError):
+        PaperSearch(g, algorithm="weighted_astar", weight=0.5)
+    with pytest.raises(TypeError):
+        PaperSearch(g, algorithm="weighted_astar", weight="2")
+    with pytest.raises(InvalidOptionError, match="consistent"):
+        teaching_search(g, algorithm="bidirectional", heuristic="manhattan")
+    assert teaching_search(g, algorithm="bidirectional").label == "bidirectional A* (shortest)"
+    assert PaperSearch(g, algorithm="greedy").label == "greedy best-first (not always shortest)"
+
+
+def test_algorithms_on_random_maps_against_networkx():
+    import networkx as nx
+
+    from safenav.teaching.stepwise import teaching_search
+
+    rng = np.random.default_rng(11)
+    seen = {"weighted_longer": 0, "greedy_longer": 0, "astar_fewer": 0}
+    for _ in range(60):
+        occ = rng.random((9, 9)) < 0.3
+        cells = np.argwhere(~occ)
+        s, t = (tuple(int(v) for v in cells[i]) for i in rng.choice(len(cells), 2, replace=False))
+        grid = sn.Grid(occ)
+        graph = nx.grid_2d_graph(9, 9)   # straight steps only: the diagonal="never" graph
+        graph.remove_nodes_from([tuple(map(int, c)) for c in np.argwhere(occ)])
+        try:
+            best = 10 * nx.shortest_path_length(graph, s, t)
+        except nx.NetworkXNoPath:
+            best = math.inf
+        res = {a: teaching_search(grid, s, t, algorithm=a, diagonal="never", heuristic="zero"
+                                  if a in ("dijkstra", "bidirectional") else "euclidean").result()
+               for a in ("astar", "dijkstra", "weighted_astar", "greedy", "bidirectional")}
+        for a in ("astar", "dijkstra", "bidirectional"):
+            assert res[a].cost == pytest.approx(best, abs=1e-9), a
+        if math.isinf(best):
+            assert not any(r.found for r in res.values())
+            continue
+        assert best - 1e-9 <= res["weighted_astar"].cost <= 2 * best + 1e-9  # w = 2 bound
+        assert res["greedy"].cost >= best - 1e-9
+        for a in ("weighted_astar", "greedy"):
+            steps = res[a].path.tolist()
+            assert all(graph.has_edge(tuple(x), tuple(y)) for x, y in itertools.pairwise(steps))
+        assert res["astar"].expanded <= res["dijkstra"].expanded
+        seen["weighted_longer"] += res["weighted_astar"].cost > best + 1e-9
+        seen["greedy_longer"] += res["greedy"].cost > best + 1e-9
+        seen["astar_fewer"] += res["astar"].expanded < res["dijkstra"].expanded
+    # the labels are honest: the non-optimal ones did return longer paths on some maps
+    assert seen["greedy_longer"] > 0 and seen["astar_fewer"] > 20
+
+
+def test_step_widget_steps_back_and_forth():
+    from safenav.teaching.stepview import step_widget
+
+    search = PaperSearch(_g([[-1, 0, 0, -2]]))
+    box = step_widget(search)
+    play, back, fwd, slider = box.children[0].children
+    assert (slider.max, play.max) == (4, 4)
+    fwd.click()
+    fwd.click()
+    back.click()
+    assert slider.value == 1
+    assert len(box.children[1].outputs) == 1

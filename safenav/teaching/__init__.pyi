@@ -1,7 +1,7 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import animation, checks, stepwise, teaching
+from . import animation, bidirectional, checks, stepview, stepwise, teaching
 from .animation import (
     CLOSED as CLOSED,
 )
@@ -40,6 +40,9 @@ from .animation import (
 )
 from .animation import (
     search_history as search_history,
+)
+from .bidirectional import (
+    BidirectionalSearch as BidirectionalSearch,
 )
 from .checks import (
     HEURISTIC_QUERY as HEURISTIC_QUERY,
@@ -104,6 +107,15 @@ from .checks import (
 from .checks import (
     true_remaining_cost as true_remaining_cost,
 )
+from .stepview import (
+    plot_search as plot_search,
+)
+from .stepview import (
+    step_widget as step_widget,
+)
+from .stepwise import (
+    ALGORITHMS as ALGORITHMS,
+)
 from .stepwise import (
     DIAG as DIAG,
 )
@@ -115,6 +127,9 @@ from .stepwise import (
 )
 from .stepwise import (
     UNIT as UNIT,
+)
+from .stepwise import (
+    ClosedList as ClosedList,
 )
 from .stepwise import (
     OpenEntry as OpenEntry,
@@ -129,6 +144,9 @@ from .stepwise import (
     Step as Step,
 )
 from .stepwise import (
+    algorithm_label as algorithm_label,
+)
+from .stepwise import (
     backtrack as backtrack,
 )
 from .stepwise import (
@@ -140,8 +158,12 @@ from .stepwise import (
 from .stepwise import (
     paper_steps as paper_steps,
 )
+from .stepwise import (
+    teaching_search as teaching_search,
+)
 
 __all__ = [
+    "ALGORITHMS",
     "CLOSED",
     "CLOSED_COLOR",
     "CURRENT_COLOR",
@@ -157,6 +179,8 @@ __all__ = [
     "OPEN_COLOR",
     "UNIT",
     "VIRTUAL",
+    "BidirectionalSearch",
+    "ClosedList",
     "FeedbackError",
     "OpenEntry",
     "PaperResult",
@@ -165,9 +189,11 @@ __all__ = [
     "SearchHistory",
     "Step",
     "admissibility",
+    "algorithm_label",
     "animate_search",
     "animation",
     "backtrack",
+    "bidirectional",
     "check_admissibility",
     "check_admissible",
     "check_against_astar",
@@ -185,11 +211,15 @@ __all__ = [
     "lab_grid",
     "paper_astar",
     "paper_steps",
+    "plot_search",
     "reference_heuristic",
     "save_animation",
     "search_history",
+    "step_widget",
+    "stepview",
     "stepwise",
     "teaching",
+    "teaching_search",
     "tradeoff_table",
     "true_remaining_cost",
 ]

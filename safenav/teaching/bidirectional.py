@@ -53,8 +53,8 @@ class BidirectionalSearch:
     >>> import safenav as sn
     >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0, 0, -2]])
     >>> search = BidirectionalSearch(g)
-    >>> [(s.side, s.node) for s in search]
-    [('forward', (0, 0)), ('backward', (0, 6)), ('forward', (0, 1)), ('backward', (0, 5)), ('forward', (0, 2)), ('backward', (0, 4))]
+    >>> [(s.side[0], s.node[1]) for s in search]
+    [('f', 0), ('b', 6), ('f', 1), ('b', 5), ('f', 2), ('b', 4)]
     >>> r = search.result()
     >>> r.cost, r.expanded, search.meet
     (60.0, 6, (0, 3))
