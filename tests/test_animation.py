@@ -90,3 +90,31 @@ def test_jshtml_is_reproducible():
     a = sn.animate_search(g, max_frames=4).to_jshtml()
     b = sn.animate_search(g, max_frames=4).to_jshtml()
     assert a == b and "_anim_img" in a
+
+
+def test_algorithm_panels_with_honest_labels():
+    anim = sn.animate_search(GRID, algorithm=("astar", "dijkstra", "weighted_astar", "greedy",
+                                              "bidirectional"), weight=3, max_frames=3, hold=0)
+    labels = [h.label for h in anim.histories]
+    assert labels == ["A* (shortest)", "Dijkstra (shortest)",
+                      "weighted A* (w = 3, not always shortest)",
+                      "greedy best-first (not always shortest)", "bidirectional A* (shortest)"]
+    titles = [ax.get_title() for ax in anim.figure.axes]
+    assert all(t.startswith(label) for t, label in zip(titles, labels, strict=True))
+    n = {h.label.split(" (")[0]: h.n for h in anim.histories}
+    assert n["A*"] <= n["Dijkstra"]
+    best = anim.histories[0].result.cost
+    assert anim.histories[1].result.cost == best == anim.histories[4].result.cost
+    bi = anim.histories[4]
+    state = bi.state(bi.n)
+    assert (state == animation.CLOSED_BACKWARD).sum() == bi.backward.sum() > 0
+    assert state[GRID.goal] == animation.CLOSED_BACKWARD
+    with pytest.raises(InvalidOptionError, match="algorithm"):
+        sn.animate_search(GRID, algorithm="bfs")
+
+
+def test_history_honours_the_diagonal_policy():
+    corner = sn.Grid.from_codes([[-1, 1], [1, -2]])
+    assert animation.search_history(corner, diagonal="always").result.found
+    assert not animation.search_history(corner, diagonal="if_one_free").result.found
+    assert not animation.search_history(corner).result.found

@@ -30,10 +30,12 @@ from matplotlib.animation import FuncAnimation
 from ..errors import InvalidOptionError
 from ..maps.grid import require_grid
 from ..maps.inflation import inflate
-from .stepwise import PaperResult, PaperSearch
+from .stepwise import PaperResult
 
 __all__ = [
+    "BACKWARD_COLOR",
     "CLOSED",
+    "CLOSED_BACKWARD",
     "CLOSED_COLOR",
     "CURRENT_COLOR",
     "FREE",
@@ -49,10 +51,11 @@ __all__ = [
 ]
 
 #: Cell states of :meth:`SearchHistory.state`.
-FREE, OBSTACLE, VIRTUAL, OPEN, CLOSED = 0, 1, 2, 3, 4
+FREE, OBSTACLE, VIRTUAL, OPEN, CLOSED, CLOSED_BACKWARD = 0, 1, 2, 3, 4, 5
 OPEN_COLOR = "#F0E442"      # Okabe-Ito yellow
 CLOSED_COLOR = "#56B4E9"    # Okabe-Ito sky blue
 CURRENT_COLOR = "#E69F00"   # Okabe-Ito orange
+BACKWARD_COLOR = "#CC79A7"  # Okabe-Ito reddish purple: closed by bidirectional A*'s backward search
 
 
 @dataclass(frozen=True)
@@ -70,6 +73,10 @@ class SearchHistory:
     closed_at : ndarray of int
         The pick that closed it (1 for the start), -1 for a cell never picked.
     result : PaperResult
+    label : str
+        The algorithm's honest label.
+    backward : ndarray of bool
+        Cells closed by the backward search of bidirectional A*.
     """
 
     grid: object = field(repr=False)
@@ -77,6 +84,8 @@ class SearchHistory:
     opened_at: np.ndarray = field(repr=False)
     closed_at: np.ndarray = field(repr=False)
     result: PaperResult
+    label: str = "A* (shortest)"
+    backward: np.ndarray = field(repr=False, default=None)
 
     @property
     def n(self):
@@ -97,18 +106,25 @@ class SearchHistory:
         g = self.grid
         out = np.where(g.occupied, OBSTACLE, np.where(g.virtual, VIRTUAL, FREE))
         out[(self.opened_at >= 0) & (self.opened_at <= k)] = OPEN
-        out[(self.closed_at >= 1) & (self.closed_at <= k)] = CLOSED
+        closed = (self.closed_at >= 1) & (self.closed_at <= k)
+        out[closed] = CLOSED
+        if self.backward is not None:
+            out[closed & self.backward] = CLOSED_BACKWARD
         return out
 
 
-def search_history(grid, start=None, goal=None, *, corner_cutting=False, heuristic="euclidean"):
-    """Run the paper's search on ``grid`` and keep when each cell was opened and closed.
+def search_history(grid, start=None, goal=None, *, diagonal=None, corner_cutting=None,
+                   heuristic="euclidean", algorithm="astar", weight=None):
+    """Run a step-through search on ``grid`` and keep when each cell was opened and closed.
 
-    Parameters are those of :class:`safenav.teaching.stepwise.PaperSearch`.
+    Parameters are those of :func:`safenav.teaching.stepwise.teaching_search`
+    (``algorithm`` one of :data:`safenav.teaching.stepwise.ALGORITHMS`).
 
     Returns
     -------
     SearchHistory
+        For bidirectional A*, the cells closed by the search from the goal
+        have the state :data:`CLOSED_BACKWARD`.
 
     Examples
     --------
@@ -116,20 +132,33 @@ def search_history(grid, start=None, goal=None, *, corner_cutting=False, heurist
     >>> h = search_history(sn.Grid.from_codes([[-1, 0, 0], [1, 1, 0], [-2, 0, 0]]))
     >>> h.n, h.result.cost, h.closed_at.tolist()
     (7, 60.0, [[1, 2, 3], [-1, -1, 4], [7, 6, 5]])
+    >>> search_history(sn.Grid.from_codes([[-1, 0, 0, -2]]), algorithm="bidirectional").label
+    'bidirectional A* (shortest)'
     """
-    search = PaperSearch(grid, start, goal, corner_cutting=corner_cutting, heuristic=heuristic,
-                         detail=False)
+    from .stepwise import teaching_search
+
+    options = {"diagonal": diagonal, "corner_cutting": corner_cutting, "heuristic": heuristic,
+               "detail": False}
+    if weight is not None:
+        options["weight"] = weight
+    search = teaching_search(grid, start, goal, algorithm=algorithm, **options)
     opened = np.full(grid.shape, -1, np.int64)
     closed = np.full(grid.shape, -1, np.int64)
+    backward = np.zeros(grid.shape, bool)
     opened[search.start] = 0
+    if algorithm == "bidirectional":
+        opened[search.goal] = 0
     picks = []
     for s in search:
         picks.append(s.node)
-        closed[s.node] = s.k
+        if closed[s.node] < 0:
+            closed[s.node] = s.k
+            backward[s.node] = s.side == "backward"
         for q in s.added:
-            opened[q] = s.k
+            if opened[q] < 0:
+                opened[q] = s.k
     picks = np.array(picks, dtype=np.int64).reshape(-1, 2)
-    return SearchHistory(grid, picks, opened, closed, search.result())
+    return SearchHistory(grid, picks, opened, closed, search.result(), search.label, backward)
 
 
 class SearchAnimation(FuncAnimation):
@@ -180,110 +209,74 @@ class SearchAnimation(FuncAnimation):
         return self._fig
 
 
-def _panels(grid, layers, titles):
-    if layers is None:
-        grids, default = [grid], ["search"]
-    else:
-        ks = [layers] if np.ndim(layers) == 0 else list(layers)
-        if not ks:
-            raise InvalidOptionError("layers must be a number of rings or a non-empty sequence of them")
-        grids = [inflate(grid, layers=k) for k in ks]
-        default = [("classical A*" if k == 0 else f"safe A*, k = {k}") for k in ks]
-    if titles is None:
-        return grids, default
-    titles = list(titles)
-    if len(titles) != len(grids):
-        raise InvalidOptionError(f"{len(grids)} panels but {len(titles)} titles")
-    return grids, titles
+def _whole(name, value, low):
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
+        raise InvalidOptionError(f"{name} must be a whole number >= {low}, got {value!r}")
 
 
-def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=False,
-                   heuristic="euclidean", max_frames=40, stride=None, hold=3, interval=250,
-                   dpi=60, size=None, titles=None):
-    """Animate the paper's A* on ``grid``: expansions, open and closed lists, the path.
-
-    Parameters
-    ----------
-    grid : Grid
-    start, goal : (int, int), optional
-        Default the grid's own.
-    layers : int or sequence of int, optional
-        Rings of virtual obstacles (``sn.inflate(grid, layers=k)``); a
-        sequence draws one panel per entry side by side on the same frame
-        clock, e.g. ``(0, 2)`` for the classical and the safe search.
-        Default: one panel, the grid as it is.
-    corner_cutting, heuristic
-        As for :class:`safenav.teaching.stepwise.PaperSearch`.
-    max_frames : int
-        Frames of the search (the last one included); ignored with ``stride``.
-    stride : int, optional
-        Picks per frame (default: enough for ``max_frames``).
-    hold : int
-        Extra frames at the end showing the paths.
-    interval : int
-        Milliseconds per frame.
-    dpi : int
-        Resolution of the frames (low keeps notebooks small).
-    size : (float, float), optional
-        Figure size in inches (default 3.2 inches per panel, 3.4 high).
-    titles : sequence of str, optional
-        One per panel.
-
-    Returns
-    -------
-    SearchAnimation
-        A :class:`matplotlib.animation.FuncAnimation`; in a notebook it shows
-        itself (``_repr_html_`` is ``to_jshtml()``).  ``.histories`` holds
-        the :class:`SearchHistory` of each panel.
-
-    Raises
-    ------
-    InvalidOptionError
-        For a non-positive ``max_frames``, ``stride``, ``interval`` or
-        ``dpi``, a negative ``hold``, or titles that do not match the panels.
-
-    Examples
-    --------
-    >>> import safenav as sn
-    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 1, 1, 0],
-    ...                         [0, 0, 0, 0, 0], [0, 0, 0, 0, -2]])
-    >>> anim = animate_search(g, layers=(0, 1), max_frames=5)
-    >>> anim.frame_picks, [h.n for h in anim.histories]
-    ([0, 4, 8, 12, 13, 13, 13, 13], [13, 13])
-    >>> html = anim.to_jshtml()
-    """
-    require_grid(grid)
+def _check_frames(max_frames, stride, hold, interval, dpi):
     for name, value, low in (("max_frames", max_frames, 1), ("interval", interval, 1),
                              ("dpi", dpi, 1), ("hold", hold, 0)):
-        if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-            raise InvalidOptionError(f"{name} must be a whole number >= {low}, got {value!r}")
-    if stride is not None and (isinstance(stride, bool) or not isinstance(stride, (int, np.integer))
-                               or stride < 1):
-        raise InvalidOptionError(f"stride must be a whole number >= 1, got {stride!r}")
-    grids, titles = _panels(grid, layers, titles)
-    start = grid.start if start is None else start
-    goal = grid.goal if goal is None else goal
-    hists = [search_history(g, start, goal, corner_cutting=corner_cutting, heuristic=heuristic)
-             for g in grids]
-    n_max = max(h.n for h in hists)
+        _whole(name, value, low)
+    if stride is not None:
+        _whole("stride", stride, 1)
+
+
+def _as_list(value, what):
+    items = [value] if value is None or np.ndim(value) == 0 else list(value)
+    if not items:
+        raise InvalidOptionError(f"{what} must be a value or a non-empty sequence of them")
+    return items
+
+
+def _panels(grid, layers, algorithms, weight, titles):
+    """``[(grid, algorithm, title)]``: one panel per number of rings and algorithm."""
+    from .stepwise import algorithm_label
+
+    panels = []
+    for k in _as_list(layers, "layers"):
+        g = grid if k is None else inflate(grid, layers=k)
+        for a in _as_list(algorithms, "algorithm"):
+            w = weight if a == "weighted_astar" else None
+            if len(_as_list(algorithms, "algorithm")) > 1 or a != "astar":
+                title = algorithm_label(a, w) + ("" if k is None else f", k = {k}")
+            elif k is None:
+                title = "search"
+            else:
+                title = "classical A*" if k == 0 else f"safe A*, k = {k}"
+            panels.append((g, a, w, title))
+    if titles is None:
+        return panels
+    titles = list(titles)
+    if len(titles) != len(panels):
+        raise InvalidOptionError(f"{len(panels)} panels but {len(titles)} titles")
+    return [(g, a, w, t) for (g, a, w, _), t in zip(panels, titles, strict=True)]
+
+
+def _frame_picks(n_max, max_frames, stride, hold):
+    """The number of picks each frame shows (the last one repeated ``hold`` times)."""
     if stride is None:
         stride = max(1, math.ceil(n_max / max(max_frames - 1, 1)))
-    picks = [*list(range(0, n_max, stride)), n_max]
-    picks += [n_max] * hold
+    picks = [*range(0, n_max, stride), n_max]
+    return picks + [n_max] * hold
 
+
+def _overlay_colours():
     from matplotlib.colors import to_rgba
 
-    from ..plotting import figure_legend, new_figure, plot_grid
-
-    w, h = size or (3.2 * len(grids), 3.4)
-    fig, axes = new_figure(w, h, ncols=len(grids), squeeze=False)
-    fig.set_dpi(dpi)
-    axes = list(axes.ravel())
-    colours = np.zeros((5, 4))
+    colours = np.zeros((6, 4))
     colours[OPEN] = to_rgba(OPEN_COLOR, 0.85)
     colours[CLOSED] = to_rgba(CLOSED_COLOR, 0.75)
+    colours[CLOSED_BACKWARD] = to_rgba(BACKWARD_COLOR, 0.75)
+    return colours
+
+
+def _draw_panels(axes, panels, hists, colours):
+    """Draw each panel's map once; return its moving artists ``(ax, overlay, current, line, title)``."""
+    from ..plotting import plot_grid
+
     artists = []
-    for ax, g, hist, title in zip(axes, grids, hists, titles, strict=False):
+    for ax, (g, _, _, title), hist in zip(axes, panels, hists, strict=True):
         plot_grid(g, ax=ax, legend=False, title=title)
         rows, cols = g.shape
         overlay = ax.imshow(colours[hist.state(0)], extent=(-0.5, cols - 0.5, rows - 0.5, -0.5),
@@ -292,16 +285,28 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
                              markeredgecolor=CURRENT_COLOR, markeredgewidth=1.6, zorder=6)
         (line,) = ax.plot([], [], color="#0072B2", linewidth=1.6, zorder=4)
         artists.append((ax, overlay, current, line, title))
-    axes[0].plot([], [], "s", color=OPEN_COLOR, markersize=5, label="open list")
-    axes[0].plot([], [], "s", color=CLOSED_COLOR, markersize=5, label="closed (expanded)")
-    axes[0].plot([], [], "o", markerfacecolor="none", markeredgecolor=CURRENT_COLOR,
-                 label="current node $S_k$")
-    axes[0].plot([], [], color="#0072B2", label="path")
-    figure_legend(fig, ncol=4)
+    return artists
+
+
+def _legend(fig, ax, backward):
+    from ..plotting import figure_legend
+
+    ax.plot([], [], "s", color=OPEN_COLOR, markersize=5, label="open list")
+    ax.plot([], [], "s", color=CLOSED_COLOR, markersize=5, label="closed (expanded)")
+    if backward:
+        ax.plot([], [], "s", color=BACKWARD_COLOR, markersize=5, label="closed from the goal")
+    ax.plot([], [], "o", markerfacecolor="none", markeredgecolor=CURRENT_COLOR,
+            label="current node $S_k$")
+    ax.plot([], [], color="#0072B2", label="path")
+    figure_legend(fig, ncol=5 if backward else 4)
+
+
+def _frame_drawer(artists, hists, picks, colours):
+    """The function that draws frame ``i`` on every panel (the same number of picks)."""
 
     def draw(i):
         t = picks[i]
-        for (ax, overlay, current, line, title), hist in zip(artists, hists, strict=False):
+        for (ax, overlay, current, line, title), hist in zip(artists, hists, strict=True):
             k = min(t, hist.n)
             overlay.set_data(colours[hist.state(k)])
             if 0 < k and t <= hist.n:
@@ -320,13 +325,100 @@ def animate_search(grid, start=None, goal=None, *, layers=None, corner_cutting=F
                 ax.set_title(f"{title}\npick {k} of {hist.n}")
         return []
 
+    return draw
+
+
+def animate_search(grid, start=None, goal=None, *, layers=None, algorithm="astar", weight=None,
+                   diagonal=None, corner_cutting=None, heuristic="euclidean", max_frames=40,
+                   stride=None, hold=3, interval=250, dpi=60, size=None, titles=None):
+    """Animate a step-through search on ``grid``: expansions, open and closed lists, the path.
+
+    Parameters
+    ----------
+    grid : Grid
+    start, goal : (int, int), optional
+        Default the grid's own.
+    layers : int or sequence of int, optional
+        Rings of virtual obstacles (``sn.inflate(grid, layers=k)``); a
+        sequence draws one panel per entry side by side on the same frame
+        clock, e.g. ``(0, 2)`` for the classical and the safe search.
+        Default: one panel, the grid as it is.
+    algorithm : str or sequence of str
+        One of :data:`safenav.teaching.stepwise.ALGORITHMS` (default the
+        paper's ``"astar"``); a sequence draws one panel per algorithm (per
+        number of rings), each titled with its honest label.
+    weight : float, optional
+        The ``w`` of ``"weighted_astar"`` (default 2).
+    diagonal, corner_cutting, heuristic
+        As for :class:`safenav.teaching.stepwise.PaperSearch`.
+    max_frames, stride : int
+        Frames of the search (the last one included), or picks per frame
+        (``stride``, default: enough for ``max_frames``).
+    hold, interval, dpi : int
+        Extra frames at the end showing the paths, milliseconds per frame,
+        resolution of the frames (low keeps notebooks small).
+    size : (float, float), optional
+        Figure size in inches (default 3.2 inches per panel, 3.4 high).
+    titles : sequence of str, optional
+        One per panel.
+
+    Returns
+    -------
+    SearchAnimation
+        A :class:`matplotlib.animation.FuncAnimation`; in a notebook it shows
+        itself (``_repr_html_`` is ``to_jshtml()``).  ``.histories`` holds
+        the :class:`SearchHistory` of each panel.
+
+    Raises
+    ------
+    InvalidOptionError
+        For a non-positive ``max_frames``, ``stride``, ``interval`` or
+        ``dpi``, a negative ``hold``, an unknown algorithm, or titles that
+        do not match the panels.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 1, 1, 0],
+    ...                         [0, 0, 0, 0, 0], [0, 0, 0, 0, -2]])
+    >>> anim = animate_search(g, layers=(0, 1), max_frames=5)
+    >>> anim.frame_picks, [h.n for h in anim.histories]
+    ([0, 4, 8, 12, 13, 13, 13, 13], [13, 13])
+    >>> html = anim.to_jshtml()
+    >>> both = animate_search(g, algorithm=("astar", "dijkstra"), max_frames=3)
+    >>> [h.label for h in both.histories], [h.n for h in both.histories]
+    (['A* (shortest)', 'Dijkstra (shortest)'], [13, 23])
+    """
+    require_grid(grid)
+    _check_frames(max_frames, stride, hold, interval, dpi)
+    panels = _panels(grid, layers, algorithm, weight, titles)
+    start = grid.start if start is None else start
+    goal = grid.goal if goal is None else goal
+    hists = [search_history(g, start, goal, diagonal=diagonal, corner_cutting=corner_cutting,
+                            heuristic=heuristic, algorithm=a, weight=w) for g, a, w, _ in panels]
+    picks = _frame_picks(max(h.n for h in hists), max_frames, stride, hold)
+    return _build(panels, hists, picks, size=size, dpi=dpi, interval=interval)
+
+
+def _build(panels, hists, picks, *, size, dpi, interval):
+    """The figure and the :class:`SearchAnimation` of the panels' histories."""
+    from ..plotting import new_figure
+
+    w, h = size or (3.2 * len(panels), 3.4)
+    fig, axes = new_figure(w, h, ncols=len(panels), squeeze=False)
+    fig.set_dpi(dpi)
+    axes = list(axes.ravel())
+    colours = _overlay_colours()
+    artists = _draw_panels(axes, panels, hists, colours)
+    _legend(fig, axes[0], any(hh.backward.any() for hh in hists))
+    draw = _frame_drawer(artists, hists, picks, colours)
     draw(0)
     # lay the figure out once (the titles keep two lines), then keep it: a constrained
     # layout recomputed for every frame would double the time to render the animation
     fig.draw_without_rendering()
     fig.set_layout_engine("none")
     anim = SearchAnimation(fig, draw, frames=len(picks), interval=interval, blit=False,
-                                   repeat=True)
+                           repeat=True)
     # a pyplot-free figure is never shown by a GUI event loop: the animation is rendered by
     # to_jshtml() or save_animation(), so matplotlib's "deleted without rendering" warning
     # would only be noise
