@@ -471,15 +471,19 @@ def test_greyscale_lightness_of_overlapping_marks(tmp_path):
 def test_explore_and_widget(grid):
     from safenav.interactive import widgets as widgets
 
-    fig, numbers = widgets.explore(grid, 2)
+    with pytest.warns(FutureWarning, match="removed in safenav 0.4.0"):
+        fig, numbers = widgets.explore(grid, 2)
     assert isinstance(fig, Figure) and numbers.loc["k=2", "gap"] == "B"
-    fig, numbers = widgets.explore(grid, 6)
+    with pytest.warns(FutureWarning):
+        fig, numbers = widgets.explore(grid, 6)
     assert numbers.loc["k=6", "gap"] == "start/goal inside rings"
-    _, disc = widgets.explore(grid, 1, mode="disc")
+    with pytest.warns(FutureWarning):
+        _, disc = widgets.explore(grid, 1, mode="disc")
     assert disc.loc["r=1", "found"]
-    with pytest.raises(sn.InvalidOptionError, match="mode"):
+    with pytest.raises(sn.InvalidOptionError, match="mode"), pytest.warns(FutureWarning):
         widgets.explore(grid, 1, mode="oval")
-    box = widgets.inflation_explorer(grid, max_layers=4)
+    with pytest.warns(FutureWarning, match="explorer"):
+        box = widgets.inflation_explorer(grid, max_layers=4)
     (slider, toggle), out = box.children[0].children, box.children[-1]
     assert slider.max == 4 and slider.value == 1 and len(out.outputs) == 2
     slider.value = 4

@@ -40,27 +40,27 @@ def click(ex, cell, button=MouseButton.LEFT):
 def test_model_numbers_come_from_the_library(paper):
     m = ExplorerModel(paper)
     for k in range(4):
-        snap = m.compute(shape="rings", amount=k)
+        snap = m.compute(layers=k)
         plan = sn.astar(sn.inflate(paper, layers=k))
         assert snap.found and snap.plan.length == plan.length
         assert np.array_equal(snap.plan.path, plan.path)
         row = sn.paper.path_numbers(paper, plan, label=f"k={k}", layers=k)
         assert snap.numbers == row
         assert snap.body == sn.body_clearance(paper, plan.path)
-    assert m.compute(shape="rings", amount=1).numbers["gap"] == "A"
-    assert m.compute(shape="rings", amount=3).numbers["gap"] == "C"
+    assert m.compute(layers=1).numbers["gap"] == "A"
+    assert m.compute(layers=3).numbers["gap"] == "C"
 
 
 def test_model_limits_and_closing(paper):
     m = ExplorerModel(paper)
-    snap = m.compute(shape="rings", amount=4)
+    snap = m.compute(layers=4)
     assert not snap.found and snap.plan.reason == "no_path"
     assert snap.limit == (3, 4)
     limit = sn.planning.bottleneck.max_safe_radius(paper, paper.start, paper.goal)
     assert snap.radius_limit_m == pytest.approx(limit.radius_m)
     text = snap.text()
     assert "no path (no_path)" in text and "k = 3 rings (k = 4 closes the way)" in text
-    inside = m.compute(shape="rings", amount=5)
+    inside = m.compute(layers=5)
     assert inside.plan is None and "virtual obstacle" in inside.note
     assert "no path searched" in inside.text()
 
@@ -72,10 +72,10 @@ def test_inflation_limit_cases():
 
 def test_disc_and_soft_shapes(paper):
     m = ExplorerModel(paper)
-    disc = m.compute(shape="disc", amount=2)
+    disc = m.compute(radius_cells=2)
     expected = sn.astar(sn.inflate(paper, radius_m=0.2, metric="euclidean"))
     assert disc.plan.length == expected.length and disc.label == "r=0.2 m"
-    soft = m.compute(shape="soft", amount=6, robot_radius_m=0.1)
+    soft = m.compute(shape="soft", radius_cells=6, robot_radius_m=0.1)
     assert soft.weights is not None and soft.weights.min() >= 1.0
     w = sn.soft_costmap(paper, inscribed_radius=0.1, inflation_radius=0.6, cost_scaling_factor=3.0 / 0.5,
                         alpha=10.0, units="m")
@@ -85,9 +85,9 @@ def test_disc_and_soft_shapes(paper):
 
 def test_robot_collision_readout(paper):
     m = ExplorerModel(paper)
-    classical = m.compute(shape="rings", amount=0, robot_radius_m=0.1)
+    classical = m.compute(layers=0, robot_radius_m=0.1)
     assert classical.collides is True and "COLLIDES" in classical.text()   # 0.5 cells from an edge
-    safe = m.compute(shape="rings", amount=1, robot_radius_m=0.1)
+    safe = m.compute(layers=1, robot_radius_m=0.1)
     assert safe.collides is False and "does not collide" in safe.text()
 
 
@@ -95,8 +95,19 @@ def test_bad_options_raise(paper):
     m = ExplorerModel(paper)
     with pytest.raises(sn.InvalidOptionError, match="shape"):
         m.compute(shape="oval")
-    with pytest.raises(sn.InvalidOptionError, match="amount"):
-        m.compute(amount=-1)
+    with pytest.raises(sn.InvalidOptionError, match="layers"):
+        m.compute(layers=-1)
+    with pytest.raises(sn.InvalidOptionError, match="radius_cells"):
+        m.compute(radius_cells=-1)
+    with pytest.raises(TypeError, match="layers"):
+        m.compute(layers=1.5)
+    # one amount, named by its unit: never a radius for rings or rings for a disc
+    with pytest.raises(sn.InvalidOptionError, match="rings"):
+        m.compute(shape="rings", radius_m=0.2)
+    with pytest.raises(sn.InvalidOptionError, match="layers"):
+        m.compute(shape="disc", layers=2)
+    with pytest.raises(sn.InvalidOptionError, match="not both"):
+        m.compute(radius_m=0.2, radius_cells=2)
     with pytest.raises(sn.InvalidOptionError, match="robot_radius_m"):
         m.compute(robot_radius_m=float("nan"))
     with pytest.raises(sn.InvalidQueryError, match="real obstacle"):
@@ -107,15 +118,15 @@ def test_bad_options_raise(paper):
 def test_plot_updates_artists_in_place(paper):
     m = ExplorerModel(paper)
     view = ExplorerPlot()
-    view.show(m.compute(amount=1), m)
+    view.show(m.compute(layers=1), m)
     ids = {k: id(v) for k, v in view.artists.items()}
     n_artists = len(view.ax.get_children())
     before = view.artists["path"].get_xydata().copy()
-    view.show(m.compute(amount=2), m)
+    view.show(m.compute(layers=2), m)
     assert {k: id(v) for k, v in view.artists.items()} == ids
     assert len(view.ax.get_children()) == n_artists
     assert not np.array_equal(before, view.artists["path"].get_xydata())
-    view.show(m.compute(amount=4), m)
+    view.show(m.compute(layers=4), m)
     assert len(view.artists["path"].get_xydata()) == 0
     assert view.artists["message"].get_visible()
 
@@ -128,11 +139,32 @@ def test_axes_rect_keeps_cells_square():
         assert 0 <= x and x + w <= 1 and 0 <= y and y + h <= 1
 
 
-def test_explorer_figure_is_the_widget_code_path(paper):
-    fig, text = widgets.explorer_figure(amount=2)
-    ex = widgets.explorer(amount=2)
-    assert text in ex.readout_text()
-    assert fig.get_size_inches().tolist() == ex.view.fig.get_size_inches().tolist()
+def test_static_explorer_is_the_widget_code_path(paper):
+    static = sn.explorer(layers=2, interactive=False)
+    ex = widgets.explorer(layers=2)
+    assert static.snapshot.text() in ex.readout_text() == static.readout_text()
+    assert static.figure.get_size_inches().tolist() == ex.figure.get_size_inches().tolist()
+    assert static.numbers().loc["k=2", "gap"] == "B"
+    with pytest.warns(FutureWarning, match=r"explorer_figure is deprecated .* 0\.4\.0; use "
+                      r"safenav\.explorer"):
+        _, text = widgets.explorer_figure(amount=2)
+    assert text == static.snapshot.text()
+
+
+def test_amount_is_deprecated_for_layers_and_radius(paper):
+    m = ExplorerModel(paper)
+    with pytest.warns(FutureWarning, match="layers="):
+        old = m.compute(shape="disc", amount=2)
+    assert old.plan.length == m.compute(radius_cells=2).plan.length
+    assert old.radius_m == pytest.approx(0.2) and old.layers is None
+    with pytest.warns(FutureWarning, match="Snapshot.layers"):
+        assert m.compute(layers=3).amount == 3
+    with pytest.warns(FutureWarning, match=r"explorer\(amount=\) is deprecated"):
+        ex = widgets.explorer(amount=2, interactive=False)
+    assert ex.controls["inflation"].value == 2 and ex.snapshot.layers == 2
+    disc = widgets.explorer(radius_m=0.3, interactive=False)
+    assert disc.controls["shape"].value == "disc" and disc.controls["inflation"].value == 3
+    assert disc.controls["inflation"].description == "radius cells"
 
 
 # ---------------------------------------------------------------- widget
@@ -248,8 +280,54 @@ def test_toggles_change_the_image(paper):
     assert not (ex.view.artists["image"].get_array() == red).all(axis=-1).any()
 
 
-def test_old_static_view_still_works(paper):
-    _, numbers = widgets.explore(paper, 2)
+def test_old_static_view_still_works_and_warns(paper):
+    with pytest.warns(FutureWarning, match=r"safenav\.explore is deprecated and will be removed in "
+                      r"safenav 0\.4\.0; use safenav\.explorer\(grid, layers=k\)"):
+        _, numbers = widgets.explore(paper, 2)
     assert numbers.loc["k=2", "gap"] == "B"
-    box = widgets.inflation_explorer(paper, max_layers=3)
+    with pytest.warns(FutureWarning, match=r"inflation_explorer is deprecated .*explorer\(grid\)"):
+        box = widgets.inflation_explorer(paper, max_layers=3)
     assert box.children[0].children[0].max == 3
+    with pytest.warns(FutureWarning):
+        sn.explore(paper, 1)
+
+
+# ---------------------------------------------------------------- editing and stepping
+def test_clicks_draw_and_erase_walls():
+    g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 0, 0, 0], [0, 0, 0, 0, -2]])
+    ex = widgets.explorer(g, layers=0)
+    assert ex.snapshot.plan.length == pytest.approx(2 * math.sqrt(2) + 2)
+    ex.controls["click"].value = "wall"
+    for cell in ((0, 2), (1, 2)):
+        click(ex, cell)
+    assert ex.model.grid.occupied[0, 2] and ex.model.grid.occupied[1, 2]
+    assert "wall drawn at (1, 2)" in ex.readout_text()
+    plan = ex.snapshot.plan
+    assert plan.length == sn.astar(ex.model.grid, (0, 0), (2, 4)).length
+    assert (2, 2) in map(tuple, plan.path.tolist())          # around the new wall's end
+    assert (ex.start, ex.goal) == ((0, 0), (2, 4))
+    click(ex, (2, 4))                                         # a wall on the goal is refused
+    assert not ex.model.grid.occupied[2, 4] and "is the goal" in ex.readout_text()
+    ex.controls["click"].value = "erase"
+    click(ex, (1, 2))
+    assert not ex.model.grid.occupied[1, 2] and "wall erased at (1, 2)" in ex.readout_text()
+    with pytest.raises(sn.InvalidQueryError, match="outside"):
+        ex.edit((9, 9))
+
+
+def test_step_through_button_opens_the_step_view():
+    g = sn.Grid.from_codes([[-1, 0, 0, 0], [0, 1, 1, 0], [0, 0, 0, -2]])
+    ex = widgets.explorer(g, layers=0)
+    ex.controls["algorithm"].value = "dijkstra"
+    ex.controls["step"].click()
+    out = ex.controls["stepview"]
+    assert len(out.outputs) == 1 and "step-through: Dijkstra" in ex.readout_text()
+    box = ex.stepview
+    picks = len(sn.PaperSearch(g, algorithm="dijkstra").history())
+    assert box.slider.max == picks
+    ex.controls["diagonal"].value = "never"
+    assert ex.snapshot.plan.length == sn.astar(g, diagonal="never").length
+    ex.controls["start"].value = "0, 3"
+    ex.controls["inflation"].value = 1                        # the start is now virtual
+    ex.step_through()
+    assert "no step-through" in ex.readout_text() and len(out.outputs) == 0

@@ -1,7 +1,7 @@
 """Interactive front ends (ipywidgets): the explorer's model and figure (view) and its widgets
 (widgets).
 """
-from . import interactive, view, widgets
+from . import interactive, legacy, view, widgets
 from .view import (
     FIGSIZE as FIGSIZE,
 )
@@ -24,7 +24,13 @@ from .view import (
     inflate_disc as inflate_disc,
 )
 from .view import (
+    inflation_amount as inflation_amount,
+)
+from .view import (
     inflation_limit as inflation_limit,
+)
+from .widgets import (
+    CLICK_MODES as CLICK_MODES,
 )
 from .widgets import (
     MAP_FAMILIES as MAP_FAMILIES,
@@ -49,6 +55,7 @@ from .widgets import (
 )
 
 __all__ = [
+    "CLICK_MODES",
     "FIGSIZE",
     "MAP_FAMILIES",
     "MODES",
@@ -62,9 +69,11 @@ __all__ = [
     "explorer",
     "explorer_figure",
     "inflate_disc",
+    "inflation_amount",
     "inflation_explorer",
     "inflation_limit",
     "interactive",
+    "legacy",
     "view",
     "widgets",
 ]

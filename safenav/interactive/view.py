@@ -16,13 +16,14 @@ redraw costs one plan and a few ``set_data`` calls, never a new figure.
 ipympl canvas; :func:`safenav.interactive.widgets.explorer_figure` draws one setting
 through the same code.
 
-The three shapes of inflation (``SHAPES``), for a slider value ``n``:
+The three shapes of inflation (``SHAPES``), each amount named by its unit:
 
-* ``"rings"``: ``n`` Chebyshev rings of virtual obstacles (the paper's);
-* ``"disc"``: a Euclidean disc of radius ``n`` cells (``n * resolution`` m);
+* ``"rings"``: ``layers`` Chebyshev rings of virtual obstacles (the paper's);
+* ``"disc"``: a Euclidean disc of ``radius_m`` metres (or ``radius_cells``
+  cells);
 * ``"soft"``: Nav2-style soft cost (:func:`safenav.soft_costmap`) decaying to
-  zero at ``n * resolution`` m, with the robot's disc (its radius) blocked
-  hard as Nav2's inscribed zone.
+  zero at ``radius_m`` (or ``radius_cells``), with the robot's disc (its
+  radius) blocked hard as Nav2's inscribed zone.
 """
 
 import math
@@ -30,8 +31,10 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.deprecation import warn_moved
 from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import require_grid
+from ..planning.diagonal import resolve_diagonal
 
 __all__ = [
     "FIGSIZE",
@@ -41,6 +44,7 @@ __all__ = [
     "Snapshot",
     "axes_rect",
     "inflate_disc",
+    "inflation_amount",
     "inflation_limit",
 ]
 
@@ -97,6 +101,69 @@ def inflation_limit(grid, start, goal, *, distance=None):
     return res.layers, res.closes_at
 
 
+def _number(value, name):
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    if not (math.isfinite(value) and value >= 0):
+        raise InvalidOptionError(f"{name} must be a finite number >= 0, got {value!r}")
+    return value
+
+
+def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radius_cells=None):
+    """``(shape, layers, radius_m)``: the explorer's inflation, each amount named by its unit.
+
+    Rings are counted in ``layers`` (a whole number); a disc or a soft cost
+    has a radius, in metres (``radius_m``) or cells (``radius_cells``, times
+    ``resolution``).  ``shape`` defaults to ``"rings"`` for ``layers`` and
+    ``"disc"`` for a radius; with nothing given, one ring.
+
+    Raises
+    ------
+    InvalidOptionError
+        For a negative or non-finite amount, two amounts at once, or an
+        amount of the wrong unit for the shape (a radius for rings, layers
+        for a disc).
+    TypeError
+        For an amount that is not a number (``layers``: not a whole number).
+
+    Examples
+    --------
+    >>> inflation_amount(0.1, layers=2)
+    ('rings', 2, None)
+    >>> inflation_amount(0.1, radius_cells=3)
+    ('disc', None, 0.30000000000000004)
+    >>> inflation_amount(0.1, shape="disc", layers=2)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: shape='disc' takes radius_m= or radius_cells=, not layers=2 (rings)
+    """
+    radii = [(n, v) for n, v in (("radius_m", radius_m), ("radius_cells", radius_cells))
+             if v is not None]
+    if len(radii) == 2:
+        raise InvalidOptionError("give one of radius_m= or radius_cells=, not both")
+    if layers is not None and radii:
+        raise InvalidOptionError(f"give layers= (rings) or {radii[0][0]}= (a disc), not both")
+    if shape is None:
+        shape = "disc" if radii else "rings"
+    check_choice(shape, tuple(SHAPES), "shape")
+    if shape == "rings":
+        if radii:
+            raise InvalidOptionError(f"shape='rings' is counted in layers=, not {radii[0][0]}=; "
+                                     "use shape='disc' for a radius")
+        layers = 1 if layers is None else layers
+        if isinstance(layers, bool) or not isinstance(layers, (int, np.integer)):
+            raise TypeError(f"layers must be a whole number of rings, got {type(layers).__name__}")
+        if layers < 0:
+            raise InvalidOptionError(f"layers must be >= 0, got {layers}")
+        return shape, int(layers), None
+    if layers is not None:
+        raise InvalidOptionError(f"shape={shape!r} takes radius_m= or radius_cells=, "
+                                 f"not layers={layers} (rings)")
+    name, value = radii[0] if radii else ("radius_cells", 1)
+    value = float(_number(value, name))
+    return shape, None, value * resolution if name == "radius_cells" else value
+
+
 def _radius_m(limit):
     """A :class:`safenav.RadiusLimit` as metres (0 when no path exists at all)."""
     return 0.0 if limit.radius_m is None else float(limit.radius_m)
@@ -135,8 +202,10 @@ class Snapshot:
     grid : Grid
         The map as planned on (with its virtual cells).
     shape : str
-    amount : int
-        The slider value (rings, or cells of radius).
+    layers : int or None
+        Rings of virtual obstacles (``shape="rings"``).
+    radius_m : float or None
+        The disc's radius, or where the soft cost reaches zero (metres).
     label : str
         ``"k=2"``, ``"r=0.30 m"``, ...
     plan : Plan or None
@@ -164,7 +233,8 @@ class Snapshot:
 
     grid: object
     shape: str
-    amount: int
+    layers: object
+    radius_m: object
     label: str
     plan: object
     classical: object
@@ -181,6 +251,15 @@ class Snapshot:
     def found(self):
         """Whether a path was found."""
         return self.plan is not None and self.plan.found
+
+    @property
+    def amount(self):
+        """Deprecated: :attr:`layers` (rings) or :attr:`radius_m` (a disc) name the unit."""
+        warn_moved("Snapshot.amount", "Snapshot.layers (rings) or Snapshot.radius_m (a disc)",
+                   removal="0.4.0")
+        if self.layers is not None:
+            return self.layers
+        return round(self.radius_m / self.grid.resolution)
 
     def lines(self):
         """The readout, one line of plain text per item."""
@@ -230,26 +309,32 @@ class ExplorerModel:
     ----------
     grid : Grid
         Its virtual cells are ignored (inflation is recomputed).
-    corner_cutting : bool
-        As for :func:`safenav.astar`.
+    diagonal : {"if_both_free", "if_one_free", "always", "never"}, optional
+        As for :func:`safenav.astar` (the inflation limits are computed with
+        8-connected moves, cutting corners only for ``"always"``).
+    corner_cutting : bool, optional
+        The older name (True: ``"always"``).
 
     Examples
     --------
     >>> import safenav as sn
     >>> m = ExplorerModel(sn.paper.paper_grid())
-    >>> s = m.compute(shape="rings", amount=2)
+    >>> s = m.compute(layers=2)
     >>> s.found, s.numbers["gap"], s.limit
     (True, 'B', (3, 4))
-    >>> m.compute(shape="rings", amount=4).plan.reason
+    >>> m.compute(layers=4).plan.reason
     'no_path'
+    >>> m.compute(radius_m=0.25).label
+    'r=0.25 m'
     """
 
-    def __init__(self, grid, *, corner_cutting=False):
+    def __init__(self, grid, *, diagonal=None, corner_cutting=None):
         from ..maps.inflation import inflate, obstacle_distance
 
         require_grid(grid)
         self.grid = inflate(grid, layers=0)
-        self.corner_cutting = bool(corner_cutting)
+        self.diagonal = resolve_diagonal(diagonal, corner_cutting=corner_cutting)
+        self.corner_cutting = self.diagonal == "always"
         self.distance = obstacle_distance(self.grid, metric="euclidean")
         finite = self.distance[np.isfinite(self.distance)]
         top = float(finite.max()) if finite.size else 1.0
@@ -289,7 +374,7 @@ class ExplorerModel:
         key = (start, goal)
         if key not in self._classical:
             try:
-                self._classical[key] = astar(self.grid, start, goal, corner_cutting=self.corner_cutting)
+                self._classical[key] = astar(self.grid, start, goal, diagonal=self.diagonal)
             except InvalidQueryError:
                 self._classical[key] = None
         return self._classical[key]
@@ -332,19 +417,26 @@ class ExplorerModel:
         t = g.check_endpoint(g.goal if goal is None else goal, "goal")
         return s, t
 
-    def compute(self, *, shape="rings", amount=1, robot_radius_m=None, start=None, goal=None):
+    def compute(self, *, shape=None, layers=None, radius_m=None, radius_cells=None,
+                robot_radius_m=None, start=None, goal=None, amount=None):
         """Plan with one setting.
 
         Parameters
         ----------
-        shape : {"rings", "disc", "soft"}
-        amount : int
-            Rings (``"rings"``), disc radius in cells (``"disc"``), or radius
-            in cells where the soft cost reaches zero (``"soft"``).
+        shape : {"rings", "disc", "soft"}, optional
+            Default ``"rings"`` with ``layers``, ``"disc"`` with a radius.
+        layers : int, optional
+            Rings of virtual obstacles (``"rings"``; default 1).
+        radius_m, radius_cells : float, optional
+            The disc's radius (``"disc"``), or where the soft cost reaches
+            zero (``"soft"``), in metres or cells: give one.
         robot_radius_m : float, optional
             Radius of the robot's disc in metres; default one cell.
         start, goal : (int, int), optional
             Default: the map's own.
+        amount : int, optional
+            Deprecated (rings or cells of radius, by ``shape``): use
+            ``layers`` or ``radius_cells``.
 
         Returns
         -------
@@ -353,7 +445,8 @@ class ExplorerModel:
         Raises
         ------
         InvalidOptionError
-            For an unknown shape or a negative amount or radius.
+            For an unknown shape, a negative amount or radius, or an amount
+            of the wrong unit (:func:`inflation_amount`).
         InvalidQueryError
             For a start or goal missing, outside the map or on a real obstacle.
         """
@@ -362,46 +455,47 @@ class ExplorerModel:
         from ..planning.search import astar
         from ..safety.robot import DiscRobot, body_clearance, collides
 
-        check_choice(shape, tuple(SHAPES), "shape")
-        if isinstance(amount, bool) or not isinstance(amount, (int, np.integer)) or amount < 0:
-            raise InvalidOptionError(f"amount must be a whole number >= 0, got {amount!r}")
         g, res = self.grid, self.grid.resolution
-        radius = res if robot_radius_m is None else robot_radius_m
-        if not (isinstance(radius, (int, float, np.floating)) and math.isfinite(radius) and radius >= 0):
-            raise InvalidOptionError(f"robot_radius_m must be a finite number >= 0, got {robot_radius_m!r}")
-        radius = float(radius)
+        if amount is not None:
+            warn_moved("ExplorerModel.compute(amount=)", "layers= (rings) or radius_cells= "
+                       "(a disc)", removal="0.4.0")
+            if (shape or "rings") == "rings":
+                layers = amount
+            else:
+                radius_cells = amount
+        shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
+                                                 radius_m=radius_m, radius_cells=radius_cells)
+        robot = float(_number(res if robot_radius_m is None else robot_radius_m, "robot_radius_m"))
         start, goal = self.endpoints(start, goal)
-        amount = int(amount)
         weights = None
         if shape == "rings":
-            inflated = inflate(g, layers=amount)
-            label = f"k={amount}"
+            inflated, label = inflate(g, layers=layers), f"k={layers}"
         elif shape == "disc":
-            inflated = inflate_disc(g, amount * res)
-            label = f"r={amount * res:.3g} m"
+            inflated, label = inflate_disc(g, radius), f"r={radius:.3g} m"
         else:
-            inflated = inflate_disc(g, radius) if radius > 0 else g
-            weights = self.soft_weights(radius, amount * res)
-            label = f"soft to {amount * res:.3g} m"
+            inflated = inflate_disc(g, robot) if robot > 0 else g
+            weights = self.soft_weights(robot, radius)
+            label = f"soft to {radius:.3g} m"
         inflated = inflated.with_endpoints(start, goal)
         note = ""
         try:
-            plan = astar(inflated, start, goal, corner_cutting=self.corner_cutting, weights=weights)
+            plan = astar(inflated, start, goal, diagonal=self.diagonal, weights=weights)
         except InvalidQueryError as exc:
             plan, note = None, str(exc)
+        size = layers if layers is not None else radius / res
         if plan is None:
-            numbers = not_searched(label, amount)
+            numbers = not_searched(label, size)
         else:
-            numbers = path_numbers(g, plan, label=label, layers=amount, distance=self.distance)
+            numbers = path_numbers(g, plan, label=label, layers=size, distance=self.distance)
             if not self.is_paper():
                 numbers["gap"] = None
         body, hit = math.nan, None
         if plan is not None and plan.found:
             body = body_clearance(g, plan.path, distance=self.distance)
-            hit = collides(g, plan.path, DiscRobot(radius_m=radius))
+            hit = collides(g, plan.path, DiscRobot(radius_m=robot))
         limit, radius_limit = self.limits(start, goal)
-        return Snapshot(inflated, shape, amount, label, plan, self.classical(start, goal), note,
-                        numbers, body, hit, radius, weights, limit, radius_limit)
+        return Snapshot(inflated, shape, layers, radius, label, plan, self.classical(start, goal),
+                        note, numbers, body, hit, robot, weights, limit, radius_limit)
 
 
 class ExplorerPlot:

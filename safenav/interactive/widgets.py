@@ -1,25 +1,30 @@
-"""Interactive front-ends (ipywidgets) for exploring inflation.
+"""The explorer (ipywidgets): inflate a map, place start and goal, edit walls, step through.
 
-:func:`explorer` is the interactive explorer: an inflation slider, a choice
-of shape (paper rings, Euclidean disc, soft Nav2-style cost), a robot radius,
-a map choice (the paper's environment, seeded random maps, any file
-:func:`safenav.load_map` reads), start and goal placed by clicking on the map
-(an ipympl canvas) or typed, and a live readout.  Its model and figure live
-in :mod:`safenav.interactive.view`; :func:`explorer_figure` draws one setting
-through the same code, for a plain notebook cell (checked by nbval) above the
-live widget.
+:func:`explorer` is the one explorer: an inflation slider (rings counted in
+``layers``, a disc's or soft cost's radius in cells shown in metres), a
+choice of shape (paper rings, Euclidean disc, soft Nav2-style cost), a robot
+radius, the diagonal policy, a map choice (the paper's environment, seeded
+random maps, any file :func:`safenav.load_map` reads), clicks on the map (an
+ipympl canvas) that place the start or goal or draw and erase walls, typed
+coordinates, a live readout, and a "step through this query" button that
+opens the step-through of :mod:`safenav.teaching.stepview` on the current
+map and query.  Its model and figure live in :mod:`safenav.interactive.view`;
+``explorer(..., interactive=False)`` draws the same figure without a canvas,
+for a plain notebook cell (checked by nbval) above the live widget.
 
-:func:`explore` is the older static view (one figure and one row of numbers
-for a number of rings) and :func:`inflation_explorer` its slider.
+:func:`explore`, :func:`inflation_explorer` and :func:`explorer_figure` are
+deprecated (removed in 0.4.0): they warn and name the call that replaces
+them.
 
 ipywidgets and ipympl are imported only when a widget is built.
 """
 
+from .._shared.deprecation import warn_moved
 from ..errors import InvalidQueryError, check_choice
-from ..maps.inflation import inflate
-from .view import inflate_disc
+from .legacy import MODES, explore, explorer_figure, inflation_explorer
 
 __all__ = [
+    "CLICK_MODES",
     "MAP_FAMILIES",
     "MODES",
     "Explorer",
@@ -29,121 +34,9 @@ __all__ = [
     "inflation_explorer",
 ]
 
-#: How the slider's value is turned into virtual obstacles.
-MODES = {
-    "rings": "square rings (Chebyshev layers, the paper)",
-    "disc": "disc of radius = value x resolution (Euclidean)",
-}
-
-
-def explore(grid, layers, *, mode="rings", units="m", corner_cutting=False, ax=None):
-    """Inflate ``grid``, plan, and draw the result.
-
-    Parameters
-    ----------
-    grid : Grid
-        A map with start and goal.
-    layers : int
-        Rings of virtual obstacles (``mode="rings"``) or the disc radius in
-        cells (``mode="disc"``).
-    mode : {"rings", "disc"}
-    units : {"m", "cells"}
-        Axis units of the figure.
-    corner_cutting : bool
-        Passed to :func:`safenav.astar`.
-    ax : matplotlib.axes.Axes, optional
-
-    Returns
-    -------
-    (Figure, pandas.DataFrame)
-        The map with the path, and one row of numbers (as in
-        :func:`safenav.paper.path_numbers`; ``gap`` says why no path was
-        searched when the start or goal falls inside the rings).
-
-    Examples
-    --------
-    >>> import safenav as sn
-    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]])
-    >>> fig, numbers = explore(g, 0)
-    >>> bool(numbers.loc["k=0", "found"]), round(float(numbers.loc["k=0", "length"]), 3)
-    (True, 5.414)
-    """
-    from .. import plotting
-    from ..paper.environment import not_searched, numbers_table, path_numbers
-    from ..planning.search import astar
-
-    check_choice(mode, tuple(MODES), "mode")
-    if mode == "rings":
-        inflated = inflate(grid, layers=layers)
-        label = f"k={layers}"
-    else:
-        inflated = inflate_disc(grid, layers * grid.resolution)
-        label = f"r={layers}"
-    try:
-        plan = astar(inflated, corner_cutting=corner_cutting)
-    except InvalidQueryError as exc:
-        plan, note = None, str(exc).split(";")[0]
-    if plan is None:
-        row = not_searched(label, layers)
-        paths, labels, title = [], [], note
-    else:
-        row = path_numbers(grid, plan, label=label, layers=layers)
-        paths, labels = [plan], ["safe A*" if layers else "classical A*"]
-        title = (f"{label}: length {plan.length_m:.2f} m, min clearance {row['clear_min_m']:.2f} m"
-                 if plan.found else f"{label}: no path exists")
-    with plotting.style():
-        fig = plotting.plot_grid(inflated, paths, labels=labels, ax=ax, units=units, title=title,
-                                 mark_min=True)
-    return fig, numbers_table([row])
-
-
-def inflation_explorer(grid, *, max_layers=6, units="m"):
-    """A slider over the number of rings that redraws the map, path and numbers.
-
-    Parameters
-    ----------
-    grid : Grid
-    max_layers : int
-        Largest value of the slider.
-    units : {"m", "cells"}
-
-    Returns
-    -------
-    ipywidgets.VBox
-        The slider and a mode toggle (square rings / Euclidean disc), above
-        an output area with the figure and the numbers; ``.children[-1]`` is
-        the output area.  ``box.update()`` redraws it (the slider calls it).
-
-    Examples
-    --------
-    >>> import safenav as sn
-    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]])
-    >>> box = inflation_explorer(g, max_layers=2)
-    >>> slider, out = box.children[0].children[0], box.children[-1]
-    >>> slider.max, len(out.outputs)
-    (2, 2)
-    """
-    import ipywidgets as w
-
-    slider = w.IntSlider(value=min(1, max_layers), min=0, max=max_layers, step=1,
-                         description="layers", continuous_update=False)
-    toggle = w.ToggleButtons(options=[("rings", "rings"), ("disc", "disc")], value="rings",
-                             description="shape", tooltips=[MODES["rings"], MODES["disc"]],
-                             style={"button_width": "60px"})
-    out = w.Output()
-
-    def update(*_):
-        fig, numbers = explore(grid, slider.value, mode=toggle.value, units=units)
-        out.outputs = ()
-        out.append_display_data(fig)
-        out.append_display_data(numbers.round(3))
-
-    slider.observe(update, names="value")
-    toggle.observe(update, names="value")
-    box = w.VBox([w.HBox([slider, toggle]), out])
-    box.update = update
-    update()
-    return box
+#: What a click on the explorer's map does.
+CLICK_MODES = ("start", "goal", "wall", "erase")
+_REMOVAL = "0.4.0"
 
 
 # ---------------------------------------------------------------- the explorer
@@ -156,50 +49,6 @@ MAP_FAMILIES = {
     "diagonal walls": ("diagonal",),
 }
 _RANDOM = {"shape": (50, 50), "density": 0.2, "resolution": 0.1, "min_distance": 25}
-
-
-def explorer_figure(grid=None, *, shape="rings", amount=1, robot_radius_m=None, start=None,
-                    goal=None, show_classical=True, show_virtual=True, show_heat=False,
-                    corner_cutting=False):
-    """Draw one setting of the explorer: the same model and figure as :func:`explorer`.
-
-    Parameters
-    ----------
-    grid : Grid, optional
-        Default: the paper's environment (:func:`safenav.paper.paper_grid`).
-    shape : {"rings", "disc", "soft"}
-        See :mod:`safenav.interactive.view`.
-    amount : int
-        The inflation slider's value: rings, or cells of radius.
-    robot_radius_m : float, optional
-        Default one cell.
-    start, goal : (int, int), optional
-        Default the map's own.
-    show_classical, show_virtual, show_heat : bool
-        The explorer's toggles.
-    corner_cutting : bool
-
-    Returns
-    -------
-    (matplotlib.figure.Figure, str)
-        The figure and the readout text.
-
-    Examples
-    --------
-    >>> fig, text = explorer_figure(amount=4)
-    >>> print(text.splitlines()[1][:40])
-    no path (no_path): no path exists from (
-    """
-    from ..paper.environment import paper_grid
-    from .view import ExplorerModel, ExplorerPlot
-
-    model = ExplorerModel(paper_grid() if grid is None else grid, corner_cutting=corner_cutting)
-    snap = model.compute(shape=shape, amount=amount, robot_radius_m=robot_radius_m,
-                         start=start, goal=goal)
-    view = ExplorerPlot()
-    view.show(snap, model, show_classical=show_classical, show_virtual=show_virtual,
-              show_heat=show_heat)
-    return view.fig, snap.text()
 
 
 def _canvas(fig):
@@ -242,38 +91,67 @@ class Explorer:
     model : ExplorerModel
         The current map and its caches.
     view : ExplorerPlot
-        The figure (``view.fig``), updated in place.
+        The figure (``view.fig``, also :attr:`figure`), updated in place.
     snapshot : Snapshot
         The last computed setting.
     controls : dict
-        The widgets by name: ``inflation`` (class ``safenav-inflation``),
-        ``shape``, ``robot``, ``classical``, ``virtual``, ``heat``, ``map``,
-        ``family``, ``seed``, ``path``, ``load``, ``start``, ``goal``,
-        ``click``, ``readout`` (class ``safenav-readout``), ``plot`` (class
-        ``safenav-plot``: the ipympl canvas, or an Output with an image).
+        The widgets by name: ``inflation`` (class ``safenav-inflation``:
+        rings, or the radius in cells), ``shape``, ``robot``, ``diagonal``,
+        ``classical``, ``virtual``, ``heat``, ``map``, ``family``, ``seed``,
+        ``path``, ``load``, ``start``, ``goal``, ``click`` (class
+        ``safenav-click``: start, goal, wall, erase), ``algorithm``, ``step``
+        (class ``safenav-step``: "step through this query"), ``stepview``
+        (class ``safenav-stepview-area``), ``readout`` (class
+        ``safenav-readout``), ``plot`` (class ``safenav-plot``: the ipympl
+        canvas, or an Output with an image).
     message : str
         The last event's note (a refused click, a load error), shown in the readout.
     """
 
-    def __init__(self, grid=None, *, start=None, goal=None, shape="rings", amount=1,
-                 robot_radius_m=None, corner_cutting=False, interactive=True):
-        import ipywidgets as w
-
+    def __init__(self, grid=None, *, start=None, goal=None, shape=None, layers=None,
+                 radius_m=None, radius_cells=None, robot_radius_m=None, diagonal=None,
+                 corner_cutting=None, interactive=True, amount=None):
         from ..paper.environment import paper_grid
-        from .view import SHAPES, ExplorerModel, ExplorerPlot
+        from ..planning.diagonal import resolve_diagonal
+        from .view import ExplorerModel, ExplorerPlot, inflation_amount
 
-        self.corner_cutting = corner_cutting
+        if amount is not None:
+            warn_moved("explorer(amount=)", "layers= (rings) or radius_cells= (a disc)",
+                       removal=_REMOVAL)
+            layers, radius_cells = ((amount, None) if (shape or "rings") == "rings"
+                                    else (None, amount))
+        self.diagonal = resolve_diagonal(diagonal, corner_cutting=corner_cutting)
         self.message = ""
         self._busy = False
         self._given = grid
-        self.model = ExplorerModel(paper_grid() if grid is None else grid, corner_cutting=corner_cutting)
+        self.model = ExplorerModel(paper_grid() if grid is None else grid, diagonal=self.diagonal)
+        res = self.model.grid.resolution
+        shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
+                                                 radius_m=radius_m, radius_cells=radius_cells)
         self.start, self.goal = self._default_ends(start, goal)
         self.view = ExplorerPlot()
-        res = self.model.grid.resolution
-        top = self.model.max_amount
+        value = layers if shape == "rings" else round(radius / res)
+        self.controls = self._controls(grid, shape, value, robot_radius_m)
+        canvas = _canvas(self.view.fig) if interactive else None
+        self.canvas = canvas
+        self.controls["plot"] = self._plot_area(canvas)
+        self.widget = self._layout()
+        self._show_map_boxes()
+        self.update()
+
+    # ------------------------------------------------------------ building
+    def _controls(self, grid, shape, value, robot_radius_m):
+        import ipywidgets as w
+
+        from ..planning.diagonal import DIAGONALS
+        from ..teaching.stepwise import ALGORITHMS
+        from .view import SHAPES
+
+        res, top = self.model.grid.resolution, self.model.max_amount
         c = {}
-        c["inflation"] = w.IntSlider(value=min(int(amount), top), min=0, max=top, step=1,
-                                     description="inflation", continuous_update=False)
+        c["inflation"] = w.IntSlider(value=min(int(value), top), min=0, max=top, step=1,
+                                     description="layers" if shape == "rings" else "radius cells",
+                                     continuous_update=False)
         c["inflation_label"] = w.Label()
         c["shape"] = w.Dropdown(options=[(v, k) for k, v in SHAPES.items()], value=shape,
                                 description="shape")
@@ -281,6 +159,8 @@ class Explorer:
         c["robot"] = w.FloatSlider(value=radius, min=0.0, max=max(radius, 5 * res), step=res / 2,
                                    description="robot r (m)", continuous_update=False,
                                    readout_format=".3g")
+        c["diagonal"] = w.Dropdown(options=list(DIAGONALS), value=self.diagonal,
+                                   description="diagonal")
         tight = {"width": "auto", "margin": "2px 12px 2px 4px"}
         c["classical"] = w.Checkbox(value=True, description="classical path (k = 0)", indent=False,
                                     layout=tight)
@@ -297,43 +177,72 @@ class Explorer:
         c["load"] = w.Button(description="load")
         c["start"] = w.Text(description="start", continuous_update=False)
         c["goal"] = w.Text(description="goal", continuous_update=False)
-        c["click"] = w.ToggleButtons(options=["start", "goal"], value="start",
-                                     description="click sets", style={"button_width": "60px"},
+        c["click"] = w.ToggleButtons(options=list(CLICK_MODES), value="start",
+                                     description="click", style={"button_width": "52px"},
                                      tooltips=["left click places the start (right click: goal)",
-                                               "left click places the goal"])
+                                               "left click places the goal",
+                                               "left click draws a wall cell",
+                                               "left click erases a wall cell"])
+        c["algorithm"] = w.Dropdown(options=[(v[0], k) for k, v in ALGORITHMS.items()],
+                                    value="astar", description="algorithm")
+        c["step"] = w.Button(description="step through this query", layout={"width": "auto"})
+        c["stepview"] = w.Output()
         c["readout"] = w.HTML()
-        canvas = _canvas(self.view.fig) if interactive else None
-        self.canvas = canvas
-        if canvas is not None:
-            canvas.mpl_connect("button_press_event", self._on_click)
-            canvas.layout.width = "auto"
-            canvas.layout.flex = "0 0 auto"  # the figure's own width, not the page's
-            c["plot"] = canvas
-        else:
-            c["plot"] = w.Output()
-        c["inflation"].add_class("safenav-inflation")
-        c["readout"].add_class("safenav-readout")
-        c["plot"].add_class("safenav-plot")
-        self.controls = c
+        for name, cls in (("inflation", "inflation"), ("readout", "readout"), ("click", "click"),
+                          ("step", "step"), ("stepview", "stepview-area")):
+            c[name].add_class(f"safenav-{cls}")
         for name in ("inflation", "shape", "robot", "classical", "virtual", "heat", "family", "seed"):
             c[name].observe(self._on_change, names="value")
+        c["diagonal"].observe(self._on_diagonal, names="value")
         c["map"].observe(self._on_map, names="value")
         c["load"].on_click(self._on_load)
         c["path"].observe(self._on_load, names="value")
         c["start"].observe(self._on_typed, names="value")
         c["goal"].observe(self._on_typed, names="value")
+        c["step"].on_click(lambda _: self.step_through())
+        return c
+
+    def _plot_area(self, canvas):
+        import ipywidgets as w
+
+        if canvas is not None:
+            canvas.mpl_connect("button_press_event", self._on_click)
+            canvas.layout.width = "auto"
+            canvas.layout.flex = "0 0 auto"  # the figure's own width, not the page's
+            plot = canvas
+        else:
+            plot = w.Output()
+        plot.add_class("safenav-plot")
+        return plot
+
+    def _layout(self):
+        import ipywidgets as w
+
+        c = self.controls
         self._random_box = w.HBox([c["family"], c["seed"]])
         self._file_box = w.HBox([c["path"], c["load"]])
-        self.widget = w.VBox([
+        box = w.VBox([
             w.HBox([c["map"], self._random_box, self._file_box]),
             w.HBox([c["inflation"], c["inflation_label"], c["shape"]]),
-            w.HBox([c["robot"], c["classical"], c["virtual"], c["heat"]]),
+            w.HBox([c["robot"], c["diagonal"], c["classical"], c["virtual"], c["heat"]]),
             w.HBox([c["start"], c["goal"], c["click"]]),
             w.HBox([c["plot"], c["readout"]]),
+            w.HBox([c["algorithm"], c["step"]]),
+            c["stepview"],
         ])
-        self.widget.add_class("safenav-explorer")
-        self._show_map_boxes()
-        self.update()
+        box.add_class("safenav-explorer")
+        return box
+
+    @property
+    def figure(self):
+        """The explorer's :class:`matplotlib.figure.Figure` (updated in place)."""
+        return self.view.fig
+
+    def numbers(self):
+        """The current setting's numbers (:func:`safenav.paper.path_numbers`) as a one-row DataFrame."""
+        from ..paper.environment import numbers_table
+
+        return numbers_table([self.snapshot.numbers]) if self.snapshot is not None else None
 
     # ------------------------------------------------------------ state
     def _default_ends(self, start=None, goal=None):
@@ -363,7 +272,7 @@ class Explorer:
         from .view import ExplorerModel
 
         old_res = self.model.grid.resolution
-        self.model = ExplorerModel(grid, corner_cutting=self.corner_cutting)
+        self.model = ExplorerModel(grid, diagonal=self.diagonal)
         self.start, self.goal = self._default_ends()
         res, top = self.model.grid.resolution, self.model.max_amount
         c = self.controls
@@ -393,6 +302,14 @@ class Explorer:
         if (change is not None and change["owner"] in (c["family"], c["seed"])
                 and c["map"].value == "random"):
             self._load_random()
+        self.update()
+
+    def _on_diagonal(self, change):
+        from .view import ExplorerModel
+
+        self.diagonal = change["new"]
+        self.model = ExplorerModel(self.model.grid, diagonal=self.diagonal)
+        self.message = f"diagonal steps: {self.diagonal}"
         self.update()
 
     def _on_map(self, change=None):
@@ -458,9 +375,12 @@ class Explorer:
         if cell is None:
             return
         right = getattr(event.button, "value", event.button) == 3
-        what = "goal" if right or self.controls["click"].value == "goal" else "start"
+        mode = "goal" if right else self.controls["click"].value
         try:
-            self.place(cell, what)
+            if mode in ("wall", "erase"):
+                self.edit(cell, wall=mode == "wall")
+            else:
+                self.place(cell, mode)
         except InvalidQueryError as exc:
             self.message = str(exc)
             self.update()
@@ -471,8 +391,6 @@ class Explorer:
         A cell outside the map or on a real obstacle changes nothing: the
         readout says why (and :class:`InvalidQueryError` is raised).
         """
-        from ..errors import check_choice
-
         check_choice(what, ("start", "goal"), "what")
         g = self.model.grid
         r, c = g.cell(cell, what)
@@ -486,7 +404,78 @@ class Explorer:
         self.message = f"{what} placed at ({r}, {c})"
         self.update()
 
+    def edit(self, cell, *, wall=True):
+        """Draw (``wall=True``) or erase a wall cell of the map, and redraw.
+
+        Raises
+        ------
+        InvalidQueryError
+            For a cell outside the map, or a wall on the start or the goal
+            (nothing changes; the readout says why).
+        """
+        g = self.model.grid
+        r, c = g.cell(cell, "cell")
+        if wall and (r, c) in (self.start, self.goal):
+            what = "start" if (r, c) == self.start else "goal"
+            raise InvalidQueryError(f"({r}, {c}) is the {what}: move it before drawing a wall there")
+        if bool(g.occupied[r, c]) == wall:
+            self.message = f"({r}, {c}) is already {'a wall' if wall else 'free'}"
+            self.update()
+            return
+        occ = g.occupied.copy()
+        occ[r, c] = wall
+        start, goal = self.start, self.goal
+        self._set_map(g.replace(occupied=occ, start=start, goal=goal))
+        self.start, self.goal = start, goal
+        self.message = f"wall {'drawn' if wall else 'erased'} at ({r}, {c})"
+        self.update()
+
+    def step_through(self):
+        """Open the step-through of the current map and query below the explorer.
+
+        The search runs on the map as planned (its virtual cells blocked)
+        with the explorer's diagonal policy and the ``algorithm`` control's
+        algorithm; a soft cost is not part of it (only its hard zone).
+
+        Returns
+        -------
+        ipywidgets.VBox or None
+            The step widget (:func:`safenav.teaching.stepview.step_widget`),
+            None when no search can run (the readout says why).
+        """
+        from ..teaching.stepview import step_widget
+        from ..teaching.stepwise import teaching_search
+
+        out, snap = self.controls["stepview"], self.snapshot
+        out.outputs = ()
+        if snap is None or snap.plan is None:
+            self.message = "no step-through: " + (snap.note if snap is not None else "no setting")
+            self.update()
+            return None
+        search = teaching_search(snap.grid, self.start, self.goal, diagonal=self.diagonal,
+                                 algorithm=self.controls["algorithm"].value)
+        box = step_widget(search)
+        out.append_display_data(box)
+        self.message = (f"step-through: {search.label}, {len(search.history())} picks"
+                        + (" (hard zone only: the soft cost is not stepped)"
+                           if snap.weights is not None else ""))
+        self.update()
+        self.stepview = box
+        return box
+
     # ------------------------------------------------------------ redraw
+    def _amount(self):
+        c, res = self.controls, self.model.grid.resolution
+        n = c["inflation"].value
+        if c["shape"].value == "rings":
+            c["inflation"].description = "layers"
+            c["inflation_label"].value = f"{n} ring{'s' if n != 1 else ''}"
+            return {"layers": n}
+        c["inflation"].description = "radius cells"
+        c["inflation_label"].value = (f"radius {n * res:.3g} m" if c["shape"].value == "disc"
+                                      else f"cost to {n * res:.3g} m")
+        return {"radius_cells": n}
+
     def update(self):
         """Plan with the current controls, update the artists and the readout."""
         import html
@@ -494,16 +483,12 @@ class Explorer:
         c = self.controls
         try:
             self.snapshot = self.model.compute(
-                shape=c["shape"].value, amount=c["inflation"].value, robot_radius_m=c["robot"].value,
-                start=self.start, goal=self.goal)
+                shape=c["shape"].value, robot_radius_m=c["robot"].value, start=self.start,
+                goal=self.goal, **self._amount())
         except InvalidQueryError as exc:
             self.snapshot = None
             self.message = f"{self.message}; {exc}" if self.message else str(exc)
-        snap = self.snapshot
-        n, res = c["inflation"].value, self.model.grid.resolution
-        c["inflation_label"].value = {"rings": f"{n} ring{'s' if n != 1 else ''}",
-                                      "disc": f"radius {n * res:.3g} m",
-                                      "soft": f"cost to {n * res:.3g} m"}[c["shape"].value]
+        snap, res = self.snapshot, self.model.grid.resolution
         self._busy = True
         try:
             c["start"].value = f"{self.start[0]}, {self.start[1]}"
@@ -541,14 +526,19 @@ class Explorer:
         return self.widget._repr_mimebundle_(**kwargs)
 
 
-def explorer(grid=None, *, start=None, goal=None, shape="rings", amount=1, robot_radius_m=None,
-             corner_cutting=False, interactive=True):
-    """The interactive explorer: inflate, place start and goal, read length and clearance.
+def explorer(grid=None, *, start=None, goal=None, shape=None, layers=None, radius_m=None,
+             radius_cells=None, robot_radius_m=None, diagonal=None, corner_cutting=None,
+             interactive=True, amount=None):
+    """The explorer: inflate, place start and goal, edit walls, read length and clearance, step through.
 
-    Run it in JupyterLab or as a Voilà page.  Left click on the map places the
-    start, right click (or the *click sets* toggle) the goal; a click on an
-    obstacle says so in the readout and changes nothing.  Every number is
-    computed by the library (:class:`safenav.interactive.view.ExplorerModel`).
+    Run it in JupyterLab or as a Voilà page.  A left click on the map does
+    what the *click* toggle says: place the start or the goal, draw or erase
+    a wall cell; a right click places the goal.  A refused click (the start
+    on an obstacle, a wall on the goal) says so in the readout and changes
+    nothing.  *Step through this query* opens the step-through of the
+    current map and query (:func:`safenav.teaching.stepview.step_widget`).
+    Every number is computed by the library
+    (:class:`safenav.interactive.view.ExplorerModel`).
 
     Parameters
     ----------
@@ -556,16 +546,23 @@ def explorer(grid=None, *, start=None, goal=None, shape="rings", amount=1, robot
         Default: the paper's environment.
     start, goal : (int, int), optional
         Default: the map's own (or a pair drawn with seed 0 when it has none).
-    shape : {"rings", "disc", "soft"}
-    amount : int
-        Initial inflation slider value.
+    shape : {"rings", "disc", "soft"}, optional
+        Default ``"rings"`` with ``layers``, ``"disc"`` with a radius.
+    layers : int, optional
+        Rings of virtual obstacles (default 1).
+    radius_m, radius_cells : float, optional
+        The disc's (or soft cost's) radius in metres or cells; the slider
+        moves in whole cells.
     robot_radius_m : float, optional
         Initial robot radius in metres; default one cell.
-    corner_cutting : bool
-        As for :func:`safenav.astar`.
+    diagonal : {"if_both_free", "if_one_free", "always", "never"}, optional
+        As for :func:`safenav.astar` (``corner_cutting`` is its older name).
     interactive : bool
         ``False`` draws into an Output widget as an image instead of an
-        ipympl canvas (no clicking; the coordinate boxes still work).
+        ipympl canvas (no clicking; the coordinate boxes still work):
+        ``.figure`` and ``.readout_text()`` are then what a plain cell shows.
+    amount : int, optional
+        Deprecated: ``layers`` (rings) or ``radius_cells`` (a disc).
 
     Returns
     -------
@@ -574,13 +571,15 @@ def explorer(grid=None, *, start=None, goal=None, shape="rings", amount=1, robot
 
     Examples
     --------
-    >>> ex = explorer(amount=2)
+    >>> ex = explorer(layers=2)
     >>> ex.controls["inflation"].value, ex.snapshot.numbers["gap"]
     (2, 'B')
     >>> ex.controls["inflation"].value = 4
     >>> "no path" in ex.readout_text()
     True
+    >>> explorer(radius_m=0.2).snapshot.label
+    'r=0.2 m'
     """
-    return Explorer(grid, start=start, goal=goal, shape=shape, amount=amount,
-                    robot_radius_m=robot_radius_m, corner_cutting=corner_cutting,
-                    interactive=interactive)
+    return Explorer(grid, start=start, goal=goal, shape=shape, layers=layers, radius_m=radius_m,
+                    radius_cells=radius_cells, robot_radius_m=robot_radius_m, diagonal=diagonal,
+                    corner_cutting=corner_cutting, interactive=interactive, amount=amount)

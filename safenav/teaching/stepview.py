@@ -174,7 +174,7 @@ def plot_search(search, *, step, ax=None, numbers=True, arrows=True, title=None)
     return fig
 
 
-def step_widget(search, *, interval_ms=600):
+def step_widget(search, *, interval_ms=600, numbers=None):
     """Step / back / play controls over :func:`plot_search` of ``search``.
 
     Parameters
@@ -182,6 +182,9 @@ def step_widget(search, *, interval_ms=600):
     search : PaperSearch or BidirectionalSearch
     interval_ms : int
         Milliseconds per pick while playing.
+    numbers : bool, optional
+        Write G/H/F on the cells (default: on maps of at most 20 x 20 cells,
+        where they are legible).
 
     Returns
     -------
@@ -215,12 +218,13 @@ def step_widget(search, *, interval_ms=600):
     out.add_class("safenav-stepview")
     rows, cols = search.grid.shape
     scale = min(0.95, 8.0 / max(rows, cols))
+    numbers = max(rows, cols) <= 20 if numbers is None else bool(numbers)
 
     def show(k):
         fig = Figure(figsize=(max(3.0, cols * scale), max(2.2, rows * scale + 0.6)), dpi=90,
                      layout="constrained")
         ax = fig.add_subplot()
-        plot_search(search, step=k, ax=ax)
+        plot_search(search, step=k, ax=ax, numbers=numbers, arrows=numbers)
         out.outputs = ()
         out.append_display_data(fig)
 
