@@ -6,7 +6,10 @@ runtime, settings and workspace directories), opens a fresh copy of
 
 1. moves the inflation slider with the keyboard: the readout and the plot's pixels change;
 2. clicks a free cell of the map: the readout says the start moved there;
-3. slides on until the passage closes: the readout says there is no path.
+3. slides on until the passage closes: the readout says there is no path;
+4. switches the click mode to *wall* and clicks a free cell: the readout says a wall was drawn
+   there and the plot's pixels change;
+5. presses *step through this query*: the step-through's figure appears below the explorer.
 
 At device-pixel ratios 1 and 2 (the click is mapped through the canvas's CSS box, never
 through physical pixels).  Screenshots before and after go to ``test-output/browser/``
@@ -40,6 +43,7 @@ FLAGS = ["--headless", "--no-sandbox", "--disable-gpu", "--disable-quic", "--no-
 PAGE_TIMEOUT_MS = 120_000       # any single wait in a page (2 busy cores: generous, but finite)
 SERVER_TIMEOUT_S = 120
 CLICK_CELL = (30, 10)           # a free cell of the paper's environment, left of the dividing wall
+WALL_CELL = (25, 10)            # another free cell, where the wall is drawn
 MAP_SHAPE = (50, 50)
 
 pytestmark = [pytest.mark.browser, pytest.mark.timeout(480)]
@@ -327,6 +331,19 @@ def _exercise(page, tag):
     assert f"start {CLICK_CELL}" in text3
     page.wait_for_timeout(1500)
     _shot(page, f"{tag}-4-closed")
+    # (4) map editing: in wall mode a click draws a wall cell
+    image3 = _image(page)
+    page.locator(".safenav-click button", has_text="wall").click()
+    _click_cell(page, WALL_CELL)
+    text4 = _wait_readout(page, f"wall drawn at {WALL_CELL}")
+    assert f"start {CLICK_CELL}" in text4, text4
+    _wait_image_change(page, image3)
+    _shot(page, f"{tag}-5-wall")
+    # (5) the step-through of this query opens below the explorer
+    page.locator(".safenav-step").click()
+    _wait_readout(page, "step-through: A*")
+    page.wait_for_selector(".safenav-stepview img", timeout=PAGE_TIMEOUT_MS)
+    _shot(page, f"{tag}-6-step-through")
 
 
 # ---------------------------------------------------------------- the tests
