@@ -2,12 +2,14 @@
 largest inflation or robot that still leaves a path (bottleneck).
 """
 
-from . import bottleneck, plan, search
+from . import bottleneck, diagonal, plan, search
 from .bottleneck import InflationLimit, RadiusLimit, bottleneck_values, max_safe_inflation, max_safe_radius
+from .diagonal import DIAGONALS, diagonal_allowed
 from .plan import Plan
 from .search import Planner, astar, clear_caches, shortest_path
 
 __all__ = [
+    "DIAGONALS",
     "InflationLimit",
     "Plan",
     "Planner",
@@ -16,6 +18,8 @@ __all__ = [
     "bottleneck",
     "bottleneck_values",
     "clear_caches",
+    "diagonal",
+    "diagonal_allowed",
     "max_safe_inflation",
     "max_safe_radius",
     "plan",

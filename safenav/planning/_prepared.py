@@ -1,7 +1,7 @@
 """What a search keeps of a map between queries (private to :mod:`safenav.planning.search`).
 
 * :class:`MapTables` -- per grid, the same for every query and cheap to keep:
-  the legal-move masks per ``(connectivity, corner_cutting)`` and the JPS
+  the legal-move masks per diagonal policy and the JPS
   bitsets; found with :func:`tables_of`, kept while the grid's arrays live.
   The larger things of a map (the one-call searches, the escape search's
   tables, the obstacle rings) are in the byte-bounded
@@ -95,10 +95,9 @@ def kernels_loaded():
 # ------------------------------------------------------------ per-map memo
 class MapTables:
     """What a search needs of one map, is the same for every query and is cheap to
-    keep: the legal-move masks per ``(connectivity, corner_cutting)`` and the JPS
-    bitsets.  ``key`` names the map's entries in :data:`safenav.planning._memo.MEMO`.
-    Holds no reference to the grid or its arrays (it is kept alive by them, see
-    :func:`tables_of`).
+    keep: the legal-move masks per diagonal policy and the JPS bitsets.  ``key`` names
+    the map's entries in :data:`safenav.planning._memo.MEMO`.  Holds no reference to the
+    grid or its arrays (it is kept alive by them, see :func:`tables_of`).
     """
 
     def __init__(self, occ, virt, key):
@@ -119,19 +118,16 @@ class MapTables:
             MEMO.put((self.key, item), value, nbytes)
         return value
 
-    def mask(self, grid, connectivity, corner_cutting):
-        key = (connectivity, corner_cutting)
-        m = self.masks.get(key)
+    def mask(self, grid, diagonal):
+        m = self.masks.get(diagonal)
         if m is None:
             if is_small(grid.shape) or _numpy_tables(self.rows_p * self.cols_p, _masks_loaded):
-                m = move_masks_numpy(~(grid.occupied | grid.virtual),
-                                     connectivity=connectivity, corner_cutting=corner_cutting)
+                m = move_masks_numpy(~(grid.occupied | grid.virtual), diagonal=diagonal)
             else:
                 from . import _kernel
 
-                m = _kernel.layer_masks(grid.occupied, grid.virtual, connectivity=connectivity,
-                                        corner_cutting=corner_cutting)
-            m = self.masks.setdefault(key, m)
+                m = _kernel.layer_masks(grid.occupied, grid.virtual, diagonal=diagonal)
+            m = self.masks.setdefault(diagonal, m)
         return m
 
     def jps_bits(self, grid):
@@ -140,7 +136,7 @@ class MapTables:
 
             cells = self.rows_p * self.cols_p
             compiled = cells > _jps.NUMPY_TABLE_CELLS and not _numpy_tables(cells, _bits_loaded)
-            self.bits = _jps.jps_tables(self.mask(grid, 8, False), self.rows_p, self.cols_p,
+            self.bits = _jps.jps_tables(self.mask(grid, "if_both_free"), self.rows_p, self.cols_p,
                                         compiled=compiled)
         return self.bits
 
@@ -197,11 +193,12 @@ class PreparedSearch:
     at once (``lock`` guards the one-call searches).
     """
 
-    def __init__(self, grid, tables, connectivity, corner_cutting, heuristic, weights,
-                 on_virtual, method):
+    def __init__(self, grid, tables, diagonal, heuristic, weights, on_virtual, method):
         self.tables = tables
-        self.connectivity = connectivity
-        self.corner_cutting = corner_cutting
+        self.diagonal = diagonal
+        # the older names of the policy (the escape search reads them)
+        self.connectivity = 4 if diagonal == "never" else 8
+        self.corner_cutting = diagonal in ("always", "if_one_free")
         self.heuristic = heuristic
         self.on_virtual = on_virtual
         self.weights = weights
@@ -218,7 +215,7 @@ class PreparedSearch:
             self.hkind = H_ZERO if heuristic == "zero" else H_OCTILE
         else:
             self.hkind = hk[heuristic]
-        self.mask = tables.mask(grid, connectivity, corner_cutting)
+        self.mask = tables.mask(grid, diagonal)
         n = rows_p * cols_p
         if weights is None:
             self.w = _ONE

@@ -13,6 +13,7 @@ import numpy as np
 
 from ..errors import MapTooLargeError
 from ._moves import DC, DR
+from .diagonal import resolve_diagonal
 
 __all__ = [
     "DONE_MOVES",
@@ -74,8 +75,14 @@ def done_moves():
 DONE_MOVES = done_moves()
 
 
-def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
-    """Reference (numpy) version of :func:`move_masks`, kept for the tests."""
+def move_masks_numpy(passable, *, connectivity=None, corner_cutting=None, diagonal=None):
+    """Per-cell bit mask of legal moves on the padded grid, built with NumPy (no compiler).
+
+    The same masks as the compiled :func:`safenav.planning._kernel.move_masks`, for each
+    ``diagonal`` policy of :mod:`safenav.planning.diagonal` (or the older
+    ``connectivity`` / ``corner_cutting`` pair).
+    """
+    policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     rows, cols = passable.shape
     p = np.zeros((rows + 2, cols + 2), dtype=bool)
     p[1:-1, 1:-1] = passable
@@ -88,16 +95,17 @@ def move_masks_numpy(passable, *, connectivity=8, corner_cutting=False):
     m = mask[1:-1, 1:-1]
     for d in range(4):
         m |= ((inner & shifted(d)).astype(np.uint8) << d)
-    if connectivity == 8:
+    if policy != "never":
         # diagonal d = 4..7 is the sum of two straight moves a and b
         parts = {4: (0, 1), 5: (2, 1), 6: (2, 3), 7: (0, 3)}
         for d, (a, b) in parts.items():
             ok = inner & shifted(d)
-            if not corner_cutting:
+            if policy == "if_both_free":
                 ok &= shifted(a) & shifted(b)
+            elif policy == "if_one_free":
+                ok &= shifted(a) | shifted(b)
             m |= (ok.astype(np.uint8) << d)
     return mask.ravel()
-
 
 
 def fixed_point_units(n_cells, span):
