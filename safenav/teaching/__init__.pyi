@@ -1,7 +1,7 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import animation, checks, stepwise, teaching
+from . import animation, checks, checks_maps, feedback, stepwise, teaching
 from .animation import (
     CLOSED as CLOSED,
 )
@@ -51,9 +51,6 @@ from .checks import (
     LAB_HEURISTIC_MAP as LAB_HEURISTIC_MAP,
 )
 from .checks import (
-    FeedbackError as FeedbackError,
-)
-from .checks import (
     admissibility as admissibility,
 )
 from .checks import (
@@ -63,28 +60,19 @@ from .checks import (
     check_admissible as check_admissible,
 )
 from .checks import (
-    check_corner_rule as check_corner_rule,
-)
-from .checks import (
     check_costs as check_costs,
 )
 from .checks import (
+    check_extra_cost as check_extra_cost,
+)
+from .checks import (
     check_heuristic as check_heuristic,
-)
-from .checks import (
-    check_inflation as check_inflation,
-)
-from .checks import (
-    check_max_layers as check_max_layers,
 )
 from .checks import (
     check_path_cost as check_path_cost,
 )
 from .checks import (
     check_step_cost as check_step_cost,
-)
-from .checks import (
-    check_tradeoff as check_tradeoff,
 )
 from .checks import (
     check_value as check_value,
@@ -99,10 +87,34 @@ from .checks import (
     reference_heuristic as reference_heuristic,
 )
 from .checks import (
+    true_remaining_cost as true_remaining_cost,
+)
+from .checks_maps import (
+    check_corner_rule as check_corner_rule,
+)
+from .checks_maps import (
+    check_inflation as check_inflation,
+)
+from .checks_maps import (
+    check_max_layers as check_max_layers,
+)
+from .checks_maps import (
+    check_robot_radius as check_robot_radius,
+)
+from .checks_maps import (
+    check_tradeoff as check_tradeoff,
+)
+from .checks_maps import (
     tradeoff_table as tradeoff_table,
 )
-from .checks import (
-    true_remaining_cost as true_remaining_cost,
+from .feedback import (
+    MISCONCEPTIONS as MISCONCEPTIONS,
+)
+from .feedback import (
+    FeedbackError as FeedbackError,
+)
+from .feedback import (
+    feedback_codes as feedback_codes,
 )
 from .stepwise import (
     DIAG as DIAG,
@@ -151,6 +163,7 @@ __all__ = [
     "HEURISTIC_QUERY",
     "LAB_COSTS_MAP",
     "LAB_HEURISTIC_MAP",
+    "MISCONCEPTIONS",
     "NEIGHBOURS",
     "OBSTACLE",
     "OPEN",
@@ -173,15 +186,20 @@ __all__ = [
     "check_against_astar",
     "check_corner_rule",
     "check_costs",
+    "check_extra_cost",
     "check_heuristic",
     "check_inflation",
     "check_max_layers",
     "check_path_cost",
+    "check_robot_radius",
     "check_step_cost",
     "check_tradeoff",
     "check_value",
     "checks",
+    "checks_maps",
     "compare_heuristics",
+    "feedback",
+    "feedback_codes",
     "lab_grid",
     "paper_astar",
     "paper_steps",
