@@ -1,7 +1,7 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import animation, checks, checks_maps, feedback, stepwise, teaching
+from . import animation, checks, checks_maps, course, feedback, stepwise, teaching
 from .animation import (
     CLOSED as CLOSED,
 )
@@ -110,6 +110,15 @@ from .checks_maps import (
 from .feedback import (
     MISCONCEPTIONS as MISCONCEPTIONS,
 )
+from .course import (
+    autograde_class as autograde_class,
+)
+from .course import (
+    lab_version as lab_version,
+)
+from .course import (
+    write_sources as write_sources,
+)
 from .feedback import (
     FeedbackError as FeedbackError,
 )
@@ -178,6 +187,7 @@ __all__ = [
     "SearchHistory",
     "Step",
     "admissibility",
+    "autograde_class",
     "animate_search",
     "animation",
     "backtrack",
@@ -198,9 +208,11 @@ __all__ = [
     "checks",
     "checks_maps",
     "compare_heuristics",
+    "course",
     "feedback",
     "feedback_codes",
     "lab_grid",
+    "lab_version",
     "paper_astar",
     "paper_steps",
     "reference_heuristic",
@@ -210,4 +222,5 @@ __all__ = [
     "teaching",
     "tradeoff_table",
     "true_remaining_cost",
+    "write_sources",
 ]

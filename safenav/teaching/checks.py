@@ -210,7 +210,7 @@ def _pick_row(row, k):
     return node, g, h, f
 
 
-def check_costs(picks, grid=None, start=None, goal=None, *, n=4, tol=0.05, mode="formative"):
+def check_costs(picks, grid=None, start=None, goal=None, *, n=4, tol=0.05, mode="formative", seed=None):
     """Check hand-computed Step-7 picks ``[(node, G, H, F), ...]`` against the step-through.
 
     ``grid`` defaults to :data:`LAB_COSTS_MAP` (a test cell should not pass the
@@ -429,7 +429,7 @@ def check_heuristic(h, name, *, mode="formative", seed=None):
                      f"{_FORMULAS[name]}.{hint}", cell=cell)
 
 
-def check_admissibility(answers, *, mode="formative"):
+def check_admissibility(answers, *, mode="formative", seed=None):
     """Check ``{heuristic name: admissible?}`` for the four heuristics on an 8-connected grid.
 
     ``True``/``False`` may also be given as ``1``/``0``.
@@ -508,7 +508,7 @@ def compare_heuristics(heuristics, grid=None, start=None, goal=None):
     return pd.DataFrame(rows).set_index("heuristic")
 
 
-def check_extra_cost(value, *, h_manhattan=None, h_euclidean=None, tol=0.05, mode="formative"):
+def check_extra_cost(value, *, h_manhattan=None, h_euclidean=None, tol=0.05, mode="formative", seed=None):
     """Check Lab 2's Exercise 3: how much more the Manhattan H's path costs than the optimum.
 
     The reference is computed here, on :data:`LAB_HEURISTIC_MAP` with

@@ -166,7 +166,7 @@ def _found(grid, start, goal, k):
     return astar(inflate(grid, layers=k), start, goal).found
 
 
-def check_max_layers(k, grid=None, start=None, goal=None, *, mode="formative"):
+def check_max_layers(k, grid=None, start=None, goal=None, *, mode="formative", seed=None):
     """Check the largest number of rings ``k`` that still leaves a path (default: the paper map).
 
     The reference is computed here (a test cell should not pass the
@@ -331,7 +331,7 @@ def tradeoff_table(grid=None, layers=_RING_LAYERS):
 _WHAT = ("length", "clearance", "body_gap")
 
 
-def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative"):
+def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative", seed=None):
     """Check ``{k: (length, clearance, body_gap)}`` (cells) for every k of ``layers`` on the paper map.
 
     Every k must be there (an answer for k = 3 alone is incomplete).
@@ -387,7 +387,7 @@ def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative"):
                          f"{rings} (real obstacles only){'.' + hint if hint else ''}", cell=k)
 
 
-def check_robot_radius(radius_m, *, k=1, tol=0.005, mode="formative"):
+def check_robot_radius(radius_m, *, k=1, tol=0.005, mode="formative", seed=None):
     """Check the largest radius (metres) of a disc robot that follows the paper map's path with ``k`` rings.
 
     Examples

@@ -1,0 +1,141 @@
+"""The labs' two grading modes, made from one instructor notebook, and a class graded in parallel.
+
+The instructor notebooks in ``notebooks/labs/`` are written once, in the
+formative mode: each autograded cell calls a ``teaching.check_*`` function with
+its default ``mode="formative"``.  :func:`lab_version` makes the nbgrader source
+of either mode from it:
+
+* ``"formative"``: the notebook as it is (visible checks with rich messages);
+* ``"summative"``: every call ``teaching.check_x(...)`` of an autograded cell
+  becomes a visible ``teaching.check_x(..., mode="shape")`` (type and shape
+  only) and, between ``### BEGIN HIDDEN TESTS`` and ``### END HIDDEN TESTS``,
+  ``teaching.check_x(..., mode="summative", seed=<seed>)``, the full check on
+  maps drawn from the instructor's seed, with messages that print no expected
+  value; the cells marked ``{"safenav": {"reveals": true}}`` in their metadata
+  (they display graded answers, e.g. the step-through of Lab 1) are left out,
+  and a note says how the lab is graded.
+
+:func:`write_sources` writes one mode of every lab into a course directory's
+``source/<assignment>/`` for ``nbgrader generate_assignment``, and
+:func:`autograde_class` runs ``nbgrader autograde`` for many students, several
+at once.
+"""
+
+import ast
+import copy
+import json
+import os
+import subprocess
+import sys
+import time
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+from ..errors import InvalidOptionError, check_choice
+
+__all__ = ["autograde_class", "lab_version", "write_sources"]
+
+_NOTE = ("**Graded after you hand it in.** The test cells below check only the form of your answers "
+         "(a number, a dict with every key, a function that runs); the autograder checks their values "
+         "on maps you do not see. Test your functions yourself before handing in.")
+
+
+def _summative_source(source, seed):
+    tree = ast.parse(source)
+    visible, hidden = [], []
+    for node in tree.body:
+        call = node.value if isinstance(node, ast.Expr) else None
+        if not (isinstance(call, ast.Call) and isinstance(call.func, ast.Attribute)
+                and call.func.attr.startswith("check_")):
+            raise InvalidOptionError(f"an autograded cell must hold only teaching.check_* calls, not {source!r}")
+        text = ast.get_source_segment(source, call)
+        head = text[:text.rstrip().rindex(")")].rstrip().rstrip(",")
+        visible.append(f'{head}, mode="shape")')
+        hidden.append(f'{head}, mode="summative", seed={seed})')
+    return "\n".join([*visible, "### BEGIN HIDDEN TESTS", *hidden, "### END HIDDEN TESTS"])
+
+
+def lab_version(nb, mode, *, seed=None):
+    """The nbgrader source notebook of one grading mode, from an instructor notebook (a dict).
+
+    Parameters
+    ----------
+    nb : dict
+        The instructor notebook as read by :func:`json.load` or nbformat.
+    mode : {"formative", "summative"}
+    seed : int, optional
+        The seed of the hidden maps (summative mode; required there).  Keep it
+        out of the students' sight: it is written only into the hidden tests.
+
+    Examples
+    --------
+    >>> cell = {"cell_type": "code", "source": "teaching.check_step_cost(step_cost)", "outputs": [],
+    ...         "metadata": {"nbgrader": {"grade": True, "grade_id": "t", "locked": True, "points": 1}}}
+    >>> nb = {"cells": [{"cell_type": "markdown", "source": "# Lab", "metadata": {}}, cell]}
+    >>> print(lab_version(nb, "summative", seed=7)["cells"][2]["source"])
+    teaching.check_step_cost(step_cost, mode="shape")
+    ### BEGIN HIDDEN TESTS
+    teaching.check_step_cost(step_cost, mode="summative", seed=7)
+    ### END HIDDEN TESTS
+    """
+    check_choice(mode, ("formative", "summative"), "mode")
+    out = copy.deepcopy(nb)
+    if mode == "formative":
+        return out
+    if isinstance(seed, bool) or not isinstance(seed, int):
+        raise TypeError(f"seed must be an int in the summative mode, got {seed!r}")
+    cells = []
+    for cell in out["cells"]:
+        if cell.get("metadata", {}).get("safenav", {}).get("reveals"):
+            continue
+        if cell.get("metadata", {}).get("nbgrader", {}).get("grade"):
+            src = cell["source"]
+            cell["source"] = _summative_source("".join(src) if isinstance(src, list) else src, seed)
+            cell["outputs"] = []
+        cells.append(cell)
+    cells.insert(1, {"cell_type": "markdown", "metadata": {}, "source": _NOTE})
+    out["cells"] = cells
+    return out
+
+
+def write_sources(labs_dir, course_dir, *, mode, seed=None, assignment="labs"):
+    """Write ``mode``'s version of every ``NN_*.ipynb`` in ``labs_dir`` to ``course_dir/source/assignment``.
+
+    Returns the list of paths written.  Then, in ``course_dir``:
+    ``nbgrader generate_assignment <assignment> --force``.
+    """
+    labs = sorted(Path(labs_dir).glob("[0-9][0-9]_*.ipynb"))
+    if not labs:
+        raise InvalidOptionError(f"no lab notebooks NN_*.ipynb in {labs_dir}")
+    target = Path(course_dir) / "source" / assignment
+    target.mkdir(parents=True, exist_ok=True)
+    written = []
+    for path in labs:
+        nb = json.loads(path.read_text(encoding="utf-8"))
+        (target / path.name).write_text(json.dumps(lab_version(nb, mode, seed=seed), indent=1) + "\n",
+                                        encoding="utf-8")
+        written.append(target / path.name)
+    return written
+
+
+def autograde_class(course_dir, assignment, students, *, jobs=2, timeout_s=600):
+    """``nbgrader autograde <assignment> --student=<s> --force`` for each student, ``jobs`` at a time.
+
+    Returns a dict ``{student: (returncode, seconds)}``.  Each process grades
+    one student's notebooks; nbgrader's gradebook (SQLite) takes the writes in
+    turn.  The environment's ``bin/`` is put on ``PATH`` (nbgrader runs
+    ``alembic``).
+    """
+    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
+        raise InvalidOptionError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
+
+    def one(student):
+        t0 = time.perf_counter()
+        run = subprocess.run([sys.executable, "-m", "nbgrader", "autograde", assignment, f"--student={student}",
+                              "--force", f"--CourseDirectory.root={course_dir}"], cwd=course_dir, env=env,
+                             capture_output=True, text=True, timeout=timeout_s, check=False)
+        return student, (run.returncode, time.perf_counter() - t0)
+
+    with ThreadPoolExecutor(max_workers=jobs) as pool:
+        return dict(pool.map(one, students))
