@@ -1,7 +1,7 @@
 """Teaching: the paper's step-by-step A* (stepwise), lab feedback checks (checks), and the animated
 search (animation).
 """
-from . import animation, checks, checks_maps, course, feedback, stepwise, teaching
+from . import animation, checks, checks_disc, checks_maps, course, feedback, stepwise, teaching
 from .animation import (
     CLOSED as CLOSED,
 )
@@ -89,6 +89,24 @@ from .checks import (
 from .checks import (
     true_remaining_cost as true_remaining_cost,
 )
+from .checks_disc import (
+    LAB_RADII_M as LAB_RADII_M,
+)
+from .checks_disc import (
+    check_disc_cspace as check_disc_cspace,
+)
+from .checks_disc import (
+    check_disc_lengths as check_disc_lengths,
+)
+from .checks_disc import (
+    check_safe_k as check_safe_k,
+)
+from .checks_disc import (
+    check_wasted_cells as check_wasted_cells,
+)
+from .checks_disc import (
+    ring_disc_table as ring_disc_table,
+)
 from .checks_maps import (
     check_corner_rule as check_corner_rule,
 )
@@ -107,9 +125,6 @@ from .checks_maps import (
 from .checks_maps import (
     tradeoff_table as tradeoff_table,
 )
-from .feedback import (
-    MISCONCEPTIONS as MISCONCEPTIONS,
-)
 from .course import (
     autograde_class as autograde_class,
 )
@@ -118,6 +133,9 @@ from .course import (
 )
 from .course import (
     write_sources as write_sources,
+)
+from .feedback import (
+    MISCONCEPTIONS as MISCONCEPTIONS,
 )
 from .feedback import (
     FeedbackError as FeedbackError,
@@ -172,6 +190,7 @@ __all__ = [
     "HEURISTIC_QUERY",
     "LAB_COSTS_MAP",
     "LAB_HEURISTIC_MAP",
+    "LAB_RADII_M",
     "MISCONCEPTIONS",
     "NEIGHBOURS",
     "OBSTACLE",
@@ -187,25 +206,30 @@ __all__ = [
     "SearchHistory",
     "Step",
     "admissibility",
-    "autograde_class",
     "animate_search",
     "animation",
+    "autograde_class",
     "backtrack",
     "check_admissibility",
     "check_admissible",
     "check_against_astar",
     "check_corner_rule",
     "check_costs",
+    "check_disc_cspace",
+    "check_disc_lengths",
     "check_extra_cost",
     "check_heuristic",
     "check_inflation",
     "check_max_layers",
     "check_path_cost",
     "check_robot_radius",
+    "check_safe_k",
     "check_step_cost",
     "check_tradeoff",
     "check_value",
+    "check_wasted_cells",
     "checks",
+    "checks_disc",
     "checks_maps",
     "compare_heuristics",
     "course",
@@ -216,6 +240,7 @@ __all__ = [
     "paper_astar",
     "paper_steps",
     "reference_heuristic",
+    "ring_disc_table",
     "save_animation",
     "search_history",
     "stepwise",
