@@ -93,7 +93,7 @@ def lab_version(nb, mode, *, seed=None):
             cell["source"] = _summative_source("".join(src) if isinstance(src, list) else src, seed)
             cell["outputs"] = []
         cells.append(cell)
-    cells.insert(1, {"cell_type": "markdown", "metadata": {}, "source": _NOTE})
+    cells.insert(1, {"cell_type": "markdown", "id": "safenav-summative-note", "metadata": {}, "source": _NOTE})
     out["cells"] = cells
     return out
 
