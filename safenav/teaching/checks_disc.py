@@ -27,7 +27,7 @@ __all__ = ["LAB_RADII_M", "check_disc_cspace", "check_disc_lengths", "check_safe
 LAB_RADII_M = (0.05, 0.1, 0.15, 0.2, 0.25)
 _MAPS = (("........", "........", "...##...", "........", "........", "........", "........"),
          ("#.........", "..........", ".......#..", "..........", "###.......", ".........."))
-_RADII_CELLS = (0.5, 1.0, 1.5, 2.3)
+_RADII_CELLS = (1.0, 2.3, 1.5, 0.5)      # the order tells centre distances (1.0) from touching (1.5)
 
 
 def _exact(codes, r):
@@ -71,7 +71,7 @@ def check_disc_cspace(fn, *, radii_cells=_RADII_CELLS, mode="formative", seed=No
             codes = (rng.random(shape) < 0.08).astype(np.int8)
             codes[int(rng.integers(shape[0])), 0] = 1
             maps.append(codes)
-        radii = tuple(float(v) for v in rng.choice([0.5, 0.8, 1.0, 1.5, 1.8, 2.5], 3, replace=False))
+        radii = (1.0, float(rng.choice([0.8, 1.8, 2.3, 2.5])), 1.5)
     else:
         maps = [lab_grid(rows).codes().astype(np.int8) for rows in _MAPS]
         radii = radii_cells
@@ -108,11 +108,11 @@ def _explain(mode, r, codes, out, want, cell):
     code, hint = "disc", ""
     if np.any((codes == 1) & (out != 1)):
         code, hint = "obstacle-overwritten", "Real obstacles stay 1."
+    elif np.array_equal(out, _exact(codes, max(r - 1e-6, 0.0))):
+        code, hint = "disc-contact", "Likely cause: `<` where touching counts as a collision: use `<=`."
     elif np.array_equal(out, _centre_disc(codes, r)):
         code, hint = "disc-centre-distance", ("Likely cause: distances to obstacle centres; the disc touches "
                                               "the obstacle's square, up to half a cell (or 0.707 at a corner) nearer.")
-    elif np.array_equal(out, _exact(codes, max(r - 1e-6, 0.0))):
-        code, hint = "disc-contact", "Likely cause: `<` where touching counts as a collision: use `<=`."
     d, near = _square_distance(codes, cell)
     got, right = int(out[cell]), int(want[cell])
     board = f"with radius {r} cells on this map (# obstacle, X the cell):{_board(codes, cell)}\n"

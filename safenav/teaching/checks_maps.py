@@ -122,8 +122,9 @@ def _diagnose(k, codes, out):
         return "obstacle-overwritten", "Real obstacles stay 1."
     if k and np.array_equal(out, _rings(codes, k, wrap=True)):
         return "wrap-around", "Likely cause: np.roll wraps around the edges: an obstacle at one edge marks the other."
-    if k > 1 and np.array_equal(out, _rings(codes, k, metric="manhattan")):
-        return "diamond", "Likely cause: a diamond (|d_row| + |d_col| <= k); rings are squares (Chebyshev)."
+    if k and np.array_equal(out, _rings(codes, k, metric="manhattan")):
+        return "diamond", ("Likely cause: a diamond (|d_row| + |d_col| <= k, only 4 neighbours for k = 1); rings "
+                           "are squares (Chebyshev), diagonal neighbours included.")
     for other in (k - 1, k + 1):
         if other >= 0 and np.array_equal(out, _reference(codes, other)):
             return "off-by-one-rings", f"Likely cause: {_plural(other, 'ring')} drawn for {_plural(k, 'ring')}."

@@ -26,6 +26,7 @@ import json
 import math
 import re
 import sys
+import sysconfig
 from pathlib import Path
 
 import numpy as np
@@ -168,6 +169,13 @@ def _whole(value, call):
 
 
 _PACKAGE = str(Path(__file__).resolve().parents[1])
+_LIBRARIES = tuple({sysconfig.get_paths()[key] for key in ("stdlib", "platstdlib", "purelib", "platlib")})
+
+
+def _is_user_code(filename):
+    """Whether code of ``filename`` is the student's (a notebook cell, a script), not a library's."""
+    return not (filename.startswith("<frozen") or filename.startswith(_PACKAGE)
+                or filename.startswith(_LIBRARIES))
 
 
 def _call(fn, *args, name=None, guard=True):
@@ -187,9 +195,14 @@ def _call(fn, *args, name=None, guard=True):
     seen = []
 
     def watch(frame, event, arg):
-        if guard and event == "call" and not seen and frame.f_code.co_filename.startswith(_PACKAGE):
+        # a call into safenav made by the student's code itself (not by the import system, numpy,
+        # or a finaliser the garbage collector happens to run there)
+        if (event == "call" and len(seen) < 50 and frame.f_code.co_name != "__del__"
+                and frame.f_code.co_filename.startswith(_PACKAGE) and frame.f_back is not None
+                and (frame.f_back is here or _is_user_code(frame.f_back.f_code.co_filename))):
             seen.append((frame.f_code.co_name, frame.f_code.co_filename))
 
+    here = sys._getframe()
     previous = sys.getprofile()
     if guard:
         sys.setprofile(watch)
@@ -205,7 +218,8 @@ def _call(fn, *args, name=None, guard=True):
         if guard:
             sys.setprofile(previous)
     if seen:
-        where, path = seen[0]
+        # name the first call that is not a lazy attribute look-up or a constructor
+        where, path = next((s for s in seen if not s[0].startswith("__")), seen[0])
         module = "safenav." + ".".join(Path(path).resolve().relative_to(_PACKAGE).with_suffix("").parts)
         raise FeedbackError(f"{name} calls safenav's own `{where}` ({module}): this exercise asks for "
                             "your implementation, in plain Python or numpy, and the library's answer "
