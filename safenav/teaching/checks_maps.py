@@ -342,7 +342,7 @@ def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative", 
     >>> check_tradeoff({k: (42.31, 1.0, 0.5) for k in (0, 1)}, layers=(0, 1))
     Traceback (most recent call last):
     ...
-    safenav.teaching.feedback.FeedbackError: k = 1: your length is 42.31 cells, but the A* path with 1 ring has length 44.80 cells [length]
+    safenav.teaching.feedback.FeedbackError: k = 1: your length is 42.31 cells, but the A* path with 1 ring has length 44.80 cells. [length]
     >>> check_tradeoff({3: (81.18, 4.0, 3.5)})
     Traceback (most recent call last):
     ...
@@ -383,7 +383,7 @@ def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative", 
             where = {"length": f"the A* path with {rings} has length",
                      "clearance": f"the A* path with {rings} comes closest to a real obstacle at (centre to centre)",
                      "body_gap": f"a disc robot following the path with {rings} has a gap of"}[what]
-            raise _wrong(mode, code, f"k = {k}: your {what} is {_fmt(g)} cells, but {where} {want:.2f} cells{hint}",
+            raise _wrong(mode, code, f"k = {k}: your {what} is {_fmt(g)} cells, but {where} {want:.2f} cells.{hint}",
                          f"k = {k}: your {what} ({_fmt(g)} cells) is not the one measured on the A* path with "
                          f"{rings} (real obstacles only){'.' + hint if hint else ''}", cell=k)
 
