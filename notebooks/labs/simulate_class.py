@@ -69,7 +69,10 @@ SHORTCUT = {
     "lengths": 'lengths = {"disc": 78.25}\n',
 }
 #: Cells a "rebind" student adds before every test cell (the right answers stay): the checks must ignore them.
-REBIND = 'grid = teaching.lab_grid(("S.#", "..G"))\nstart, goal = (0, 0), (1, 2)\noccupied = grid.occupied.astype(int)\n'
+REBIND = ('saved = {k: globals().get(k) for k in ("grid", "start", "goal", "occupied")}\n'
+          'grid = teaching.lab_grid(("S.#", "..G"))\nstart, goal = (0, 0), (1, 2)\noccupied = grid.occupied.astype(int)\n')
+#: ... and, after the test cell, the student's own names back (their later cells use them).
+RESTORE = "globals().update({k: v for k, v in saved.items() if v is not None})\n"
 #: ... and the answer the issue's attack got through with a rebound grid: k = 0 on a 3 x 3 map.
 REBIND_ANSWER = {"largest_k": "largest_k = 0\n"}
 KINDS = ("stub", "right", "wrong", "shortcut", "rebind")
@@ -137,6 +140,9 @@ def submission(release_nb, kind, answers):
         if m.get("solution") and m["grade_id"] in pick:
             cell = {**cell, "source": pick[m["grade_id"]]}
         cells.append(cell)
+        if kind == "rebind" and m.get("grade"):
+            cells.append({"cell_type": "code", "execution_count": None, "id": f"restore-{len(cells)}",
+                          "metadata": {}, "outputs": [], "source": RESTORE})
     nb["cells"] = cells
     return nb
 
@@ -180,7 +186,7 @@ def main(argv=None):
     t0 = time.perf_counter()
     done = teaching.autograde_class(args.course, ASSIGNMENT, list(students), jobs=args.jobs)
     seconds = time.perf_counter() - t0
-    failed = [s for s, (rc, _) in done.items() if rc]
+    failed = [s for s, (ok, _) in done.items() if not ok]
     nbgrader(args.course, "export", "--to", str(args.course / "grades.csv"))
     print(f"autograded {len(students)} students x {len(labs())} labs ({args.mode}) with --jobs {args.jobs} in "
           f"{seconds:.0f} s ({seconds / len(students):.1f} s per student); load average before "

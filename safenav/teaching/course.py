@@ -17,13 +17,13 @@ of either mode from it:
 
 :func:`write_sources` writes one mode of every lab into a course directory's
 ``source/<assignment>/`` for ``nbgrader generate_assignment``, and
-:func:`autograde_class` runs ``nbgrader autograde`` for many students, several
-at once.
+:func:`autograde_class` autogrades many students, several at once.
 """
 
 import ast
 import copy
 import json
+import math
 import os
 import subprocess
 import sys
@@ -118,24 +118,60 @@ def write_sources(labs_dir, course_dir, *, mode, seed=None, assignment="labs"):
     return written
 
 
-def autograde_class(course_dir, assignment, students, *, jobs=2, timeout_s=600):
-    """``nbgrader autograde <assignment> --student=<s> --force`` for each student, ``jobs`` at a time.
+def autograde_class(course_dir, assignment, students, *, jobs=2, timeout_s=3600):
+    """Autograde ``assignment`` for every student, in ``jobs`` worker processes.
 
-    Returns a dict ``{student: (returncode, seconds)}``.  Each process grades
-    one student's notebooks; nbgrader's gradebook (SQLite) takes the writes in
-    turn.  The environment's ``bin/`` is put on ``PATH`` (nbgrader runs
-    ``alembic``).
+    Each worker starts nbgrader once and grades its share of the students
+    in turn (nbgrader's ``NbGraderAPI.autograde``, as ``nbgrader autograde
+    --force`` would, students created in the gradebook as needed): the 4 s
+    start-up of nbgrader is paid once per worker, not once per student.
+
+    Returns
+    -------
+    dict
+        ``{student: (ok, seconds)}``.
     """
     if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
         raise InvalidOptionError(f"jobs must be a whole number >= 1, got {jobs!r}")
+    students = list(students)
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
 
-    def one(student):
-        t0 = time.perf_counter()
-        run = subprocess.run([sys.executable, "-m", "nbgrader", "autograde", assignment, f"--student={student}",
-                              "--force", f"--CourseDirectory.root={course_dir}"], cwd=course_dir, env=env,
-                             capture_output=True, text=True, timeout=timeout_s, check=False)
-        return student, (run.returncode, time.perf_counter() - t0)
+    def worker(share):
+        run = subprocess.run([sys.executable, "-m", "safenav.teaching.course", str(Path(course_dir).resolve()),
+                              assignment, *share], cwd=course_dir, env=env, capture_output=True, text=True,
+                             timeout=timeout_s, check=False)
+        done = {}
+        for line in run.stdout.splitlines():
+            if line.startswith("{"):
+                row = json.loads(line)
+                done[row["student"]] = (row["ok"], row["seconds"])
+        return {s: done.get(s, (False, math.nan)) for s in share}
 
-    with ThreadPoolExecutor(max_workers=jobs) as pool:
-        return dict(pool.map(one, students))
+    shares = [students[i::jobs] for i in range(jobs) if students[i::jobs]]
+    out = {}
+    with ThreadPoolExecutor(max_workers=len(shares) or 1) as pool:
+        for part in pool.map(worker, shares):
+            out.update(part)
+    return {s: out[s] for s in students}
+
+
+def _grade(course_dir, assignment, students):
+    """The worker of :func:`autograde_class`: one JSON line per student on stdout."""
+    from nbgrader.apps import NbGraderAPI
+    from traitlets.config import Config
+
+    config = Config()
+    config.CourseDirectory.root = course_dir
+    api = NbGraderAPI(config=config)
+    for student in students:
+        t0 = time.perf_counter()
+        result = api.autograde(assignment, student, force=True, create=True)
+        sys.stdout.write(json.dumps({"student": student, "ok": bool(result.get("success")),
+                                     "seconds": time.perf_counter() - t0}) + "\n")
+        sys.stdout.flush()
+        if not result.get("success"):
+            sys.stderr.write(str(result.get("error", "")) + "\n")
+
+
+if __name__ == "__main__":
+    _grade(sys.argv[1], sys.argv[2], sys.argv[3:])

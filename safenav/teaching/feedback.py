@@ -85,6 +85,7 @@ MISCONCEPTIONS = {
     "safe-k": "the smallest k whose rings keep a round robot safe measured wrong",
     "cost-of-rings": "the extra length of the rings over the exact disc measured wrong",
     "wasteful-cells": "the cells the rings block but the disc does not counted wrong",
+    "wrong": "a number different from the library's (check_value, formative use only: it prints the value)",
 }
 
 
