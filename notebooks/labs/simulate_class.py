@@ -72,7 +72,7 @@ SHORTCUT = {
 REBIND = ('saved = {k: globals().get(k) for k in ("grid", "start", "goal", "occupied")}\n'
           'grid = teaching.lab_grid(("S.#", "..G"))\nstart, goal = (0, 0), (1, 2)\noccupied = grid.occupied.astype(int)\n')
 #: ... and, after the test cell, the student's own names back (their later cells use them).
-RESTORE = "globals().update({k: v for k, v in saved.items() if v is not None})\n"
+RESTORE = "for k, v in saved.items():\n    globals().pop(k, None) if v is None else globals().update({k: v})\n"
 #: ... and the answer the issue's attack got through with a rebound grid: k = 0 on a 3 x 3 map.
 REBIND_ANSWER = {"largest_k": "largest_k = 0\n"}
 KINDS = ("stub", "right", "wrong", "shortcut", "rebind")
