@@ -509,3 +509,13 @@ def test_feedback_codes_counts_the_class(tmp_path):
 def test_lab_grid():
     g = teaching.lab_grid(teaching.LAB_COSTS_MAP)
     assert g.shape == (4, 6) and g.start == (3, 0) and g.goal == (0, 5) and g.occupied.sum() == 4
+
+
+def test_moved_checks_warn():
+    from safenav.teaching import checks
+
+    with pytest.warns(FutureWarning, match=r"safenav\.teaching\.checks\.check_inflation is deprecated .* 0\.4\.0; use "
+                      r"safenav\.teaching\.check_inflation"):
+        assert checks.check_inflation is teaching.check_inflation
+    with pytest.raises(AttributeError):
+        checks.no_such_check  # noqa: B018

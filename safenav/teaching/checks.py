@@ -27,6 +27,7 @@ import math
 
 import numpy as np
 
+from .._shared.deprecation import warn_moved
 from ..errors import check_choice
 from ..maps.grid import Grid
 from .feedback import FeedbackError, _call, _check_mode, _fmt, _number, _plural, _truth, _wrong
@@ -577,3 +578,17 @@ def check_value(name, got, expected, *, tol=0.05, unit=""):
     ok = g == e if math.isinf(e) else abs(g - e) <= tol
     if not ok:
         raise FeedbackError(f"{name}: you have {_fmt(g)}{unit}, the library measures {e:.2f}{unit}")
+
+
+_MOVED = {name: "checks_maps" for name in
+          ("check_corner_rule", "check_inflation", "check_max_layers", "check_tradeoff", "tradeoff_table")}
+
+
+def __getattr__(name):
+    """The Lab 3-4 checks moved to :mod:`safenav.teaching.checks_maps` (0.3.0)."""
+    if name in _MOVED:
+        import importlib
+
+        warn_moved(f"safenav.teaching.checks.{name}", f"safenav.teaching.{name}", removal="0.4.0")
+        return getattr(importlib.import_module(f"safenav.teaching.{_MOVED[name]}"), name)
+    raise AttributeError(f"module {__name__!r} has no attribute {name!r}")
