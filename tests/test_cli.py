@@ -8,9 +8,9 @@ import sys
 
 import nbformat
 import pytest
-from conftest import MOVINGAI_MAPS, REPO
 
 import safenav as sn
+from conftest import MOVINGAI_MAPS, REPO
 from safenav import cli
 from safenav.cli import main
 

@@ -6,12 +6,12 @@ from pathlib import Path
 
 import numpy as np
 import pytest
-from conftest import movingai_location, movingai_or_skip
 from hypothesis import HealthCheck, given, settings
 from hypothesis import strategies as st
 from PIL import Image
 
 import safenav as sn
+from conftest import movingai_location, movingai_or_skip
 from safenav.errors import InvalidGridError, InvalidOptionError, MapFormatError
 from safenav.maps.formats import SUFFIXES, Scenario, load_map, load_scenarios, save_map, save_scenarios
 

@@ -14,9 +14,9 @@ import os
 
 import numpy as np
 import pytest
-from conftest import assert_valid_path, movingai_location, movingai_or_skip
 
 import safenav as sn
+from conftest import assert_valid_path, movingai_location, movingai_or_skip
 from safenav.planning import _jps as _jps
 from safenav.planning import _kernel as _kernel
 

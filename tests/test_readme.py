@@ -7,9 +7,9 @@ import subprocess
 import sys
 
 import pytest
-from conftest import MOVINGAI_MAPS, REPO, movingai_or_skip
 
 import safenav as sn
+from conftest import MOVINGAI_MAPS, REPO, movingai_or_skip
 from safenav.cli import main
 
 README = (REPO / "README.md").read_text(encoding="utf-8")

@@ -2,11 +2,11 @@ import inspect
 
 import numpy as np
 import pytest
-from conftest import assert_valid_path, grid_from_text
 from scipy.sparse import coo_matrix
 from scipy.sparse.csgraph import dijkstra
 
 import safenav as sn
+from conftest import assert_valid_path, grid_from_text
 
 SQ2 = np.sqrt(2.0)
 

@@ -2,7 +2,7 @@
 search (animation).
 """
 
-from . import animation, bidirectional, checks, stepview, stepwise
+from . import animation, bidirectional, checks, checks_disc, checks_maps, course, feedback, stepview, stepwise
 from .animation import (
     CLOSED,
     CLOSED_COLOR,
@@ -18,31 +18,57 @@ from .animation import (
     save_animation,
     search_history,
 )
-from .bidirectional import BidirectionalSearch
+from .bidirectional import (
+    BidirectionalSearch,
+)
 from .checks import (
     HEURISTIC_QUERY,
     LAB_COSTS_MAP,
     LAB_HEURISTIC_MAP,
-    FeedbackError,
     admissibility,
     check_admissibility,
     check_admissible,
-    check_corner_rule,
     check_costs,
+    check_extra_cost,
     check_heuristic,
-    check_inflation,
-    check_max_layers,
     check_path_cost,
     check_step_cost,
-    check_tradeoff,
     check_value,
     compare_heuristics,
     lab_grid,
     reference_heuristic,
-    tradeoff_table,
     true_remaining_cost,
 )
-from .stepview import plot_search, step_widget
+from .checks_disc import (
+    LAB_RADII_M,
+    check_disc_cspace,
+    check_disc_lengths,
+    check_safe_k,
+    check_wasted_cells,
+    ring_disc_table,
+)
+from .checks_maps import (
+    check_corner_rule,
+    check_inflation,
+    check_max_layers,
+    check_robot_radius,
+    check_tradeoff,
+    tradeoff_table,
+)
+from .course import (
+    autograde_class,
+    lab_version,
+    write_sources,
+)
+from .feedback import (
+    MISCONCEPTIONS,
+    FeedbackError,
+    feedback_codes,
+)
+from .stepview import (
+    plot_search,
+    step_widget,
+)
 from .stepwise import (
     ALGORITHMS,
     DIAG,
@@ -73,6 +99,8 @@ __all__ = [
     "HEURISTIC_QUERY",
     "LAB_COSTS_MAP",
     "LAB_HEURISTIC_MAP",
+    "LAB_RADII_M",
+    "MISCONCEPTIONS",
     "NEIGHBOURS",
     "OBSTACLE",
     "OPEN",
@@ -92,6 +120,7 @@ __all__ = [
     "algorithm_label",
     "animate_search",
     "animation",
+    "autograde_class",
     "backtrack",
     "bidirectional",
     "check_admissibility",
@@ -99,20 +128,33 @@ __all__ = [
     "check_against_astar",
     "check_corner_rule",
     "check_costs",
+    "check_disc_cspace",
+    "check_disc_lengths",
+    "check_extra_cost",
     "check_heuristic",
     "check_inflation",
     "check_max_layers",
     "check_path_cost",
+    "check_robot_radius",
+    "check_safe_k",
     "check_step_cost",
     "check_tradeoff",
     "check_value",
+    "check_wasted_cells",
     "checks",
+    "checks_disc",
+    "checks_maps",
     "compare_heuristics",
+    "course",
+    "feedback",
+    "feedback_codes",
     "lab_grid",
+    "lab_version",
     "paper_astar",
     "paper_steps",
     "plot_search",
     "reference_heuristic",
+    "ring_disc_table",
     "save_animation",
     "search_history",
     "step_widget",
@@ -121,4 +163,5 @@ __all__ = [
     "teaching_search",
     "tradeoff_table",
     "true_remaining_cost",
+    "write_sources",
 ]
