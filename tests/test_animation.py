@@ -93,7 +93,7 @@ def test_jshtml_is_reproducible():
 
 
 def test_algorithm_panels_with_honest_labels():
-    anim = sn.animate_search(GRID, algorithm=("astar", "dijkstra", "weighted_astar", "greedy",
+    anim = sn.teaching.animate_search(GRID, algorithm=("astar", "dijkstra", "weighted_astar", "greedy",
                                               "bidirectional"), weight=3, max_frames=3, hold=0)
     labels = [h.label for h in anim.histories]
     assert labels == ["A* (shortest)", "Dijkstra (shortest)",
@@ -110,7 +110,7 @@ def test_algorithm_panels_with_honest_labels():
     assert (state == animation.CLOSED_BACKWARD).sum() == bi.backward.sum() > 0
     assert state[GRID.goal] == animation.CLOSED_BACKWARD
     with pytest.raises(InvalidOptionError, match="algorithm"):
-        sn.animate_search(GRID, algorithm="bfs")
+        sn.teaching.animate_search(GRID, algorithm="bfs")
 
 
 def test_history_honours_the_diagonal_policy():

@@ -84,7 +84,7 @@ def _keywords(text, start):
                 break
         elif ch == "=" and depth == 1 and text[i + 1:i + 2] != "=" and text[i - 1] not in "=!<>":
             m = re.fullmatch(r"\s*(\w+)\s*", text[token_start:i])  # `, name=` only, not prose
-            if m:
+            if m and text[start:i].count('"') % 2 == 0:  # not inside a "string" (a title's `r = `)
                 names.append(m.group(1))
         if ch in ",(" and depth == 1:
             token_start = i + 1

@@ -290,7 +290,7 @@ def test_old_static_view_still_works_and_warns(paper):
     assert box.children[0].children[0].max == 3
 
 
-def test_building_an_explorer_keeps_the_users_pyplot_backend():
+def test_building_an_explorer_keeps_the_users_pyplot_backend(paper):
     """ipympl's first import switches pyplot's backend; the explorer puts the user's back."""
     import subprocess
     import sys

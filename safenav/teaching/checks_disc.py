@@ -177,7 +177,7 @@ def ring_disc_table(grid=None, radii_m=LAB_RADII_M, start=None, goal=None):
         e = plans["euclidean"]
         rows.append({"radius_m": r, "safe_k": k,
                      **{name: p.length if p.found else math.nan for name, p in plans.items()},
-                     "euclidean_collides": bool(e.found and collides(grid, e.path, r / grid.resolution)),
+                     "euclidean_collides": bool(e.found and collides(grid, e.path, radius_m=r)),
                      "wasted": int((rings.virtual & ~disc.blocked).sum())})
     return pd.DataFrame(rows).set_index("radius_m")
 

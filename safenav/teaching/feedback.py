@@ -179,6 +179,17 @@ def _is_user_code(filename):
                 or filename.startswith(_LIBRARIES))
 
 
+_SHARED = str(Path(_PACKAGE) / "_shared")
+
+
+def _called_by_student(caller, here):
+    """Whether ``caller`` (a frame) is the student's code, directly or through one of safenav's
+    own decorators (a deprecation wrapper in ``safenav._shared`` between the two)."""
+    if caller.f_code.co_filename.startswith(_SHARED) and caller.f_back is not None:
+        caller = caller.f_back
+    return caller is here or _is_user_code(caller.f_code.co_filename)
+
+
 def _call(fn, *args, name=None, guard=True):
     """``fn(*args)``, refusing a function that calls into safenav (the library's own answer).
 
@@ -200,7 +211,7 @@ def _call(fn, *args, name=None, guard=True):
         # or a finaliser the garbage collector happens to run there)
         if (event == "call" and len(seen) < 50 and frame.f_code.co_name != "__del__"
                 and frame.f_code.co_filename.startswith(_PACKAGE) and frame.f_back is not None
-                and (frame.f_back is here or _is_user_code(frame.f_back.f_code.co_filename))):
+                and _called_by_student(frame.f_back, here)):
             seen.append((frame.f_code.co_name, frame.f_code.co_filename))
 
     here = sys._getframe()
@@ -220,7 +231,9 @@ def _call(fn, *args, name=None, guard=True):
             sys.setprofile(previous)
     if seen:
         # name the first call that is not a lazy attribute look-up or a constructor
-        where, path = next((s for s in seen if not s[0].startswith("__")), seen[0])
+        # (a decorator's wrapper in safenav._shared is named by the function it wraps)
+        where, path = next((s for s in seen if not s[0].startswith("__")
+                            and not s[1].startswith(_SHARED)), seen[0])
         module = "safenav." + ".".join(Path(path).resolve().relative_to(_PACKAGE).with_suffix("").parts)
         raise FeedbackError(f"{name} calls safenav's own `{where}` ({module}): this exercise asks for "
                             "your implementation, in plain Python or numpy, and the library's answer "
