@@ -1,0 +1,150 @@
+"""Run a :class:`~safenav.study.config.StudyConfig` on an executor and write its tables.
+
+:func:`run_study` splits the maps into chunks, runs
+:func:`safenav.study.compute.chunk_rows` on them (in this process, a process
+pool, or any ``concurrent.futures.Executor`` such as a dask
+``client.get_executor()``) and assembles the rows in family, map order, so
+the result does not depend on where the chunks ran.  :func:`write_study`
+writes the rows and every derived table byte-reproducibly (full-precision
+floats, gzip without a timestamp).
+
+Examples
+--------
+>>> from safenav.study.config import StudyConfig, MapFamily
+>>> c = StudyConfig(families=(MapFamily("random", 24, 0.2),), maps_per_family=2, queries_per_map=1,
+...                 regimes=("open",), n_samples=4)
+>>> df = run_study(c, executor="serial")
+>>> df["map_id"].nunique(), df.attrs["key"] == c.key(df.attrs["version"])
+(2, True)
+"""
+
+import json
+import os
+from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from pathlib import Path
+
+import pandas as pd
+
+from ..errors import InvalidOptionError
+
+__all__ = ["STUDY_TABLES", "read_study", "run_study", "write_study"]
+
+#: Files written by :func:`write_study` (the rows, the metadata, then the derived tables).
+STUDY_TABLES = ("study_rows.csv.gz", "study_meta.json", "study_selection.csv", "study_outcomes.csv",
+                "study_compare.csv", "study_pareto.csv", "study_best.csv")
+
+
+def _check_executor(executor):
+    if executor is None or isinstance(executor, Executor) or hasattr(executor, "submit"):
+        return executor
+    if isinstance(executor, str) and executor == "serial":
+        return executor
+    raise InvalidOptionError(f"executor must be None, 'serial' or a concurrent.futures.Executor, got {executor!r}")
+
+
+def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=False):
+    """All rows of ``config``: one per map x regime x setting x query.
+
+    Parameters
+    ----------
+    config : StudyConfig
+    executor : concurrent.futures.Executor or "serial" or None
+        None: a process pool of ``workers`` processes when there are more than
+        two chunks and more than one worker, else this process.
+    workers : int, optional
+        Default :func:`safenav.study.run.default_workers`.
+    chunk_size : int
+        Maps per task.
+    progress : bool
+        A tqdm bar over chunks.
+
+    Returns
+    -------
+    pandas.DataFrame
+        ``attrs``: ``config`` (its dict), ``key``, ``version``, ``merged`` (settings
+        merged because they block identical cells).
+    """
+    from .. import __version__
+    from .compute import chunk_rows
+    from .config import StudyConfig
+    from .methods import settings
+    from .run import default_workers
+
+    if not isinstance(config, StudyConfig):
+        raise TypeError(f"run_study needs a StudyConfig, got {type(config).__name__}")
+    executor = _check_executor(executor)
+    workers = default_workers() if workers is None else int(workers)
+    tasks = [(f, m) for f in range(len(config.families)) for m in range(config.maps_per_family)]
+    chunks = [tuple(tasks[i:i + chunk_size]) for i in range(0, len(tasks), max(1, int(chunk_size)))]
+    from tqdm.auto import tqdm
+
+    results = {}
+    own = None
+    with tqdm(total=len(chunks), disable=not progress, unit="chunk", desc=f"study {len(tasks)} maps") as bar:
+        try:
+            if executor is None and len(chunks) > 2 and workers > 1:
+                executor = own = ProcessPoolExecutor(max_workers=workers)
+            if executor is None or isinstance(executor, str):
+                for c in chunks:
+                    results[c] = chunk_rows(config, c)
+                    bar.update(1)
+            else:
+                futures = {executor.submit(chunk_rows, config, c): c for c in chunks}
+                try:
+                    for f in as_completed(futures):
+                        results[futures[f]] = f.result()
+                        bar.update(1)
+                except BaseException:
+                    for f in futures:
+                        f.cancel()
+                    raise
+        finally:
+            if own is not None:
+                own.shutdown(cancel_futures=True)
+    df = pd.concat([pd.DataFrame(results[c]) for c in chunks], ignore_index=True)
+    for col in ("found", "corner_cutting"):
+        df[col] = df[col].astype(bool)
+    df.attrs.update(config=config.to_dict(), key=config.key(__version__), version=__version__,
+                    merged=settings(config)[1])
+    return df
+
+
+def _write_csv(frame, path):
+    tmp = path.with_name(path.name + ".tmp")
+    comp = {"method": "gzip", "mtime": 0} if path.suffix == ".gz" else None
+    frame.to_csv(tmp, index=False, compression=comp, lineterminator="\n")
+    os.replace(tmp, path)
+    return path
+
+
+def read_study(directory=None):
+    """The committed rows (``study_rows.csv.gz``) with their metadata in ``attrs``."""
+    from .._shared.paths import data_dir
+
+    d = Path(directory) if directory is not None else data_dir()
+    df = pd.read_csv(d / STUDY_TABLES[0])
+    meta = json.loads((d / STUDY_TABLES[1]).read_text())
+    df.attrs.update(meta)
+    return df
+
+
+def write_study(df, directory):
+    """Write the rows of :func:`run_study` and every derived table into ``directory``; return the paths."""
+    from . import outcomes
+
+    d = Path(directory)
+    d.mkdir(parents=True, exist_ok=True)
+    out = [_write_csv(df, d / STUDY_TABLES[0])]
+    meta = {k: df.attrs[k] for k in ("config", "key", "version", "merged")}
+    tmp = d / (STUDY_TABLES[1] + ".tmp")
+    tmp.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n")
+    os.replace(tmp, d / STUDY_TABLES[1])
+    out.append(d / STUDY_TABLES[1])
+    rows = pd.read_csv(out[0])  # derived tables from the rows as read back: fresh and committed agree
+    rows.attrs.update(meta)
+    cells = outcomes.outcome_table(rows)
+    tables = (outcomes.selection_table(rows), cells, outcomes.compare_table(rows),
+              outcomes.pareto_table(cells), outcomes.best_table(cells))
+    for name, table in zip(STUDY_TABLES[2:], tables, strict=True):
+        out.append(_write_csv(table, d / name))
+    return out
