@@ -76,6 +76,9 @@ from .maps.inflation import (
 from .maps.inflation import (
     obstacle_distance as obstacle_distance,
 )
+from .maps.inflation import (
+    obstacle_square_distance as obstacle_square_distance,
+)
 from .planning.bottleneck import (
     InflationLimit as InflationLimit,
 )
@@ -214,6 +217,7 @@ __all__ = [
     "max_safe_radius",
     "nav2_costs",
     "obstacle_distance",
+    "obstacle_square_distance",
     "paper",
     "paper_astar",
     "paper_steps",

@@ -96,6 +96,9 @@ from .inflation import (
     obstacle_distance as obstacle_distance,
 )
 from .inflation import (
+    obstacle_square_distance as obstacle_square_distance,
+)
+from .inflation import (
     radius_to_cells as radius_to_cells,
 )
 
@@ -131,6 +134,7 @@ __all__ = [
     "maps",
     "nav2_costs",
     "obstacle_distance",
+    "obstacle_square_distance",
     "radius_to_cells",
     "random_map",
     "random_queries",

@@ -44,6 +44,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.contact import CONTACT_TOL
 from .._shared.rng import as_rng
 from ..errors import InvalidOptionError, InvalidQueryError
 from ..maps.grid import require_grid
@@ -65,8 +66,8 @@ __all__ = [
     "wilson_interval",
 ]
 
-#: Contact tolerance in cells: a body gap (clearance minus radius) ``<= CONTACT_TOL`` is a collision.
-CONTACT_TOL = 1e-9
+# CONTACT_TOL (1e-9 cells; contact is a collision) lives in safenav._shared.contact, shared with
+# the maps wing's configuration-space inflation; it stays public here.
 
 
 def _real(value, name, *, positive=False):
