@@ -1,7 +1,47 @@
-"""The random-map study: one map's draw, settings and rows (maps), the sweep over many maps (run),
-paired statistics and the verdict (stats), and its figures (plots).
+"""The safety-method study: its design (config), map families (families), planners (methods), noise
+models (noise), one map's rows (compute), running and writing it (execute), its outcomes and
+comparisons (outcomes) and its figures (plots); the former random-map sweep (maps, run, stats,
+legacy_plots) is deprecated.
 """
-from . import maps, plots, run, stats, study
+from . import (
+    compute,
+    config,
+    execute,
+    families,
+    legacy_plots,
+    maps,
+    methods,
+    noise,
+    outcomes,
+    plots,
+    run,
+    stats,
+    study,
+)
+from .config import (
+    DEFAULT_CONFIG as DEFAULT_CONFIG,
+)
+from .config import (
+    MapFamily as MapFamily,
+)
+from .config import (
+    StudyConfig as StudyConfig,
+)
+from .execute import (
+    STUDY_TABLES as STUDY_TABLES,
+)
+from .execute import (
+    read_study as read_study,
+)
+from .execute import (
+    run_study as run_study,
+)
+from .execute import (
+    write_study as write_study,
+)
+from .families import (
+    building_map as building_map,
+)
 from .maps import (
     COLUMNS as COLUMNS,
 )
@@ -19,6 +59,21 @@ from .maps import (
 )
 from .maps import (
     settings as settings,
+)
+from .methods import (
+    voronoi_field as voronoi_field,
+)
+from .methods import (
+    widest_shortest_path as widest_shortest_path,
+)
+from .noise import (
+    heading_noise_deg as heading_noise_deg,
+)
+from .outcomes import (
+    compare_table as compare_table,
+)
+from .outcomes import (
+    outcome_table as outcome_table,
 )
 from .plots import (
     STUDY_FIGURES as STUDY_FIGURES,
@@ -98,19 +153,35 @@ from .stats import (
 
 __all__ = [
     "COLUMNS",
+    "DEFAULT_CONFIG",
     "DEFAULT_STUDY",
     "DEFAULT_STUDY_FILE",
     "PAIRED_METHODS",
     "ROBOT_STUDY",
     "STUDY_FIGURES",
+    "STUDY_TABLES",
     "TABLES",
     "TARGET",
+    "MapFamily",
+    "StudyConfig",
+    "building_map",
     "chunk_rows",
+    "compare_table",
+    "compute",
+    "config",
     "default_workers",
     "draw_map",
+    "execute",
+    "families",
     "figure_width",
+    "heading_noise_deg",
+    "legacy_plots",
     "map_rows",
     "maps",
+    "methods",
+    "noise",
+    "outcome_table",
+    "outcomes",
     "paired_table",
     "pcoll_column",
     "plot_collisions",
@@ -119,12 +190,14 @@ __all__ = [
     "plot_success",
     "plot_tradeoff",
     "plots",
+    "read_study",
     "reduction",
     "reproduce_tables",
     "robot_study",
     "robot_table",
     "run",
     "run_default_study",
+    "run_study",
     "sensitivity_table",
     "settings",
     "stats",
@@ -133,4 +206,7 @@ __all__ = [
     "summarize",
     "sweep",
     "verdict_sentence",
+    "voronoi_field",
+    "widest_shortest_path",
+    "write_study",
 ]

@@ -7,7 +7,10 @@ setting; the robot columns are ``p_s0_r<r>`` (0/1: the robot of radius r
 touches or hits an obstacle following the path exactly; contact is a
 collision) and ``p_<noise>_s<sigma>_r<r>`` (the share of ``n_samples`` noisy
 runs that collide, full precision).  ``length_ratio`` is against the
-classical (bare-grid, shortest) length of the same query.
+classical (bare-grid, shortest) length of the same query.  The noisy runs are
+*common random numbers* per query: every path of a query reads the same
+standard normals (its first ``n - 2`` columns), so settings that return the
+same path have the same runs, and the noise models share them too.
 
 Examples
 --------
@@ -54,6 +57,20 @@ def _p_columns(config):
     return cols
 
 
+def _common_normals(ss_mc, paths, owner, n_queries, n_samples):
+    """Standard normals for the paths, common to every path of one query: query ``q`` has one
+    ``(n_samples, longest - 2)`` draw from child ``q`` of ``ss_mc``, and each of its paths uses the
+    first ``n - 2`` columns (so settings that return the same path get the same noisy runs).
+    """
+    longest = np.zeros(n_queries, np.int64)
+    for p, q in zip(paths, owner, strict=True):
+        longest[q] = max(longest[q], len(p))
+    draws = [np.random.Generator(np.random.PCG64(c)).standard_normal((n_samples, max(int(n) - 2, 0)))
+             for c, n in zip(ss_mc.spawn(n_queries), longest, strict=True)]
+    blocks = [draws[q][:, :max(len(p) - 2, 0)].ravel() for p, q in zip(paths, owner, strict=True)]
+    return np.concatenate(blocks) if blocks else np.zeros(0)
+
+
 def map_rows(config, family_index, map_index, *, setting_list=None):
     """The rows of one map: a dict of equal-length arrays (regime, then setting, then query).
 
@@ -70,7 +87,7 @@ def map_rows(config, family_index, map_index, *, setting_list=None):
     """
     from ..maps.inflation import obstacle_distance
     from ..planning.search import Planner
-    from ..safety.montecarlo import normals_needed, path_statistics
+    from ..safety.montecarlo import path_statistics
     from ..safety.robot import CONTACT_TOL
     from .families import draw_map
     from .methods import _graph, planning_inputs, settings, widest_shortest_path
@@ -89,9 +106,9 @@ def map_rows(config, family_index, map_index, *, setting_list=None):
         g, w = planning_inputs(grid, s, config, d_euc)
         planners.append((Planner(g, weights=w, corner_cutting=s.corner_cutting), g.virtual))
     rows = {c: [] for c in _BASE}
-    paths, at = [], []
+    paths, at, owner = [], [], []
     row = 0
-    for regime in config.regimes:
+    for ri, regime in enumerate(config.regimes):
         qs = queries[regime]
         base = {}
         for s, pl in zip(sets, planners, strict=True):
@@ -114,6 +131,7 @@ def map_rows(config, family_index, map_index, *, setting_list=None):
                     found, reason = True, "found"
                     paths.append(path)
                     at.append(row)
+                    owner.append(ri * config.queries_per_map + qi)
                 if s.method == "classical":
                     base[qi] = length
                 vals = (fam.name, family_index, map_index, regime, qi, s.name, s.method, s.param, s.param2,
@@ -127,10 +145,9 @@ def map_rows(config, family_index, map_index, *, setting_list=None):
     sig = config.sigmas_cells
     radii = np.asarray(config.robot_radii_cells)
     limits = radii + CONTACT_TOL
-    rng = np.random.Generator(np.random.PCG64(ss_mc))
-    need = normals_needed([len(p) for p in paths], sigmas_cells=sig, n_radii=len(radii),
-                          n_samples=config.n_samples)
-    z = rng.standard_normal(need)
+    z = _common_normals(ss_mc, paths, owner, len(config.regimes) * config.queries_per_map, config.n_samples)
+    if not any(s > 0 for s in sig):  # path_statistics reads no normals then
+        z = z[:0]
     out = {c: np.asarray(v) for c, v in rows.items()}
     at = np.asarray(at, dtype=np.int64)
     pcols = {}

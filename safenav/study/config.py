@@ -256,6 +256,7 @@ class StudyConfig:
 #: The default study, recomputed by ``python -m safenav reproduce``.
 DEFAULT_CONFIG = StudyConfig(
     families=(MapFamily("random", 50, 0.1), MapFamily("random", 50, 0.2), MapFamily("random", 50, 0.3),
-              MapFamily("random", 100, 0.2), MapFamily("building", 60)),
-    maps_per_family=20,
+              MapFamily("random", 100, 0.1), MapFamily("random", 100, 0.2), MapFamily("random", 100, 0.3),
+              MapFamily("random", 200, 0.2), MapFamily("building", 60), MapFamily("building", 100)),
+    maps_per_family=30,
 )

@@ -27,11 +27,30 @@ import pandas as pd
 
 from ..errors import InvalidOptionError
 
-__all__ = ["STUDY_TABLES", "read_study", "run_study", "write_study"]
+__all__ = ["STUDY_TABLES", "default_workers", "read_study", "run_study", "write_study"]
 
 #: Files written by :func:`write_study` (the rows, the metadata, then the derived tables).
 STUDY_TABLES = ("study_rows.csv.gz", "study_meta.json", "study_selection.csv", "study_outcomes.csv",
                 "study_compare.csv", "study_pareto.csv", "study_best.csv")
+
+
+def default_workers():
+    """Worker processes a sweep uses by default: several when more than one core is free.
+
+    Free cores are ``len(os.sched_getaffinity(0))`` minus the 1-minute load
+    average.  More than one free: that many processes rounded (at least 2,
+    at most the cores); otherwise 1 (the sweep runs in this process).
+    """
+    try:
+        n = len(os.sched_getaffinity(0))
+    except AttributeError:  # pragma: no cover - not Linux
+        n = os.cpu_count() or 1
+    try:
+        busy = os.getloadavg()[0]
+    except OSError:  # pragma: no cover
+        busy = 0.0
+    free = n - busy
+    return min(n, max(2, round(free))) if free > 1 and n > 1 else 1
 
 
 def _check_executor(executor):
@@ -52,7 +71,7 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
         None: a process pool of ``workers`` processes when there are more than
         two chunks and more than one worker, else this process.
     workers : int, optional
-        Default :func:`safenav.study.run.default_workers`.
+        Default :func:`default_workers`.
     chunk_size : int
         Maps per task.
     progress : bool
@@ -67,8 +86,7 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
     from .. import __version__
     from .compute import chunk_rows
     from .config import StudyConfig
-    from .methods import settings
-    from .run import default_workers
+    from .methods import equivalences, settings
 
     if not isinstance(config, StudyConfig):
         raise TypeError(f"run_study needs a StudyConfig, got {type(config).__name__}")
@@ -105,7 +123,7 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
     for col in ("found", "corner_cutting"):
         df[col] = df[col].astype(bool)
     df.attrs.update(config=config.to_dict(), key=config.key(__version__), version=__version__,
-                    merged=settings(config)[1])
+                    merged=settings(config)[1], equivalent=equivalences(config))
     return df
 
 
@@ -135,7 +153,7 @@ def write_study(df, directory):
     d = Path(directory)
     d.mkdir(parents=True, exist_ok=True)
     out = [_write_csv(df, d / STUDY_TABLES[0])]
-    meta = {k: df.attrs[k] for k in ("config", "key", "version", "merged")}
+    meta = {k: df.attrs[k] for k in ("config", "key", "version", "merged", "equivalent")}
     tmp = d / (STUDY_TABLES[1] + ".tmp")
     tmp.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n")
     os.replace(tmp, d / STUDY_TABLES[1])

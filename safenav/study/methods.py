@@ -32,7 +32,7 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-__all__ = ["Setting", "planning_inputs", "settings", "voronoi_field", "widest_shortest_path"]
+__all__ = ["Setting", "equivalences", "planning_inputs", "settings", "voronoi_field", "widest_shortest_path"]
 
 _TOL = 1e-9
 
@@ -87,7 +87,8 @@ def _blocking_grid(grid, s):
 def _stencil(s, reach):
     """Blocked cells around one obstacle cell in an empty square: equal stencils block equal cells on
     every map (a zone is the union of one stencil per obstacle cell, for centre distances and for
-    distances to obstacle squares alike)."""
+    distances to obstacle squares alike).
+    """
     from ..maps.grid import Grid
 
     n = 2 * reach + 3
@@ -110,7 +111,7 @@ def settings(config):
     out += [Setting(f"rings_{k}", "rings", float(k), math.nan, math.nan, False) for k in config.rings_layers]
     out += [Setting(f"rings_cc_{k}", "rings_cc", float(k), math.nan, math.nan, True)
             for k in config.rings_cc_layers]
-    reach = int(math.ceil(max((*config.disc_radii_cells, *config.rings_layers), default=1))) + 1
+    reach = math.ceil(max((*config.disc_radii_cells, *config.rings_layers), default=1)) + 1
     seen = {_stencil(s, reach): s.name for s in out if s.method == "rings"}
     merged = {}
     for r in config.disc_radii_cells:
@@ -127,6 +128,22 @@ def settings(config):
     out += [Setting(f"voronoi_a{_g(a)}_d{_g(d)}", "voronoi", a, d, math.nan, False)
             for a in config.voronoi_alpha for d in config.voronoi_dmax_cells]
     return out, merged
+
+
+def equivalences(config):
+    """``{setting: [earlier settings blocking identical cells]}`` among the purely blocking settings
+    with the same move rule (for example the C-space of a robot of radius 1 cell and one ring).
+    """
+    sets = [s for s in settings(config)[0] if s.method in ("cspace", "rings", "rings_cc", "disc")]
+    reach = math.ceil(max([s.param + (0 if math.isnan(s.robot_cells) else s.robot_cells)
+                                for s in sets], default=1)) + 1
+    seen, out = {}, {}
+    for s in sets:
+        st = (_stencil(s, reach), s.corner_cutting)
+        if st in seen:
+            out[s.name] = list(seen[st])
+        seen.setdefault(st, []).append(s.name)
+    return out
 
 
 def voronoi_field(grid, *, alpha, dmax_cells, distance=None):

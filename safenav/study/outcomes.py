@@ -143,8 +143,9 @@ def long_outcomes(df):
 
 def _clustered(long, keys, value):
     """Per group of ``keys``: mean of ``value`` and its map-clustered variance sum (sum over maps of
-    (total - mean * count) ** 2), vectorised."""
-    pm = long.groupby(keys + ["map_id"], sort=False)[value].agg(["sum", "count"]).reset_index()
+    (total - mean * count) ** 2), vectorised.
+    """
+    pm = long.groupby([*keys, "map_id"], sort=False)[value].agg(["sum", "count"]).reset_index()
     g = pm.groupby(keys, sort=False).agg(tot=("sum", "sum"), n=("count", "sum"), maps=("map_id", "size"))
     pm = pm.merge((g["tot"] / g["n"]).rename("mean").reset_index(), on=keys)
     pm["sq"] = (pm["sum"] - pm["mean"] * pm["count"]) ** 2
@@ -191,7 +192,7 @@ def outcome_table(df):
         else:
             dp = pool.get((fams[i], regs[i]), math.nan)
             dp = per_map[i] if not math.isfinite(dp) else dp
-            ne = max(1, int(math.floor(n / dp)))
+            ne = max(1, math.floor(n / dp))
             c1, c2 = round(clopper_pearson_lower(0, ne, 0.025), 4), round(clopper_pearson_lower(0, ne, 0.025 / k), 4)
             (a, b), (a2, b2) = ((c1, 1.0), (c2, 1.0)) if th >= 1 else ((0.0, round(1 - c1, 4)), (0.0, round(1 - c2, 4)))
             method.append("clopper-pearson/pooled deff")
@@ -226,7 +227,7 @@ def compare_table(df, *, baselines=("classical", "cspace")):
     """
     long = long_outcomes(df)
     key = ["family", "regime", "radius_cells", "noise", "sigma_cells"]
-    gk = key + ["setting", "method", "param", "param2"]
+    gk = [*key, "setting", "method", "param", "param2"]
     q = ["map_id", "query_id"]
     z = 1.959963984540054
     parts = []
@@ -243,7 +244,7 @@ def compare_table(df, *, baselines=("classical", "cspace")):
         m["fail_b"] = 1 - m["safe_base"]
         m["fail_m"] = 1 - m["safe"]
         m["bad_b"] = m["fail_b"] > 0
-        pm = m.groupby(gk + ["map_id"], sort=False).agg(d=("d", "sum"), n=("d", "size"), fb=("fail_b", "sum"),
+        pm = m.groupby([*gk, "map_id"], sort=False).agg(d=("d", "sum"), n=("d", "size"), fb=("fail_b", "sum"),
                                                          fm=("fail_m", "sum"), bad=("bad_b", "sum"),
                                                          sa=("safe", "sum"), sb=("safe_base", "sum"))
         g = pm.groupby(level=list(range(len(gk))), sort=False).agg(
@@ -281,7 +282,10 @@ def compare_table(df, *, baselines=("classical", "cspace")):
             with np.errstate(divide="ignore", invalid="ignore"):
                 r = np.where(ok, 1 - bm / np.where(ok, bb, 1), np.nan)
             valid = ok.mean(axis=0) >= 0.99  # resamples without a baseline failure are not dropped silently
-            qs = np.nanquantile(r, [0.025, 0.975], axis=0) if k > 1 else np.full((2, rows.size), np.nan)
+            qs = np.full((2, rows.size), np.nan)
+            fine = np.isfinite(r).any(axis=0)
+            if k > 1 and fine.any():
+                qs[:, fine] = np.nanquantile(r[:, fine], [0.025, 0.975], axis=0)
             lo_r[rows] = np.where(valid, qs[0], np.nan)
             hi_r[rows] = np.where(valid, qs[1], np.nan)
         t["reduction_lo"], t["reduction_hi"] = lo_r, hi_r
@@ -300,8 +304,9 @@ def compare_table(df, *, baselines=("classical", "cspace")):
 def pareto_table(cells):
     """Per family x regime x r x noise x sigma, every setting with its length price and whether it is on
     the Pareto front of safe arrival (higher is better) against price (``length_ratio_mean - 1``,
-    lower is better); baselines included."""
-    t = cells[_KEYS + ["safe_arrival", "lo", "hi", "closed", "length_ratio_mean", "length_ratio_p90"]].copy()
+    lower is better); baselines included.
+    """
+    t = cells[[*_KEYS, "safe_arrival", "lo", "hi", "closed", "length_ratio_mean", "length_ratio_p90"]].copy()
     t["price"] = t["length_ratio_mean"] - 1
     t["safe_per_length"] = t["safe_arrival"] / t["length_ratio_mean"]
     front = np.zeros(len(t), bool)
@@ -317,13 +322,14 @@ def pareto_table(cells):
 
 def best_table(cells):
     """Per method and family x regime x r x noise x sigma: the parameter with the highest safe arrival
-    (ties: the lower length price), its outcomes and interval."""
+    (ties: the lower length price), its outcomes and interval.
+    """
     t = cells.copy()
     t = t.sort_values(["safe_arrival", "length_ratio_mean"], ascending=[False, True], kind="stable")
     key = ["family", "regime", "radius_cells", "noise", "sigma_cells", "method"]
     best = t.groupby(key, sort=False).head(1)
-    cols = key + ["setting", "param", "param2", "safe_arrival", "lo", "hi", "closed", "collision_given_found",
-                  "length_ratio_mean", "length_ratio_p90", "body_gap_median"]
+    cols = [*key, "setting", "param", "param2", "safe_arrival", "lo", "hi", "closed", "collision_given_found",
+            "length_ratio_mean", "length_ratio_p90", "body_gap_median"]
     return best[cols].sort_values(key, kind="stable").reset_index(drop=True)
 
 

@@ -73,6 +73,7 @@ import pandas as pd
 
 from .. import __version__
 from ..errors import InvalidOptionError
+from .execute import default_workers
 from .maps import COLUMNS, chunk_rows, pcoll_column
 
 __all__ = [
@@ -102,9 +103,10 @@ DEFAULT_STUDY = dict(
 )
 #: The cached result of the default study, in ``safenav._shared.paths.data_dir()``.
 DEFAULT_STUDY_FILE = "study_default.csv.gz"
-#: Every committed study table, as written by :func:`reproduce_tables`.
-TABLES = ("study_default.csv.gz", "study_default_meta.csv", "study_summary.csv",
-          "study_paired.csv", "study_sensitivity.csv", "study_robots.csv")
+#: Every committed study table, as written by :func:`reproduce_tables`
+#: (:data:`safenav.study.execute.STUDY_TABLES`).
+TABLES = ("study_rows.csv.gz", "study_meta.json", "study_selection.csv", "study_outcomes.csv",
+          "study_compare.csv", "study_pareto.csv", "study_best.csv")
 _CACHE_FORMAT = 2
 _OLD = {"radii": "radii_cells", "robot_radii": "robot_radii_cells", "sigma": "sigmas_cells",
         "soft_inscribed": "soft_inscribed_cells"}
@@ -181,25 +183,6 @@ def _load_chunk(path):
         return None
 
 
-def default_workers():
-    """Worker processes a sweep uses by default: several when more than one core is free.
-
-    Free cores are ``len(os.sched_getaffinity(0))`` minus the 1-minute load
-    average.  More than one free: that many processes rounded (at least 2,
-    at most the cores); otherwise 1 (the sweep runs in this process).
-    """
-    try:
-        n = len(os.sched_getaffinity(0))
-    except AttributeError:  # pragma: no cover - not Linux
-        n = os.cpu_count() or 1
-    try:
-        busy = os.getloadavg()[0]
-    except OSError:  # pragma: no cover
-        busy = 0.0
-    free = n - busy
-    return min(n, max(2, round(free))) if free > 1 and n > 1 else 1
-
-
 # ------------------------------------------------------------- sweep
 def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers=range(6),
           cc_layers=DEFAULT_STUDY["cc_layers"], radii_cells=DEFAULT_STUDY["radii_cells"],
@@ -267,6 +250,10 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
         Rows are in map, setting, query order, whatever the executor; only
         ``time_s`` varies between runs.
     """
+    from .._shared.deprecation import warn_moved
+
+    warn_moved("safenav.sweep (and run_default_study, robot_study, which call it)",
+               "safenav.study.run_study(safenav.study.StudyConfig(...))", removal="0.4.0")
     if old:
         name = next(iter(old))
         hint = _OLD.get(name)
@@ -474,20 +461,21 @@ def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=RO
 
 
 def reproduce_tables(*, progress=True, directory=None, executor=None, workers=None):
-    """Recompute every committed study table in ``data/``, deterministically.
+    """Recompute every committed study table in ``data/`` from scratch, deterministically.
 
-    Runs the default study from scratch (no cache), then writes its summary,
-    the paired comparison, the sensitivity sweep and the robot study (see
-    :data:`TABLES`).  Two runs write identical bytes.
+    Runs :data:`safenav.study.config.DEFAULT_CONFIG` with
+    :func:`safenav.study.execute.run_study` and writes the rows and the derived
+    tables with :func:`safenav.study.execute.write_study` (see :data:`TABLES`).
+    Two runs write identical bytes, whatever the executor.
 
     Parameters
     ----------
     progress : bool
-        Show progress bars.
+        Show a progress bar.
     directory : path-like, optional
         Default ``safenav._shared.paths.data_dir()``.
     executor, workers
-        As for :func:`sweep`.
+        As for :func:`safenav.study.execute.run_study`.
 
     Returns
     -------
@@ -495,16 +483,9 @@ def reproduce_tables(*, progress=True, directory=None, executor=None, workers=No
         The files written, in the order of :data:`TABLES`.
     """
     from .._shared.paths import data_dir
-    from . import stats as study_stats
+    from .config import DEFAULT_CONFIG
+    from .execute import run_study, write_study
 
     d = Path(directory) if directory is not None else data_dir()
-    d.mkdir(parents=True, exist_ok=True)
-    df = run_default_study(force=True, executor=executor, workers=workers, progress=progress,
-                           path=d / DEFAULT_STUDY_FILE)
-    out = [d / TABLES[0], d / TABLES[1]]
-    out.append(_write_table(study_stats.summarize(df), d / "study_summary.csv"))
-    out.append(_write_table(study_stats.paired_table(df), d / "study_paired.csv"))
-    out.append(_write_table(study_stats.sensitivity_table(df), d / "study_sensitivity.csv"))
-    _, robots = robot_study(executor=executor, workers=workers, progress=progress)
-    out.append(_write_table(robots, d / "study_robots.csv"))
-    return out
+    df = run_study(DEFAULT_CONFIG, executor=executor, workers=workers, progress=progress)
+    return write_study(df, d)

@@ -33,7 +33,7 @@ import numpy as np
 import pandas as pd
 
 from ..safety.robot import wilson_interval
-from .run import pcoll_column
+from .maps import pcoll_column
 
 __all__ = [
     "PAIRED_METHODS",
