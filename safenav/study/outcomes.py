@@ -23,7 +23,11 @@ Comparisons (:func:`compare_table`)
     baseline, with a map-clustered (cluster-robust) standard error and
     Holm-adjusted p-values over all comparisons of the table; and the
     reduction of mission failure ``1 - fail / fail_baseline`` with a
-    map-clustered bootstrap interval.  A comparison whose baseline fails on fewer
+    map-clustered bootstrap interval (given only when at least 99% of the
+    resamples have a baseline failure; when the setting has no failure at all,
+    the percentile interval would be [1, 1], so the exact bound ``1 - U / f_b``
+    is given instead, ``U = 1 - 0.025 ** (1 / maps)`` counting each map as one
+    trial and ``f_b`` the baseline's failure rate).  A comparison whose baseline fails on fewer
     than :data:`MIN_BASELINE_FAILURES` queries reads "too few failures to judge".
 
 Examples
@@ -288,7 +292,17 @@ def compare_table(df, *, baselines=("classical", "cspace")):
                 qs[:, fine] = np.nanquantile(r[:, fine], [0.025, 0.975], axis=0)
             lo_r[rows] = np.where(valid, qs[0], np.nan)
             hi_r[rows] = np.where(valid, qs[1], np.nan)
+        # a setting with no failure in the cell: the percentile bootstrap degenerates to [1, 1]; use the
+        # exact bound instead, each map one trial (the worst design effect), against the baseline's rate
+        none = (g["fm"] == 0).to_numpy() & (g["fb"] > 0).to_numpy()
+        upper = 1 - 0.025 ** (1 / g["maps"].to_numpy(float))
+        rate_b = (g["fb"] / g["n"]).to_numpy()
+        with np.errstate(divide="ignore", invalid="ignore"):
+            lo_r = np.where(none, 1 - upper / rate_b, lo_r)
+        hi_r = np.where(none, 1.0, hi_r)
         t["reduction_lo"], t["reduction_hi"] = lo_r, hi_r
+        t["reduction_interval"] = np.where(none, "exact: no failure, each map one trial",
+                                           np.where(np.isnan(lo_r), "none", "map bootstrap"))
         parts.append(t.reset_index())
     if not parts:
         return pd.DataFrame()

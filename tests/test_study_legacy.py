@@ -1,4 +1,5 @@
-"""The study: sweep invariants, executors, caching/resume, summary, plots."""
+"""The former random-map sweep (deprecated until 0.4.0): invariants, executors, caching/resume, summary,
+plots.  The study itself is tested in test_study_design.py."""
 
 import math
 from concurrent.futures import ThreadPoolExecutor
@@ -10,6 +11,8 @@ import pytest
 import safenav as sn
 from safenav import study
 from safenav.study.run import summarize, sweep
+
+pytestmark = pytest.mark.filterwarnings("ignore:safenav.sweep:FutureWarning")
 
 SMALL = dict(shape=(24, 24), density=0.2, layers=(0, 1, 2), cc_layers=(0, 1), radii_cells=(1.5,),
              soft=(1.0,), robot_radii_cells=(0.5, 1.0), sigmas_cells=(0.0, 0.2, 0.5), n_samples=16,
@@ -255,27 +258,6 @@ def test_run_default_study_writes_and_reloads(tmp_path, monkeypatch):
     assert path.read_bytes() == data  # recomputed: identical bytes
 
 
-def test_committed_table_equals_what_the_code_computes():
-    """The first maps of data/study_default.csv.gz, recomputed now, give the same rows."""
-    from safenav._shared.paths import data_dir
-
-    committed = pd.read_csv(data_dir() / study.DEFAULT_STUDY_FILE, nrows=3 * 5 * 26)
-    p = study.DEFAULT_STUDY
-    kw = {k: v for k, v in p.items() if k not in ("n_maps", "queries_per_map")}
-    fresh = sweep(3, p["queries_per_map"], executor="serial", progress=False, **kw)
-    fresh = fresh.drop(columns="time_s")
-    floats = fresh.select_dtypes("float").columns
-    fresh[floats] = fresh[floats].round(4)
-    committed = committed[committed["map_id"] < 3].reset_index(drop=True)
-    assert len(committed) == len(fresh)
-    for col in fresh.columns:
-        a, b = fresh[col].to_numpy(), committed[col].to_numpy()
-        if a.dtype.kind == "f":
-            assert np.allclose(a, b.astype(float), atol=1e-12, equal_nan=True), col
-        else:
-            assert (a.astype(str) == b.astype(str)).all(), col
-
-
 def test_plots_return_figures(serial):
     from safenav.study import plots as study_plots
     from safenav.study import stats as study_stats
@@ -297,26 +279,6 @@ def test_plots_return_figures(serial):
     assert math.isfinite(t["length_ratio_median"].iloc[0])
 
 
-def test_study_figures_from_the_committed_tables():
-    import matplotlib as mpl
-
-    from safenav.study import plots as study_plots
-
-    assert set(study_plots.STUDY_FIGURES) == {"study_tradeoff", "study_success", "study_collisions",
-                                              "study_sensitivity", "study_robots"}
-    before = mpl.rcParams["font.size"]
-    for stem, fn in study_plots.STUDY_FIGURES.items():
-        fig = fn()
-        assert fig.get_figwidth() == pytest.approx(3.5), stem
-        assert fn(width="double", style=None).get_figwidth() == pytest.approx(7.16)
-        assert fn(width=5).get_figwidth() == pytest.approx(5.0)
-    assert mpl.rcParams["font.size"] == before  # the house style never leaks
-    with pytest.raises(sn.InvalidOptionError):
-        study_plots.STUDY_FIGURES["study_success"](width="triple")
-    with pytest.raises(sn.InvalidOptionError):
-        study_plots.STUDY_FIGURES["study_success"](style="ggplot")
-
-
 def test_without_monte_carlo():
     df = sweep(2, 2, executor="serial", **{**SMALL, "sigmas_cells": (0.0,)})
     assert [c for c in df.columns if c.startswith("pcoll")] == ["pcoll_s0_r0.5", "pcoll_s0_r1"]
@@ -334,3 +296,8 @@ def test_default_workers_follow_the_free_cores(monkeypatch):
     monkeypatch.setattr(os, "sched_getaffinity", lambda pid: set(range(8)), raising=False)
     monkeypatch.setattr(os, "getloadavg", lambda: (2.4, 0, 0))
     assert study.default_workers() == 6
+
+
+def test_sweep_is_deprecated():
+    with pytest.warns(FutureWarning, match=r"safenav.sweep .*removed in safenav 0.4.0; use safenav.study.run_study"):
+        sweep(1, 1, executor="serial", **{**SMALL, "sigmas_cells": (0.0,)})
