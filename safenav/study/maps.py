@@ -10,7 +10,10 @@ executor or the chunking.
 Examples
 --------
 >>> from safenav import study
->>> p = study.sweep(1, 1, layers=(0,), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
+>>> import warnings
+>>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+...     warnings.simplefilter("ignore", FutureWarning)
+...     p = study.sweep(1, 1, layers=(0,), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
 ...                 executor="serial", progress=False).attrs["params"]
 >>> rows = map_rows(p, 0)
 >>> rows["method"].tolist(), bool(rows["found"][0])

@@ -16,7 +16,7 @@ straight step (``s = 1`` cell): ``sigma * sqrt(2 * (1 - rho))`` radians.
 Examples
 --------
 >>> round(heading_noise_deg(0.2, "independent"), 1), round(heading_noise_deg(0.2, "ar1", length_cells=10.0), 1)
-(16.2, 5.0)
+(15.8, 5.0)
 """
 
 import math

@@ -92,8 +92,8 @@ def design_effect(y, clusters):
     Perfectly clustered 0/1 data (every map all 0 or all 1) has the cluster size as design effect:
 
     >>> y = np.repeat([0.0, 1.0] * 10, 5)
-    >>> round(design_effect(y, np.repeat(np.arange(20), 5)), 2)
-    4.75
+    >>> round(design_effect(y, np.repeat(np.arange(20), 5)), 2)   # 5 * 20 / 19
+    5.26
     """
     y = np.asarray(y, float)
     _, inv = np.unique(clusters, return_inverse=True)
@@ -105,7 +105,7 @@ def design_effect(y, clusters):
     cnt = np.bincount(inv).astype(float)
     m = tot.size
     v_map = m / max(m - 1, 1) * float(((tot - theta * cnt) ** 2).sum()) / n ** 2
-    return max(1.0, v_map / (theta * (1 - theta) / n))
+    return float(max(1.0, v_map / (theta * (1 - theta) / n)))
 
 
 def _p_columns(df):

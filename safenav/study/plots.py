@@ -75,6 +75,13 @@ def _ax(ax, w=3.5, h=2.6, **kw):
     return new_figure(w, h, **kw)
 
 
+def _legend_below(fig, ax, ncol):
+    """The legend of ``ax`` under the figure's panels (outside them: no mark is covered)."""
+    handles, labels = ax.get_legend_handles_labels()
+    fig.legend(handles, labels, loc="outside lower center", ncol=ncol, fontsize=_FS, frameon=False,
+               handlelength=2.6, columnspacing=1.0)
+
+
 def _letter(ax, letter):
     ax.text(-0.02, 1.02, f"({letter})", transform=ax.transAxes, fontsize=_FS + 1, fontweight="bold",
             ha="right", va="bottom")
@@ -150,8 +157,9 @@ def plot_families(outcomes, settings, *, ax=None, legend=True):
         err = np.maximum(np.vstack([y - g["lo"], g["hi"] - y]), 0)
         ax.errorbar(x - 0.4 + width * (i + 0.5), y, yerr=err, color=colour, marker=marker, ls="none", ms=4.5,
                     mec="black", mew=0.4, capsize=1.5, elinewidth=0.7, label=f"{label} ({s})")
-    ax.set_xticks(x, [f.replace("random-", "rand ").replace("building-", "bldg ").replace("-", " d")
-                      for f in fams], rotation=30, ha="right")
+    ax.set_xticks(x, [f.replace("random-", "").replace("building-", "bldg ").replace("-", "/")
+                      for f in fams], rotation=45, ha="right")
+    ax.set_xlabel("map family: size (cells) / density, or building (size)" if legend else "")
     ax.set_ylabel("safe arrival")
     ax.set_ylim(-0.02, 1.02)
     _ticks(ax)
@@ -192,13 +200,14 @@ def _fig_pareto(w):
     from ..plotting import new_figure
 
     t = _table("study_pareto.csv")
-    fig, axes = new_figure(w, 5.4, nrows=2, sharex=True)
+    fig, axes = new_figure(w, 6.4, nrows=2, sharex=True)
     for ax, r, letter in zip(axes, (0.5, 1.0), "ab", strict=True):
-        plot_pareto(_pick(t, radius_cells=r, **FIGURE_CONDITIONS), ax=ax, legend=(letter == "b"))
-        ax.set_title(f"robot radius {r:g} cells, sigma {FIGURE_CONDITIONS['sigma_cells']:g} cells",
-                     fontsize=_FS)
+        plot_pareto(_pick(t, radius_cells=r, **FIGURE_CONDITIONS), ax=ax, legend=False)
+        ax.set_title(f"robot radius {r:g} cell{'s' if r != 1 else ''}, "
+                     f"sigma {FIGURE_CONDITIONS['sigma_cells']:g} cells", fontsize=_FS)
         _letter(ax, letter)
     axes[0].set_xlabel("")
+    _legend_below(fig, axes[1], 2)
     return fig
 
 
@@ -209,16 +218,17 @@ def _fig_noise(w):
 
     t = _table("study_outcomes.csv")
     best = _table("study_best.csv")
-    fig, axes = new_figure(w, 5.6, nrows=2, sharex=True)
+    fig, axes = new_figure(w, 6.8, nrows=2, sharex=True)
     base = dict(family=FIGURE_CONDITIONS["family"], regime=FIGURE_CONDITIONS["regime"], radius_cells=0.5)
     sets = figure_settings(best, radius_cells=0.5)
     geom = _pick(t, noise="geometry", **base)
     for ax, noise, letter in zip(axes, ("independent", "ar1"), "ab", strict=True):
-        plot_noise(pd.concat([geom, _pick(t, noise=noise, **base)]), sets, ax=ax, legend=(letter == "a"))
-        name = "independent" if noise == "independent" else "AR(1), 10-cell correlation length,"
-        ax.set_title(f"{name} noise, r = 0.5 cells", fontsize=_FS)
+        plot_noise(pd.concat([geom, _pick(t, noise=noise, **base)]), sets, ax=ax, legend=False)
+        name = "independent noise" if noise == "independent" else "AR(1) noise, correlation length 10 cells"
+        ax.set_title(f"{name}, r = 0.5 cells", fontsize=_FS)
         _letter(ax, letter)
     axes[0].set_xlabel("")
+    _legend_below(fig, axes[1], 1)
     return fig
 
 
@@ -227,13 +237,14 @@ def _fig_families(w):
 
     t = _table("study_outcomes.csv")
     best = _table("study_best.csv")
-    fig, axes = new_figure(w, 5.8, nrows=2, sharex=True)
+    fig, axes = new_figure(w, 6.8, nrows=2, sharex=True)
     sets = figure_settings(best, radius_cells=0.5)[:6]
     for ax, regime, letter in zip(axes, ("open", "anywhere"), "ab", strict=True):
         plot_families(_pick(t, regime=regime, radius_cells=0.5, noise="independent", sigma_cells=0.2), sets,
-                      ax=ax, legend=(letter == "b"))
-        ax.set_title(f"endpoints: {regime}, r = 0.5 cells, sigma = 0.2 cells", fontsize=_FS)
+                      ax=ax, legend=False)
+        ax.set_title(f"endpoints {regime}, r = 0.5 cells, sigma = 0.2 cells", fontsize=_FS)
         _letter(ax, letter)
+    _legend_below(fig, axes[1], 1)
     return fig
 
 

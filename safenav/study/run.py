@@ -54,7 +54,10 @@ table and the verdict) are in :mod:`safenav.study.stats`;
 Examples
 --------
 >>> import safenav as sn
->>> df = sn.sweep(2, 2, layers=(0, 1), radii_cells=(), soft=(), cc_layers=(), tie_breaks=False,
+>>> import warnings
+>>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+...     warnings.simplefilter("ignore", FutureWarning)
+...     df = sn.sweep(2, 2, layers=(0, 1), radii_cells=(), soft=(), cc_layers=(), tie_breaks=False,
 ...               progress=False, executor="serial")
 >>> sorted(df["method"].unique()), len(df)
 (['classical', 'rings_1'], 8)

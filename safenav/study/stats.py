@@ -20,7 +20,10 @@ Examples
 --------
 >>> import safenav as sn
 >>> from safenav.study import stats as study_stats
->>> df = sn.sweep(4, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), n_samples=8,
+>>> import warnings
+>>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+...     warnings.simplefilter("ignore", FutureWarning)
+...     df = sn.sweep(4, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), n_samples=8,
 ...               robot_radii_cells=(0.5,), sigmas_cells=(0.0, 0.2), progress=False, executor="serial")
 >>> t = study_stats.sensitivity_table(df, n_boot=50)
 >>> set(t["verdict"]) <= {"fails", "holds", "no collisions to reduce", "undecided"}, len(t)
@@ -111,7 +114,10 @@ def summarize(df, *, sigma_cells=0.2):
     Examples
     --------
     >>> import safenav as sn
-    >>> df = sn.sweep(3, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
+    >>> import warnings
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sn.sweep(3, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
     ...               robot_radii_cells=(0.75,), sigmas_cells=(0, 0.2), n_samples=8,
     ...               progress=False, executor="serial")
     >>> t = summarize(df)
