@@ -1,5 +1,6 @@
 """The safety-method study: configuration, methods, noise, statistics on known cases, reproducibility."""
 
+import itertools
 import math
 
 import numpy as np
@@ -77,7 +78,7 @@ def test_widest_shortest_path_is_shortest_and_widest():
         plan = sn.astar(grid, s, t)
         assert length == pytest.approx(plan.length, abs=1e-9)
         assert sn.path_length(path) == pytest.approx(length, abs=1e-9)
-        assert all(max(abs(a - c), abs(b - e)) == 1 for (a, b), (c, e) in zip(path[:-1], path[1:], strict=True))
+        assert all(max(abs(a - c), abs(b - e)) == 1 for (a, b), (c, e) in itertools.pairwise(path))
         assert worst >= d[tuple(plan.path.T)].min() - 1e-12
         best = -1.0
         for c in sorted(set(np.round(d[~grid.occupied], 9))):
@@ -228,6 +229,6 @@ def test_study_figures_from_the_committed_tables():
         assert min(sizes) >= 7, stem
         letters = [t.get_text() for t in fig.findobj(mpl.text.Text) if t.get_text() in ("(a)", "(b)")]
         assert sorted(letters) == ["(a)", "(b)"], stem
-        legends = [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
-        assert legends, stem
+        legends = fig.legends + [ax.get_legend() for ax in fig.axes if ax.get_legend() is not None]
+        assert legends and all(len(lg.get_texts()) >= 6 for lg in legends), stem
         plt.close(fig)
