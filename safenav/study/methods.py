@@ -10,7 +10,7 @@ Safety methods
     ``rings`` / ``rings_cc`` -- the paper's k Chebyshev rings, safe corner rule / the
     paper's literal corner cutting; ``disc`` -- Euclidean discs (centre distance);
     ``nav2`` -- Nav2's inflation cost (lethal inside the inscribed radius = robot
-    radius, ``253 * exp(-csf * (d - r))`` outside, :func:`safenav.soft_costmap`);
+    radius, ``floor(252 * exp(-csf * (d - r)))`` outside, :func:`safenav.soft_costmap`);
     ``inverse`` -- weight ``1 + alpha / d``; ``voronoi`` -- the Voronoi field of
     Dolgov, Thrun, Montemerlo and Diebel (2010), :func:`voronoi_field`.
 
