@@ -547,9 +547,8 @@ def test_greyscale_lightness_of_overlapping_marks(tmp_path):
 
 
 # ------------------------------------------------------------ every figure
-#: Study figures that fail a print test today (task C1 rewrites them), per test.
-STUDY_XFAIL = {"greyscale": {"study_collisions", "study_robots"},
-               "text": {"study_tradeoff", "study_collisions", "study_robots", "study_sensitivity"}}
+#: Study figures that fail a print test today, per test (none since the study's round two).
+STUDY_XFAIL = {"greyscale": set(), "text": set()}
 
 
 def _every_figure(test):
@@ -721,10 +720,10 @@ def test_write_all_checks_outputs_before_any_work(tmp_path, monkeypatch):
 
 
 def test_write_all_only_and_a_style(tmp_path):
-    files = figures.write_all(tmp_path, only="fig2,study_success", formats="png",
+    files = figures.write_all(tmp_path, only="fig2,study_pareto", formats="png",
                               style="ggplot", dpi=50)
     assert [p.name for p in files] == ["fig2_virtual_obstacles.png", "fig2_virtual_obstacles.csv",
-                                       "study_success.png"]
+                                       "study_pareto.png"]
 
 
 def test_cli_figures_only_and_style(tmp_path, capsys):

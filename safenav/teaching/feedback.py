@@ -184,7 +184,8 @@ _SHARED = str(Path(_PACKAGE) / "_shared")
 
 def _called_by_student(caller, here):
     """Whether ``caller`` (a frame) is the student's code, directly or through one of safenav's
-    own decorators (a deprecation wrapper in ``safenav._shared`` between the two)."""
+    own decorators (a deprecation wrapper in ``safenav._shared`` between the two).
+    """
     if caller.f_code.co_filename.startswith(_SHARED) and caller.f_back is not None:
         caller = caller.f_back
     return caller is here or _is_user_code(caller.f_code.co_filename)
