@@ -61,7 +61,7 @@ from bench_planners import cpu_model, length_under_our_rules, spread, versions
 
 import safenav as sn
 
-PAPER = ROOT / "data" / "paper_env.txt"
+PAPER = ROOT / "safenav" / "paper" / "data" / "paper_env.txt"
 BIG = "random/random512-10-0.map"
 
 
@@ -124,7 +124,7 @@ def part_startup(args):
     with tempfile.TemporaryDirectory() as tmp:
         process_seconds(cli, _env(tmp))
         warm = [process_seconds(cli, _env(tmp)) for _ in range(n_warm)]
-    rows.append(("`python -m safenav plan data/paper_env.txt --no-figure` (to its end)",
+    rows.append(("`python -m safenav plan safenav/paper/data/paper_env.txt --no-figure` (to its end)",
                  "paper 50x50", cold, warm))
     with tempfile.TemporaryDirectory() as tmp:
         floor = [child_seconds("import numpy, time; print(time.time())", _env(tmp))

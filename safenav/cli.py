@@ -10,7 +10,7 @@ Examples
 --------
 ::
 
-    safenav plan data/paper_env.txt --layers 2 --out k2.png
+    safenav plan safenav/paper/data/paper_env.txt --layers 2 --out k2.png
     safenav plan 8room_000.map --scenario 8room_000.map.scen --row 100 --layers 0
     safenav plan office.yaml --radius-m 0.3 --start 12,40 --goal 80,7 --path-out path.csv
     safenav plan office.yaml --robot-radius-m 0.2 --start-m -1.5,0.4 --goal-m 2.0,-0.3
@@ -22,7 +22,6 @@ import argparse
 import csv
 import json
 import math
-import os
 import re
 import sys
 from pathlib import Path
@@ -141,8 +140,8 @@ def _figures_description():
     if hasattr(figures, "study_figures"):
         study = ", the study's figures (safenav.figures.study_figures)"
     return (f"Write what safenav.figures.write_all makes: {paper}{study}; by default as PDF "
-            "and PNG in figures/ of the checkout, with the tables behind them (CSV) in data/ (both "
-            "in DIR when --out is given).")
+            "and PNG, with the tables behind them (CSV), into figures/ in the current folder (into "
+            "DIR with --out DIR). Only 'safenav reproduce' rewrites the checkout.")
 
 
 def build_parser():
@@ -219,10 +218,12 @@ def build_parser():
     f.add_argument("--format", dest="formats", type=_formats, metavar="pdf,svg,png",
                    help="file formats (default pdf,png)")
     f.add_argument("--dpi", type=_positive_int, metavar="N", help="raster resolution (default 300)")
-    f.add_argument("--out", type=Path, metavar="DIR", help="folder (default figures/)")
+    f.add_argument("--out", type=Path, metavar="DIR",
+                   help="folder to write into (default figures/ in the current folder; created if "
+                   "only its last part is missing)")
     f.add_argument("--only", metavar="NAME[,NAME]",
                    help="write only these figures: fig1 ... fig9, or file stems (fig6_one_ring_safe, "
-                   "study_success, ...)")
+                   "study_pareto, ...)")
     f.add_argument("--style", metavar="STYLE",
                    help="safenav (default, the house style), a matplotlib style name (ggplot, ...) "
                    "or a .mplstyle file")
@@ -231,7 +232,9 @@ def build_parser():
                        description="Recompute the study's tables (where safenav.study provides "
                        "reproduce_tables), execute notebooks/NN_*.ipynb and then notebooks/labs/NN_*.ipynb "
                        "in order in place, then "
-                       "write every figure and table (as 'safenav figures').")
+                       "write every figure and table (as 'safenav figures') into the checkout's "
+                       "figures/ and data/. The one command that rewrites the source checkout; it "
+                       "refuses to run outside one.")
     r.add_argument("--timeout", type=_positive, default=600, metavar="S",
                    help="seconds allowed per notebook cell (default 600)")
     r.add_argument("--no-study", action="store_true",
@@ -278,7 +281,7 @@ def cli_words(message):
     return message
 
 
-def write_figures(directory=None, **options):
+def write_figures(directory, **options):
     """``safenav.figures.write_all(directory, **options)``, options left at ``None`` not passed."""
     from safenav.figures import write_all
 
@@ -312,16 +315,17 @@ def _check_plan_args(a):
         raise CommandLineError(f"map {a.map}: file not found")
     if a.no_figure and a.out is not None:
         raise CommandLineError("give --out or --no-figure, not both")
+    from safenav._shared.output import check_output_path
+
     if a.out is not None and a.out.suffix and a.out.suffix.lower() not in FIGURE_SUFFIXES:
         raise CommandLineError(f"--out {a.out}: unknown figure format {a.out.suffix!r}; expected "
                                f"{', '.join(FIGURE_SUFFIXES)} or no suffix (both .pdf and .png)")
     if a.path_out is not None and a.path_out.suffix.lower() not in PATH_SUFFIXES:
         raise CommandLineError(f"--path-out {a.path_out}: expected a {' or '.join(PATH_SUFFIXES)} file")
-    for flag, target in (("--out", a.out), ("--path-out", a.path_out)):
-        if target is not None and not target.parent.is_dir():
-            raise CommandLineError(f"{flag} {target}: folder {target.parent} does not exist")
-        if target is not None and not os.access(target.parent, os.W_OK):
-            raise CommandLineError(f"{flag} {target}: folder {target.parent} is not writable")
+    if a.out is not None:
+        check_output_path(a.out, suffixes=FIGURE_SUFFIXES, allow_no_suffix=True, what="--out")
+    if a.path_out is not None:
+        check_output_path(a.path_out, suffixes=PATH_SUFFIXES, what="--path-out")
 
 
 def _scenario_query(a, grid):
@@ -551,10 +555,10 @@ def _draw(a, inflated, plan):
 
 # ------------------------------------------------------ figures, reproduce
 def _figures(a, say):
-    if a.out is not None and a.out.exists() and not a.out.is_dir():
-        raise CommandLineError(f"--out {a.out}: not a folder")
-    files = write_figures(a.out, width=a.width, formats=a.formats, dpi=a.dpi, only=a.only,
-                          style=a.style)
+    from safenav._shared.output import check_output_path
+
+    out = check_output_path(a.out if a.out is not None else Path("figures"), folder=True, what="--out")
+    files = write_figures(out, width=a.width, formats=a.formats, dpi=a.dpi, only=a.only, style=a.style)
     for path in files:
         say(f"wrote {path}")
     return 0

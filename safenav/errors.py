@@ -127,6 +127,10 @@ def check_choice(value, options, name):
     Traceback (most recent call last):
     ...
     safenav.errors.InvalidOptionError: heuristic must be one of ('euclidean', 'octile'), got 'l2'
+    >>> check_choice(2, ("euclidean", "octile"), "heuristic")
+    Traceback (most recent call last):
+    ...
+    TypeError: heuristic must be a str, one of ('euclidean', 'octile'), got int 2
     """
     if isinstance(value, str) and value in options:
         return value
@@ -135,4 +139,7 @@ def check_choice(value, options, name):
     shown = repr(value)
     if len(shown) > 60:
         shown = shown[:57] + "..."
+    if (options and all(isinstance(o, str) for o in options) and not isinstance(value, str)
+            and value is not None):
+        raise TypeError(f"{name} must be a str, one of {tuple(options)}, got {type(value).__name__} {shown}")
     raise InvalidOptionError(f"{name} must be one of {tuple(options)}, got {shown}")

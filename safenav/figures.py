@@ -477,7 +477,7 @@ def select(only=None):
     return {k: v for k, v in every.items() if k in wanted}
 
 
-def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300,
+def write_all(directory=None, *, tables=None, width="single", formats=("pdf", "png"), dpi=300,
               style="safenav", only=None):
     """Write every figure (paper and study) and the paper's tables, reproducibly.
 
@@ -487,10 +487,14 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
 
     Parameters
     ----------
-    directory : path, optional
-        Where the figures go; default ``figures/`` of the checkout (the
-        only place the package writes there).  The CSV tables go to
-        ``data/`` of the checkout, or to ``directory`` when it is given.
+    directory : path
+        The folder the figures go to (required: nothing is written anywhere
+        by default).  It is created when only its last part is missing;
+        checked before any work (:func:`safenav._shared.output.check_output_path`).
+    tables : path, optional
+        The folder of the CSV tables; default ``directory``.
+        (:func:`safenav.reproduce.reproduce` passes the checkout's
+        ``figures/`` and ``data/``.)
     width : {"single", "double"} or float
         Figure width: one column (3.5 in), two columns (7.16 in) or inches.
         No figure is taller than :data:`PAGE_HEIGHT` at double width.
@@ -522,26 +526,25 @@ def write_all(directory=None, *, width="single", formats=("pdf", "png"), dpi=300
     >>> files[0].name, files[-1].name
     ('fig1_classical_astar_flow.svg', 'layers.csv')
     """
-    from pathlib import Path
-
-    from ._shared.paths import data_dir, figures_dir
+    from ._shared.output import check_output_path
 
     figure_width(width)
     formats = plotting.parse_formats(formats)
     plotting.check_dpi(dpi)
     chosen = select(only)
-    figs = Path(directory) if directory is not None else figures_dir()
-    tables = Path(directory) if directory is not None else data_dir()
-    for folder in {figs, tables}:
-        if folder.exists() and not folder.is_dir():
-            raise InvalidOptionError(f"{folder} is a file, not a folder")
+    if directory is None:
+        raise TypeError("write_all() needs a folder (directory=); it does not write into the checkout "
+                        "by default (safenav reproduce does)")
+    figs = check_output_path(directory, folder=True, what="directory")
+    tables = figs if tables is None else check_output_path(tables, folder=True, what="tables")
     for _func, stem, kind in chosen.values():     # every output problem before the work
         plotting.output_files(stem, directory=figs, formats=formats)
         if kind == "paper":
             _check_file(tables / f"{stem}.csv")
     with style_context(style):      # raises on an unknown style before any figure is drawn
         pass
-    tables.mkdir(parents=True, exist_ok=True)
+    for folder in {figs, tables}:
+        folder.mkdir(exist_ok=True)
     out = []
     with plotting.detached(), style_context(style):    # save-time settings of the style too
         for func, stem, kind in chosen.values():

@@ -149,6 +149,9 @@ def style(**overrides):
     """
     import matplotlib as mpl
 
+    for key in overrides:
+        if key not in mpl.rcParams:
+            raise InvalidOptionError(f"style(): {key!r} is not a matplotlib rcParam")
     with mpl.rc_context({**STYLE, **overrides}):
         yield
 
@@ -939,6 +942,8 @@ def save_figure(fig, name, *, directory=None, dpi=300, formats=None):
     >>> import matplotlib.pyplot as plt
     >>> plt.close(fig)
     """
+    if not hasattr(fig, "savefig"):
+        raise TypeError(f"fig must be a matplotlib Figure, got {type(fig).__name__}")
     import matplotlib as mpl
 
     out = output_files(name, directory=directory, formats=formats)

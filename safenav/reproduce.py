@@ -1,5 +1,10 @@
 """Re-run everything: the study, the numbered notebooks, every figure and every table.
 
+This is the one command that rewrites the source checkout (and it says so):
+the study's tables in ``safenav/study/data/``, the notebooks in place, the
+figures in ``figures/`` and the paper's tables in ``data/``.  It refuses to
+run outside a checkout.
+
 :func:`reproduce` first recomputes the study's tables (with
 ``safenav.study.reproduce_tables`` where the installed safenav has it), then
 executes each numbered notebook of ``notebooks/`` (``00_*.ipynb``,
@@ -221,7 +226,11 @@ def study_tables(*, bars=False):
     recompute = getattr(study, "reproduce_tables", None)
     if recompute is None:
         return None
-    return recompute(progress=bool(bars))
+    from ._shared.paths import project_dir
+    from ._shared.resources import data_folder
+
+    project_dir()                       # only in a source checkout
+    return recompute(progress=bool(bars), directory=data_folder("safenav.study"))
 
 
 def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, directory=None,
@@ -249,10 +258,15 @@ def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, director
         ``{"study": files or None, "notebooks": [NotebookRun, ...],
         "files": [Path, ...]}``.
     """
+    from ._shared.paths import project_dir
+
     say = progress or _ignore
+    root = project_dir()             # a SafenavError outside a source checkout, before any work
+    say(f"reproducing in the checkout {root}: this rewrites its notebooks, figures/, data/ and "
+        "safenav/study/data/")
     result = {"study": None, "notebooks": [], "files": []}
     if study:
-        say("recomputing the study's tables")
+        say("recomputing the study's tables (safenav/study/data/)")
         result["study"] = study_tables(bars=bars)
         if result["study"] is None:
             say("  (this safenav.study has no reproduce_tables: the notebooks compute the study)")
@@ -273,9 +287,10 @@ def reproduce(*, notebooks=True, figures=True, study=True, timeout=600, director
             result["notebooks"].append(run)
             say(f"  {nb.name}: {run.cells} code cells, {run.outputs} outputs")
     if figures:
+        from ._shared.paths import data_dir, figures_dir
         from .figures import write_all
 
-        say("writing figures and tables")
-        result["files"] = write_all()
+        say(f"writing figures into {figures_dir()} and tables into {data_dir()} (the checkout)")
+        result["files"] = write_all(figures_dir(), tables=data_dir())
         say(f"  {len(result['files'])} files written")
     return result

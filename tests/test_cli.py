@@ -5,6 +5,7 @@ import json
 import shutil
 import subprocess
 import sys
+from pathlib import Path
 
 import nbformat
 import pytest
@@ -14,7 +15,7 @@ from conftest import MOVINGAI_MAPS, REPO
 from safenav import cli
 from safenav.cli import main
 
-PAPER = REPO / "data" / "paper_env.txt"
+PAPER = REPO / "safenav" / "paper" / "data" / "paper_env.txt"
 
 
 def run(capsys, *argv):
@@ -84,7 +85,7 @@ BAD = [
     (["plan", PAPER, "--path-out", "p.txt"], "--path-out p.txt: expected a .csv or .json"),
     (["plan", PAPER, "--out", "nowhere/x.png"], "folder nowhere does not exist"),
     (["plan", "missing.txt"], "missing.txt: file not found"),
-    (["plan", "map.bmp"], "unknown format (suffix '.bmp'); expected one of .map"),
+    (["plan", "map.xyz"], "unknown format (suffix '.xyz'); expected one of .map"),
     (["plan", PAPER, "--layers", "-1"], "argument --layers: expected a whole number >= 0"),
     (["plan", PAPER, "--layers", "two"], "argument --layers"),
     (["plan", PAPER, "--layers", "1", "--radius-m", "0.2"], "give --layers or --radius-m, not both"),
@@ -330,7 +331,41 @@ def test_figures_passes_only_the_options_given(capsys, monkeypatch, tmp_path):
     calls.clear()
     assert run(capsys, "figures", "--width", "double", "--format", "svg,PDF,svg")[0] == 0
     assert run(capsys, "figures", "--width", "4.5")[0] == 0
-    assert calls == [(None, "double", ("svg", "pdf"), 300), (None, 4.5, ("pdf", "png"), 300)]
+    # without --out: figures/ in the current folder (a temporary folder here), never the checkout
+    assert calls == [(Path("figures"), "double", ("svg", "pdf"), 300), (Path("figures"), 4.5, ("pdf", "png"), 300)]
+
+
+@pytest.mark.parametrize(("argv", "fragment"), [
+    (["figures", "--out", "no/such/dir"], "--out no/such/dir: folder no/such does not exist"),
+    (["figures", "--out", "figs.png"], "--out figs.png: a folder is expected, but the name ends in '.png'"),
+    (["figures", "--out", "a_file"], "--out a_file: is a file, not a folder"),
+    (["plan", PAPER, "--out", "a_folder"], "--out a_folder: is a folder"),
+    (["plan", PAPER, "--out", "nodir/x.png"], "--out nodir/x.png: folder nodir does not exist"),
+    (["plan", PAPER, "--path-out", "a_folder.csv"], "--path-out a_folder.csv: is a folder"),
+])
+def test_output_paths_are_refused_before_any_work(capsys, tmp_path, monkeypatch, argv, fragment):
+    import safenav.figures
+
+    (tmp_path / "a_file").write_text("x")
+    (tmp_path / "a_folder").mkdir()
+    (tmp_path / "a_folder.csv").mkdir()
+    monkeypatch.setattr(safenav.figures, "write_all", lambda *a, **k: pytest.fail("work was done"))
+    before = sorted(p.name for p in tmp_path.iterdir())
+    code, _, err = run(capsys, *argv)
+    assert code == 2 and fragment in err, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == before       # nothing created
+
+
+def test_figures_out_dir_writes_into_it_and_nothing_else(capsys, tmp_path, monkeypatch):
+    import safenav.figures
+
+    monkeypatch.setattr(safenav.figures, "FIGURES", dict(list(safenav.figures.FIGURES.items())[:1]))
+    monkeypatch.setattr(safenav.figures, "study_figures", dict)
+    code, _, err = run(capsys, "figures", "--out", "mine", "--format", "svg")
+    assert code == 0, err
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["mine"]
+    assert sorted(p.name for p in (tmp_path / "mine").iterdir()) == [
+        "fig1_classical_astar_flow.csv", "fig1_classical_astar_flow.svg", "layers.csv"]
 
 
 # --------------------------------------------------------------- reproduce
@@ -351,11 +386,13 @@ def test_reproduce_bars_no_kernel_warning_study_first(capfd, monkeypatch, tmp_pa
     folder = tiny_notebooks(tmp_path / "nbs")
     events = []
     monkeypatch.setattr(study.run, "reproduce_tables",
-                        lambda *, progress: events.append(("study", progress)) or [], raising=False)
+                        lambda *, progress, directory: events.append(("study", progress)) or [],
+                        raising=False)
     result = reproduce.reproduce(directory=folder, figures=False, bars=True,
                                  progress=lambda m: events.append(m))
     _, err = capfd.readouterr()
-    assert events[0] == "recomputing the study's tables" and events[1] == ("study", True)
+    assert events[0].startswith("reproducing in the checkout ") and "rewrites" in events[0]
+    assert events[1].startswith("recomputing the study's tables") and events[2] == ("study", True)
     assert [r.path.relative_to(folder).as_posix() for r in result["notebooks"]] == [
         "00_a.ipynb", "01_b.ipynb", "labs/00_lab.ipynb"]              # the labs' instructor versions last
     assert "without encryption" not in err and "Kernel is running over TCP" not in err
@@ -389,4 +426,4 @@ def test_reproduce_without_study_tables_says_so(monkeypatch, tmp_path):
     events = []
     result = reproduce.reproduce(directory=tiny_notebooks(tmp_path / "nbs"), notebooks=False,
                                  figures=False, progress=events.append)
-    assert result["study"] is None and "no reproduce_tables" in events[1]
+    assert result["study"] is None and "no reproduce_tables" in events[2]

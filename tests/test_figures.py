@@ -1,6 +1,7 @@
 """The paper environment, every paper figure, the widget, reproduce and the command line."""
 
 import math
+from importlib import resources
 
 import numpy as np
 import pandas as pd
@@ -28,7 +29,8 @@ def plans(grid):
 
 # ------------------------------------------------------------ the environment
 def test_committed_map_is_the_generator_output(grid):
-    assert (data_dir() / "paper_env.txt").read_text(encoding="utf-8") == paper.paper_env_text()
+    shipped = resources.files("safenav.paper").joinpath("data", "paper_env.txt")
+    assert shipped.read_text(encoding="utf-8") == paper.paper_env_text()
     assert grid == paper.paper_environment()
     assert grid.shape == (50, 50) and grid.resolution == paper.RESOLUTION == 0.1
     assert grid.start == paper.START and grid.goal == paper.GOAL
@@ -38,7 +40,7 @@ def test_committed_map_is_the_generator_output(grid):
 
 
 def test_map_file_in_paper_encoding():
-    lines = (data_dir() / "paper_env.txt").read_text().splitlines()
+    lines = resources.files("safenav.paper").joinpath("data", "paper_env.txt").read_text().splitlines()
     body = [ln for ln in lines if not ln.startswith("#")]
     assert len(body) == 50
     rows = np.array([[int(v) for v in ln.split()] for ln in body])

@@ -63,10 +63,10 @@ def test_exports_and_lazy_import():
     import safenav.maps.formats as f
     assert set(f.__all__) >= {"load_map", "save_map", "load_scenarios", "Scenario"}
     assert set(SUFFIXES) == {".map", ".yaml", ".yml", ".png", ".pgm", ".npy", ".txt", ".csv",
-                             ".codes"}
+                             ".codes", ".bmp", ".gif", ".jpeg", ".jpg", ".ppm", ".tif", ".tiff", ".webp"}
 
 
-@pytest.mark.parametrize("name", ["m.bmp", "m.jpeg", "m", "m.map.bak"])
+@pytest.mark.parametrize("name", ["m.xyz", "m", "m.map.bak"])
 def test_unknown_suffix(tmp_path, name):
     p = write(tmp_path / name, "x")
     with pytest.raises(MapFormatError) as e:
@@ -478,7 +478,7 @@ def test_ros_missing_key(tmp_path, key):
     ("resolution", "true", 2), ("resolution", ".nan", 2),
     ("origin", "[1, 2]", 3), ("origin", "[1, 2, x]", 3), ("origin", "1.0", 3),
     ("origin", "[1, 2, .inf]", 3),
-    ("negate", "2", 4), ("negate", "yes please", 4), ("negate", "0.5", 4),
+    ("negate", "true", 4), ("negate", "yes please", 4), ("negate", "0.5", 4), ("negate", "'yes'", 4),
     ("occupied_thresh", "1.5", 5), ("occupied_thresh", "-0.1", 5), ("occupied_thresh", "high", 5),
     ("free_thresh", "2", 6), ("free_thresh", "[0.1]", 6),
 ])
@@ -969,3 +969,46 @@ def test_fuzz_huge_headers(fuzzdir, h, w, suffix):
     p = write(fuzzdir / f"huge{suffix}", data + bytes(16))
     out = check_loads_or_map_format_error(p)
     assert out is None or out.shape[0] * out.shape[1] <= 16 + 64 + 5
+
+
+# ------------------------------------------------------- fidelity to map_server / map_saver
+def test_ros_round_trip_keeps_unknown_cells(tmp_path):
+    """A ROS map with unknown (205) cells, saved and read back: the same grid, the same unknown cells."""
+    rng = np.random.default_rng(19)
+    pixels = rng.choice(np.array([0, 205, 254], np.uint8), size=(30, 40), p=[0.2, 0.3, 0.5])
+    write(tmp_path / "m.pgm", png_bytes(pixels.tolist(), "PPM"))
+    p = write(tmp_path / "m.yaml", ROS_YAML.format(image="m.pgm", negate=0))
+    for unknown in ("occupied", "free"):
+        g = load_map(p, unknown=unknown)
+        assert (g.occupancy == -1).sum() == (pixels == 205).sum() > 0
+        again = load_map(save_map(g, tmp_path / f"again_{unknown}.yaml") or tmp_path / f"again_{unknown}.yaml",
+                         unknown=unknown)
+        assert again == g and np.array_equal(again.occupancy, g.occupancy)
+        saved = np.asarray(Image.open(tmp_path / f"again_{unknown}.pgm"))
+        assert np.array_equal(saved == 205, pixels == 205)       # map_saver's value for unknown
+
+
+@pytest.mark.parametrize("suffix", [".jpg", ".bmp", ".tif", ".gif", ".webp"])
+def test_any_pillow_image_is_a_map(tmp_path, suffix):
+    pixels = np.full((12, 16), 255, np.uint8)
+    pixels[3:9, 5:7] = 0
+    path = tmp_path / f"m{suffix}"
+    Image.fromarray(pixels).save(path, quality=95) if suffix == ".jpg" else Image.fromarray(pixels).save(path)
+    g = load_map(path)
+    assert np.array_equal(g.occupied, pixels < 128)
+
+
+def test_lossy_images_are_not_written(tmp_path):
+    g = sn.Grid([[0, 1]])
+    with pytest.raises(MapFormatError, match="lossy"):
+        save_map(g, tmp_path / "m.jpg")
+    save_map(g, tmp_path / "m.bmp")
+    assert load_map(tmp_path / "m.bmp") == g
+
+
+def test_ros_yaml_may_name_a_jpeg_image(tmp_path):
+    pixels = np.full((8, 8), 254, np.uint8)
+    pixels[2:6, 3] = 0
+    Image.fromarray(pixels).save(tmp_path / "m.jpg", quality=100)
+    p = write(tmp_path / "m.yaml", ROS_YAML.format(image="m.jpg", negate=0))
+    assert np.array_equal(load_map(p).occupied, pixels < 100)

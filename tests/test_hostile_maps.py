@@ -249,12 +249,21 @@ def test_non_numeric_strings_are_refused(tmp_path, text):
 
 
 @pytest.mark.timeout(20)
-@pytest.mark.parametrize(("text", "negate"), [("0", False), ("1", True), ("true", True), ("false", False),
-                                         ('"true"', True), ("'0'", False), ("yes", True)])
+@pytest.mark.parametrize(("text", "negate"), [("0", False), ("1", True), ("'0'", False), ('"1"', True),
+                                         ("2", True), ("-1", True), (" 1 ", True)])
 def test_negate_forms(tmp_path, text, negate):
+    """map_server reads negate with yaml-cpp's as<int>: any whole number, quoted or not; non-zero negates."""
     pgm(tmp_path, [[0, 254]])
     g = load_map(ros_yaml(tmp_path, negate=text))
     assert g.occupied.tolist() == ([[False, True]] if negate else [[True, False]])
+
+
+@pytest.mark.timeout(20)
+@pytest.mark.parametrize("text", ["true", "false", '"true"', "yes", "'yes'", "0.0", "1.5", "on"])
+def test_negate_that_map_server_refuses(tmp_path, text):
+    pgm(tmp_path, [[0, 254]])
+    with pytest.raises(MapFormatError, match=r"'negate' must be an integer \(0 or 1\), as map_server reads it"):
+        load_map(ros_yaml(tmp_path, negate=text))
 
 
 # ---------------------------------------------------------------- pixel ceiling

@@ -65,7 +65,7 @@ def _public_objects(module_name):
     module = importlib.import_module(module_name)
     for name in module.__all__:
         obj = getattr(module, name)
-        if inspect.isfunction(obj) or inspect.isclass(obj):
+        if callable(obj) and hasattr(obj, "__qualname__"):  # functions, classes, cached functions
             yield name, obj
 
 

@@ -30,10 +30,11 @@ def blocks(text, language):
 
 @pytest.fixture
 def checkout_copy(tmp_path):
-    """A folder to run the README from: ``data/`` of the checkout, and ``../shared`` beside it."""
+    """A folder to run the README from: ``safenav/`` of the checkout, and ``../shared`` beside it."""
     work = tmp_path / "checkout"
     work.mkdir()
-    (work / "data").symlink_to(REPO / "data", target_is_directory=True)
+    # the README's commands name safenav/paper/data/paper_env.txt, as in the checkout
+    (work / "safenav").symlink_to(REPO / "safenav", target_is_directory=True)
     shared = sn._shared.paths.shared_dir()
     if shared is not None:
         (tmp_path / "shared").symlink_to(shared, target_is_directory=True)
@@ -50,7 +51,7 @@ def test_the_quick_start_prints_what_the_readme_shows(checkout_copy):
     assert done.returncode == 0, done.stderr
     assert done.stdout == expected
     assert done.stderr == "", "the quick start must not warn"
-    assert (checkout_copy / "quick_start.png").read_bytes()[:4] == b"\x89PNG"
+    assert sorted(p.name for p in checkout_copy.iterdir()) == ["safenav"], "the quick start writes no file"
 
 
 def console_examples():

@@ -138,19 +138,19 @@ def _fresh(code):
 def test_first_plan_on_a_small_grid_imports_no_compiler():
     res = _fresh(
         "import json, sys, safenav as sn\n"
-        "g = sn.load_map('data/paper_env.txt')\n"
+        "g = sn.load_map('safenav/paper/data/paper_env.txt')\n"
         "loaded = sorted(m for m in ('numba', 'scipy', 'llvmlite') if m in sys.modules)\n"
         "a, b = sn.astar(g), sn.shortest_path(g)\n"
         "after = sorted(m for m in ('numba', 'scipy', 'llvmlite') if m in sys.modules)\n"
         "print(json.dumps([loaded, after, a.expanded, a.length, b.method, b.length]))")
     loaded, after, expanded, length, method, length_b = res
     assert loaded == [] and after == []
-    ref = sn.astar(sn.load_map(ROOT / "data" / "paper_env.txt"))
+    ref = sn.astar(sn.load_map(ROOT / "safenav" / "paper" / "data" / "paper_env.txt"))
     assert (expanded, length, method, length_b) == (ref.expanded, ref.length, "astar", ref.length)
 
 
 def test_load_map_of_every_format_imports_neither_numba_nor_scipy(tmp_path):
-    grid = sn.load_map(ROOT / "data" / "paper_env.txt")
+    grid = sn.load_map(ROOT / "safenav" / "paper" / "data" / "paper_env.txt")
     names = ["g.txt", "g.png", "g.npy", "g.map"]
     written = []
     for name in names:

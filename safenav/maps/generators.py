@@ -204,6 +204,7 @@ def free_region(grid):
     >>> n, labels.tolist()
     (2, [[1, 0, 2], [1, 0, 2]])
     """
+    require_grid(grid)
     labels, n = ndimage.label(grid.free)
     return labels.astype(np.int32), int(n)
 

@@ -1,6 +1,6 @@
 """The paper's environment and the numbers measured on it.
 
-The environment, ``data/paper_env.txt``, is built by
+The environment, ``paper_env.txt`` (shipped in ``safenav/paper/data/``), is built by
 :func:`paper_environment`; its design is described in the file's header and
 in :data:`GAPS`.  :func:`path_numbers` is the one row of numbers (length,
 clearance, cells expanded, the gap used) that the figures, the explorer and
@@ -14,10 +14,11 @@ from functools import lru_cache
 
 import numpy as np
 
-from ..maps.grid import Grid
+from ..errors import InvalidOptionError, InvalidQueryError
+from ..maps.grid import Grid, require_grid
 from ..maps.inflation import inflate, obstacle_distance
 from ..planning.search import astar
-from ..safety.metrics import clearance
+from ..safety.metrics import as_path, clearance
 from ..safety.robot import body_clearance
 
 __all__ = [
@@ -87,8 +88,18 @@ _HEADER = """\
 """
 
 
+def _count(value, name):
+    """``value`` as an int >= 0: TypeError for a non-integer, InvalidOptionError for a negative one."""
+    if isinstance(value, (bool, np.bool_)) or not isinstance(value, (int, np.integer)):
+        raise TypeError(f"{name} must be an int >= 0, got {value!r}")
+    if value < 0:
+        raise InvalidOptionError(f"{name} must be an int >= 0, got {value!r}")
+    return int(value)
+
+
+
 def paper_environment():
-    """The paper-style environment, built deterministically (``data/paper_env.txt``).
+    """The paper-style environment, built deterministically (the package's ``paper_env.txt``).
 
     Returns
     -------
@@ -119,7 +130,7 @@ def paper_environment():
 
 
 def paper_env_text():
-    """The text of ``data/paper_env.txt``: the header and one row of codes per line.
+    """The text of the package's ``paper_env.txt``: the header and one row of codes per line.
 
     Examples
     --------
@@ -132,17 +143,21 @@ def paper_env_text():
 
 @lru_cache(maxsize=1)
 def paper_grid():
-    """``data/paper_env.txt`` loaded with :func:`safenav.load_map` (cached).
+    """The package's ``paper_env.txt`` loaded with :func:`safenav.load_map` (cached).
+
+    The file is shipped inside the package (``safenav/paper/data/``), so this
+    works from an installed wheel in any folder.
 
     Examples
     --------
     >>> paper_grid() == paper_environment()
     True
     """
-    from .._shared.paths import data_dir
+    from .._shared.resources import data_file
     from ..maps.formats import load_map
 
-    return load_map(data_dir() / "paper_env.txt")
+    with data_file("safenav.paper", "paper_env.txt") as path:
+        return load_map(path)
 
 
 def _grid(grid):
@@ -157,6 +172,9 @@ def route_of(path):
     >>> route_of([(39, 23), (39, 24), (39, 25), (39, 26)]), route_of([])
     ('A', '-')
     """
+    if not isinstance(path, np.ndarray) and not hasattr(path, "path") and isinstance(path, (int, float, str)):
+        raise TypeError(f"path must be a Plan or (n, 2) cells, got {type(path).__name__}")
+    as_path(path)  # InvalidQueryError for a malformed path
     p = np.asarray(getattr(path, "path", path))
     if p.size == 0:
         return "-"
@@ -194,6 +212,11 @@ def path_numbers(grid, plan, *, label, layers, distance=None, body=False):
     >>> path_numbers(g, sn.astar(g), label="classical", layers=0, body=True)["body_gap_min"]
     0.5
     """
+    require_grid(grid)
+    if not isinstance(layers, (int, np.integer, float)) or isinstance(layers, bool):
+        raise TypeError(f"layers must be a number of rings (or a radius), got {layers!r}")
+    if not layers >= 0:
+        raise InvalidOptionError(f"layers must be >= 0, got {layers!r}")
     found = bool(plan.found)
     cl = clearance(grid, plan.path, distance=distance) if found else None
     res = grid.resolution
@@ -222,6 +245,12 @@ def numbers_table(rows):
     >>> numbers_table([path_numbers(g, sn.astar(g), label="classical", layers=0)]).index.tolist()
     ['classical']
     """
+    if isinstance(rows, (str, bytes)) or not hasattr(rows, "__iter__"):
+        raise TypeError(f"rows must be a sequence of path_numbers rows, got {type(rows).__name__}")
+    rows = list(rows)
+    for i, row in enumerate(rows):
+        if not isinstance(row, dict) or "panel" not in row:
+            raise InvalidOptionError(f"rows[{i}] is not a row of path_numbers (a dict with a 'panel')")
     import pandas as pd
 
     return pd.DataFrame(rows).set_index("panel")
@@ -266,7 +295,10 @@ def layer_table(grid=None, max_layers=5, *, corner_cutting=False):
     >>> cut["length"].round(2).tolist(), cut["body_gap_min"].tolist()[0]
     ([42.31, 44.8, 52.01, 79.43], 0.0)
     """
-    from ..errors import InvalidQueryError, check_choice
+    if grid is not None:
+        require_grid(grid)
+    _count(max_layers, "max_layers")
+    from ..errors import check_choice
 
     if corner_cutting == "both":
         import pandas as pd
@@ -302,6 +334,12 @@ def best_clearance(grid, length=None):
     >>> best_clearance(paper_grid())          # every shortest path touches
     1.0
     """
+    require_grid(grid)
+    if length is not None:
+        if isinstance(length, bool) or not isinstance(length, (int, float, np.integer, np.floating)):
+            raise TypeError(f"length must be a number of cells, got {length!r}")
+        if not math.isfinite(length) or length < 0:
+            raise InvalidOptionError(f"length must be a finite number of cells >= 0, got {length!r}")
     dist = obstacle_distance(grid)
     if length is None:
         length = astar(grid).length
@@ -327,6 +365,12 @@ def not_searched(label, layers):
     >>> not_searched("k=6", 6)["gap"]
     'start/goal inside rings'
     """
+    if not isinstance(label, str):
+        raise TypeError(f"label must be a str, got {type(label).__name__}")
+    if isinstance(layers, bool) or not isinstance(layers, (int, float, np.integer, np.floating)):
+        raise TypeError(f"layers must be a number, got {layers!r}")
+    if not layers >= 0:
+        raise InvalidOptionError(f"layers must be >= 0, got {layers!r}")
     return {"panel": label, "layers": layers, "found": False, "length": math.inf,
             "length_m": math.inf, "clear_min": math.nan, "clear_min_m": math.nan,
             "clear_mean": math.nan, "clear_mean_m": math.nan, "adjacent": 0, "expanded": 0,
@@ -344,6 +388,9 @@ def gap_table(grid=None, max_layers=5):
     >>> gap_table()["closes_at"].tolist()
     [2, 3, 4]
     """
+    if grid is not None:
+        require_grid(grid)
+    _count(max_layers, "max_layers")
     import pandas as pd
 
     grid = _grid(grid)
@@ -370,6 +417,9 @@ def comparison(grid=None, max_layers=4):
     >>> comparison().loc["k=1", ["longer_pct", "clearance_x", "body_gap_x"]].round(1).tolist()
     [5.9, 2.0, 3.0]
     """
+    if grid is not None:
+        require_grid(grid)
+    _count(max_layers, "max_layers")
     t = layer_table(grid, max_layers)
     base = t.iloc[0]
     t["longer_pct"] = 100.0 * (t["length"] / base["length"] - 1.0)

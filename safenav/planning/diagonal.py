@@ -30,7 +30,9 @@ Examples
 ('always', 'never')
 """
 
-from ..errors import InvalidOptionError
+import numpy as np
+
+from ..errors import InvalidOptionError, check_choice
 
 __all__ = ["DIAGONALS", "POLICY_CODES", "diagonal_allowed", "resolve_diagonal"]
 
@@ -70,12 +72,15 @@ def diagonal_allowed(policy, side_a_free, side_b_free):
         return True
     if policy == "never":
         return False
-    raise InvalidOptionError(f"diagonal must be one of {DIAGONALS}, got {policy!r}")
+    check_choice(policy, DIAGONALS, "diagonal")  # raises: TypeError for a non-str, else InvalidOptionError
 
 
 def _legacy(connectivity, corner_cutting):
-    if connectivity is not None and (isinstance(connectivity, bool) or connectivity not in (4, 8)):
-        raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
+    if connectivity is not None:
+        if isinstance(connectivity, bool) or not isinstance(connectivity, (int, np.integer)):
+            raise TypeError(f"connectivity must be the int 4 or 8, got {connectivity!r}")
+        if connectivity not in (4, 8):
+            raise InvalidOptionError(f"connectivity must be 4 or 8, got {connectivity!r}")
     if corner_cutting is not None and not isinstance(corner_cutting, (bool, int)):
         raise TypeError(f"corner_cutting must be True or False, got {type(corner_cutting).__name__}")
 
@@ -116,8 +121,7 @@ def resolve_diagonal(diagonal=None, *, connectivity=None, corner_cutting=None):
         implied = DEFAULT
     if diagonal is None:
         return implied
-    if not isinstance(diagonal, str) or diagonal not in DIAGONALS:
-        raise InvalidOptionError(f"diagonal must be one of {DIAGONALS}, got {diagonal!r}")
+    check_choice(diagonal, DIAGONALS, "diagonal")
     if connectivity is not None and (connectivity == 4) != (diagonal == "never"):
         raise InvalidOptionError(f"diagonal={diagonal!r} contradicts connectivity={connectivity}; "
                                  "give diagonal= alone")

@@ -39,6 +39,8 @@ def as_path(path, shape=None):
 
     Raises
     ------
+    TypeError
+        For something that is not a sequence or array (a number, a string).
     InvalidQueryError
         For a wrong shape, non-integer cells, or a cell outside ``shape``.
 
@@ -53,6 +55,9 @@ def as_path(path, shape=None):
     """
     if not isinstance(path, np.ndarray) and hasattr(path, "path"):
         path = path.path
+    if isinstance(path, (str, bytes, int, float, bool)) or not hasattr(path, "__len__"):
+        raise TypeError(f"a path must be a Plan, an (n, 2) array or a sequence of (row, col), "
+                        f"got {type(path).__name__}")
     p = np.asarray(path)
     if p.size == 0:
         return np.zeros((0, 2), dtype=np.int64)

@@ -264,8 +264,14 @@ def wilson_interval(successes, n, *, z=1.959963984540054):
     >>> [round(v, 4) for v in wilson_interval(0, 10)]
     [0.0, 0.2775]
     """
+    for value, name in ((successes, "successes"), (n, "n")):
+        kind = np.asarray(value).dtype.kind
+        if kind not in "iuf":
+            raise TypeError(f"{name} must be a count (int or float array), got {value!r}")
     k = np.asarray(successes, dtype=np.float64)
     n = np.asarray(n, dtype=np.float64)
+    if np.any(k < 0) or np.any(n < 0) or np.any(k > n):
+        raise InvalidOptionError(f"need 0 <= successes <= n, got successes={successes!r}, n={n!r}")
     with np.errstate(invalid="ignore", divide="ignore"):
         p = k / n
         z2 = z * z

@@ -11,6 +11,7 @@ from .config import (
 from .execute import (
     STUDY_TABLES,
     read_study,
+    read_table,
     run_study,
     write_study,
 )
@@ -108,6 +109,7 @@ __all__ = [
     "plot_tradeoff",
     "plots",
     "read_study",
+    "read_table",
     "reduction",
     "reproduce_tables",
     "robot_study",

@@ -18,6 +18,7 @@ Examples
 (2, True)
 """
 
+import io
 import json
 import os
 from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
@@ -27,7 +28,7 @@ import pandas as pd
 
 from ..errors import InvalidOptionError
 
-__all__ = ["STUDY_TABLES", "default_workers", "read_study", "run_study", "write_study"]
+__all__ = ["STUDY_TABLES", "default_workers", "read_study", "read_table", "run_study", "write_study"]
 
 #: Files written by :func:`write_study` (the rows, the metadata, then the derived tables).
 STUDY_TABLES = ("study_rows.csv.gz", "study_meta.json", "study_selection.csv", "study_outcomes.csv",
@@ -135,14 +136,54 @@ def _write_csv(frame, path):
     return path
 
 
-def read_study(directory=None):
-    """The committed rows (``study_rows.csv.gz``) with their metadata in ``attrs``."""
-    from .._shared.paths import data_dir
+def _read_bytes(name, directory):
+    if name not in STUDY_TABLES:
+        raise InvalidOptionError(f"no study table {name!r}; the tables are {', '.join(STUDY_TABLES)}")
+    if directory is None:
+        from .._shared.resources import read_data_bytes
 
-    d = Path(directory) if directory is not None else data_dir()
-    df = pd.read_csv(d / STUDY_TABLES[0])
-    meta = json.loads((d / STUDY_TABLES[1]).read_text())
-    df.attrs.update(meta)
+        return read_data_bytes("safenav.study", name)
+    path = Path(directory) / name
+    if not path.is_file():
+        raise InvalidOptionError(f"directory {directory}: no study table {name} there (write_study writes them)")
+    return path.read_bytes()
+
+
+def read_table(name, directory=None):
+    """One study table (a name of :data:`STUDY_TABLES` other than the metadata) as a DataFrame.
+
+    Without ``directory`` it is the table shipped in the package
+    (``safenav/study/data/``, written by :func:`safenav.study.reproduce_tables`
+    in a checkout), so this works from an installed wheel in any folder.
+
+    Examples
+    --------
+    >>> read_table("study_outcomes.csv").shape[0] > 0
+    True
+    >>> read_table("study_summary.csv")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: no study table 'study_summary.csv'; the tables are study_rows.csv.gz, ...
+    """
+    if name == STUDY_TABLES[1]:
+        raise InvalidOptionError(f"{name} is the metadata, not a table: read_study() puts it in attrs")
+    raw = _read_bytes(name, directory)
+    return pd.read_csv(io.BytesIO(raw), compression="gzip" if name.endswith(".gz") else None)
+
+
+def read_study(directory=None):
+    """The rows (``study_rows.csv.gz``) with their metadata in ``attrs``.
+
+    Without ``directory``: the committed rows shipped in the package.
+
+    Examples
+    --------
+    >>> df = read_study()
+    >>> len(df) > 0, sorted(df.attrs)[:2]
+    (True, ['config', 'equivalent'])
+    """
+    df = read_table(STUDY_TABLES[0], directory)
+    df.attrs.update(json.loads(_read_bytes(STUDY_TABLES[1], directory).decode("utf-8")))
     return df
 
 

@@ -170,11 +170,9 @@ def plot_families(outcomes, settings, *, ax=None, legend=True):
 
 # ------------------------------------------------------------- committed figures
 def _table(name):
-    import pandas as pd
+    from .execute import read_table
 
-    from .._shared.paths import data_dir
-
-    return pd.read_csv(data_dir() / name)
+    return read_table(name)
 
 
 def _pick(t, **cond):

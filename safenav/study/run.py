@@ -104,7 +104,7 @@ DEFAULT_STUDY = dict(
     sigmas_cells=(0.0, 0.05, 0.1, 0.2, 0.3, 0.5), n_samples=32, tie_breaks=True,
     planner_method="astar", seed=0,
 )
-#: The cached result of the default study, in ``safenav._shared.paths.data_dir()``.
+#: The file name :func:`run_default_study` suggests for its cached result.
 DEFAULT_STUDY_FILE = "study_default.csv.gz"
 #: Every committed study table, as written by :func:`reproduce_tables`
 #: (:data:`safenav.study.execute.STUDY_TABLES`).
@@ -364,10 +364,11 @@ def run_default_study(*, force=False, executor=None, workers=None, progress=True
                       cache_dir=None):
     """Load, or compute and write, the default study (:data:`DEFAULT_STUDY`).
 
-    The result is kept as ``data/study_default.csv.gz`` (floats rounded to 4
+    Without ``path`` the study is computed and nothing is written.  With it,
+    the result is kept there (floats rounded to 4
     decimals, no timing column, so that regenerating the file gives
     identical bytes) with its parameters and key beside it in
-    ``data/study_default_meta.csv``; a file whose key no longer matches the
+    ``<stem>_meta.csv``; a file whose key no longer matches the
     code's parameters is recomputed.  The DataFrame returned is always the
     one read back from the file, so a fresh and a cached call agree exactly.
 
@@ -379,7 +380,7 @@ def run_default_study(*, force=False, executor=None, workers=None, progress=True
     executor, workers, progress
         As for :func:`sweep`.
     path : path-like, optional
-        Where to keep the CSV; default ``safenav._shared.paths.data_dir() / DEFAULT_STUDY_FILE``.
+        Where to keep the CSV (``study_default.csv.gz``, say); none by default.
     cache_dir : path-like, optional
         Chunk cache for an interrupted computation (none by default).
 
@@ -387,9 +388,13 @@ def run_default_study(*, force=False, executor=None, workers=None, progress=True
     -------
     pandas.DataFrame
     """
-    from .._shared.paths import data_dir
+    if path is None:        # nothing is written unless the caller names a file
+        import tempfile
 
-    path = Path(path) if path is not None else data_dir() / DEFAULT_STUDY_FILE
+        with tempfile.TemporaryDirectory() as tmp:
+            return run_default_study(force=True, executor=executor, workers=workers, progress=progress,
+                                     path=Path(tmp) / DEFAULT_STUDY_FILE, cache_dir=cache_dir)
+    path = Path(path)
     meta_path = path.with_name(path.name.split(".")[0] + "_meta.csv")
     params = _params(**dict(DEFAULT_STUDY))
     key = study_key(params)
@@ -475,8 +480,9 @@ def reproduce_tables(*, progress=True, directory=None, executor=None, workers=No
     ----------
     progress : bool
         Show a progress bar.
-    directory : path-like, optional
-        Default ``safenav._shared.paths.data_dir()``.
+    directory : path-like
+        The folder to write into (required; ``safenav reproduce`` passes
+        the checkout's ``safenav/study/data/``).
     executor, workers
         As for :func:`safenav.study.execute.run_study`.
 
@@ -485,10 +491,11 @@ def reproduce_tables(*, progress=True, directory=None, executor=None, workers=No
     list of pathlib.Path
         The files written, in the order of :data:`TABLES`.
     """
-    from .._shared.paths import data_dir
     from .config import DEFAULT_CONFIG
     from .execute import run_study, write_study
 
-    d = Path(directory) if directory is not None else data_dir()
+    if directory is None:
+        raise TypeError("reproduce_tables() needs directory= (it writes nothing by default; "
+                        "safenav reproduce passes the checkout's safenav/study/data/)")
     df = run_study(DEFAULT_CONFIG, executor=executor, workers=workers, progress=progress)
-    return write_study(df, d)
+    return write_study(df, Path(directory))

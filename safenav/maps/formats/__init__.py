@@ -8,7 +8,9 @@ suffix                 format                                    keeps
 =====================  ========================================  ============
 ``.map``               Moving AI benchmark map                   obstacles
 ``.yaml``, ``.yml``    ROS map_server YAML + image (PGM)         obstacles, resolution, origin
-``.png``, ``.pgm``     image, dark = obstacle                    obstacles
+``.png``, ``.pgm``,    image, dark = obstacle (read: also        obstacles
+``.bmp``               ``.jpg``/``.jpeg``, ``.ppm``, ``.tif``/
+                       ``.tiff``, ``.gif``, ``.webp``)
 ``.txt``, ``.csv``,    text of paper codes                       everything but the name
 ``.codes``
 ``.npy``               NumPy array of paper codes or booleans    obstacles, virtual, start, goal
@@ -31,6 +33,7 @@ whose format cannot hold virtual cells refuses a grid that has some unless
 from ...errors import MapFormatError
 from ._common import MAX_CELLS, as_path, check_grid, check_max_cells
 from .codes import read_codes, write_codes
+from .image import FORMATS as _IMAGE_SUFFIXES
 from .image import read_image, write_image
 from .movingai import (
     Scenario,
@@ -56,8 +59,7 @@ _FORMATS = {
     ".map": (read_movingai, write_movingai),
     ".yaml": (read_ros, write_ros),
     ".yml": (read_ros, write_ros),
-    ".png": (read_image, write_image),
-    ".pgm": (read_image, write_image),
+    **{suffix: (read_image, write_image) for suffix in _IMAGE_SUFFIXES},
     ".npy": (read_npy, write_npy),
     ".txt": (read_codes, write_codes),
     ".csv": (read_codes, write_codes),

@@ -49,10 +49,16 @@ from ._common import (
     sized,
 )
 
-__all__ = ["FORMATS", "image_samples", "luminance", "open_image", "read_image", "write_image"]
+__all__ = ["FORMATS", "WRITABLE", "image_samples", "luminance", "open_image", "read_image",
+           "write_image"]
 
-#: Pillow format names accepted for each suffix.
-FORMATS = {".png": ("PNG",), ".pgm": ("PPM",)}
+#: Pillow format names accepted for each suffix :func:`read_image` reads (map_server reads any
+#: image format its library decodes; these are the common ones Pillow decodes).
+FORMATS = {".png": ("PNG",), ".pgm": ("PPM",), ".ppm": ("PPM",), ".jpg": ("JPEG",),
+           ".jpeg": ("JPEG",), ".bmp": ("BMP",), ".tif": ("TIFF",), ".tiff": ("TIFF",),
+           ".gif": ("GIF",), ".webp": ("WEBP",)}
+#: The suffixes :func:`write_image` writes: lossless formats only (JPEG would alter the pixels).
+WRITABLE = (".png", ".pgm", ".bmp")
 #: Bytes per pixel that decoding and converting an image may need at peak.
 _BYTES_PER_PIXEL = 24
 _SIXTEEN_BIT = ("I;16", "I;16B", "I;16L", "I;16N", "I")
@@ -185,12 +191,13 @@ def luminance(samples, bands):
 
 
 def read_image(path, *, threshold=128, max_cells=MAX_CELLS):
-    """Read a PNG or PGM map: pixels darker than ``threshold`` are obstacles.
+    """Read an image map (PNG, PGM, JPEG, BMP, TIFF, ...): pixels darker than ``threshold`` are obstacles.
 
     Parameters
     ----------
     path : str or os.PathLike
-        A ``.png`` or ``.pgm`` file (the suffix selects the decoder).
+        A file with one of the suffixes of :data:`FORMATS` (the suffix
+        selects the decoder).
     threshold : float
         Gray level in 0..256; a pixel with luminance (8-bit, see the module
         notes) below it is an obstacle.
@@ -245,7 +252,7 @@ def read_image(path, *, threshold=128, max_cells=MAX_CELLS):
 
 
 def write_image(grid, path, *, virtual="error"):
-    """Write a grid as an 8-bit grayscale PNG or PGM (obstacle 0, free 255).
+    """Write a grid as an 8-bit grayscale PNG, PGM or BMP (obstacle 0, free 255).
 
     Virtual cells, start, goal, resolution and origin are not stored (see
     ``virtual``); :func:`read_image` reads the obstacles back exactly.
@@ -254,7 +261,7 @@ def write_image(grid, path, *, virtual="error"):
     ----------
     grid : Grid
     path : str or os.PathLike
-        Ending in ``.png`` or ``.pgm``.
+        Ending in ``.png``, ``.pgm`` or ``.bmp`` (:data:`WRITABLE`).
     virtual : {"error", "free", "occupied"}
         ``"error"`` (default) refuses a grid with virtual cells, ``"free"``
         writes them white, ``"occupied"`` black.
@@ -275,8 +282,10 @@ def write_image(grid, path, *, virtual="error"):
     check_grid(grid)
     path = as_path(path)
     suffix = path.suffix.lower()
-    if suffix not in FORMATS:
-        raise MapFormatError(path, f"cannot write images with suffix {suffix!r}; use .png or .pgm")
+    if suffix not in WRITABLE:
+        why = " (lossy: the pixels would change)" if suffix in (".jpg", ".jpeg", ".webp") else ""
+        raise MapFormatError(path, f"cannot write images with suffix {suffix!r}{why}; use "
+                             + ", ".join(WRITABLE))
     occupied = check_virtual(grid, path, virtual, "an image")
     pixels = np.where(occupied, 0, 255).astype(np.uint8)
     Image.fromarray(pixels).save(path, format=FORMATS[suffix][0])

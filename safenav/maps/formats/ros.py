@@ -5,8 +5,10 @@ The YAML holds ``image``, ``resolution``, ``origin: [x, y, yaw]``, ``negate``,
 ``scale`` or ``raw``).  A relative ``image`` is resolved against the YAML
 file's directory.  Numbers may be written as YAML numbers or as numeric
 strings (``resolution: "0.05"``, ``resolution: 5e-2``, which YAML 1.1 reads as
-a string), as map_server's yaml-cpp reader converts both; ``negate`` may be
-0/1, a boolean or one of those as a string.
+a string), as map_server's yaml-cpp reader converts both.  ``negate`` is read
+as map_server reads it, as an integer (yaml-cpp ``as<int>``; ROS 1 and Nav2
+alike): ``0``, ``1`` or any whole number (non-zero negates), also quoted
+(``'1'``); ``true``, ``yes`` or ``0.0`` are refused, as map_server refuses them.
 
 Each pixel gets the occupancy value map_server publishes (:attr:`Grid.occupancy`,
 ``int8``): ``100`` occupied, ``0`` free, ``-1`` unknown and, in ``scale`` and
@@ -93,8 +95,7 @@ RULES = ("ros1", "nav2")
 MAX_YAML_BYTES = 1 << 20
 
 _NUMBER = re.compile(r"[+-]?(?:[0-9]+\.?[0-9]*|\.[0-9]+)(?:[eE][+-]?[0-9]+)?")
-_BOOL_WORDS = {"true": True, "false": False, "yes": True, "no": False, "on": True,
-               "off": False, "y": True, "n": False, "0": False, "1": True}
+_INTEGER = re.compile(r"[+-]?[0-9]+")
 _Loader = getattr(yaml, "CSafeLoader", yaml.SafeLoader)
 
 
@@ -171,14 +172,16 @@ def _params(path, doc, lines):
         fail("origin", f"must be a list of three numbers [x, y, yaw], got {show(origin)}")
     out["origin"] = tuple(values)
     negate = doc["negate"]
-    if isinstance(negate, bool):
-        out["negate"] = negate
-    elif isinstance(negate, numbers.Integral) and negate in (0, 1):
-        out["negate"] = bool(negate)
-    elif isinstance(negate, str) and negate.strip().lower() in _BOOL_WORDS:
-        out["negate"] = _BOOL_WORDS[negate.strip().lower()]
+    as_int = None
+    if isinstance(negate, numbers.Integral) and not isinstance(negate, bool):
+        as_int = int(negate)
+    elif isinstance(negate, str) and _INTEGER.fullmatch(negate.strip()) and len(negate.strip()) < 30:
+        as_int = int(negate.strip())
+    if as_int is not None and -2**31 <= as_int < 2**31:  # yaml-cpp as<int>: a 32-bit int
+        out["negate"] = as_int != 0
     else:
-        fail("negate", f"must be 0 or 1, got {show(negate)}")
+        fail("negate", f"must be an integer (0 or 1), as map_server reads it (yaml-cpp as<int>), "
+             f"got {show(negate)}")
     for key in ("occupied_thresh", "free_thresh"):
         v = _float(doc[key])
         if v is None or not 0 <= v <= 1:  # also refuses nan
@@ -392,10 +395,14 @@ def read_ros(path, *, unknown="occupied", rule="ros1", max_cells=MAX_CELLS):
 def write_ros(grid, path, *, virtual="error"):
     """Write a grid as a map_server YAML and a PGM beside it (as ``map_saver``).
 
-    ``x.yaml`` names ``x.pgm`` (relative), in which obstacles are 0 and free
-    cells 254; resolution and origin come from the grid, thresholds are
-    map_saver's (0.65, 0.196).  Start and goal are not stored; virtual cells
-    are handled as ``virtual`` says.
+    ``x.yaml`` names ``x.pgm`` (relative), in which obstacles are 0, free
+    cells 254 and cells of unknown occupancy (:attr:`Grid.occupancy` -1)
+    205, as map_saver writes them (so reading the file back gives the same
+    grid and the same unknown cells); resolution and origin come from the
+    grid, thresholds are map_saver's (0.65, 0.196).  Graded occupancies
+    (scale mode) are written by the grid's own obstacles (0 or 254), so the
+    grid survives the round trip.  Start and goal are not stored; virtual
+    cells are handled as ``virtual`` says.
 
     Parameters
     ----------
@@ -426,12 +433,23 @@ def write_ros(grid, path, *, virtual="error"):
     free_thresh: 0.196
     >>> back == g
     True
+
+    Unknown cells stay unknown:
+
+    >>> u = Grid([[1, 1, 0]], occupancy=[[100, -1, 0]])
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     again = read_ros(write_ros(u, pathlib.Path(d) / "u.yaml"))
+    >>> again.occupancy.tolist(), again == u
+    ([[100, -1, 0]], True)
     """
     check_grid(grid)
     path = as_path(path)
     occupied = check_virtual(grid, path, virtual, "a ROS map")
     image = path.with_suffix(".pgm")
-    Image.fromarray(np.where(occupied, 0, 254).astype(np.uint8)).save(image, format="PPM")
+    pixels = np.where(occupied, 0, 254).astype(np.uint8)
+    if grid.occupancy is not None:
+        pixels[grid.occupancy < 0] = 205          # map_saver's unknown
+    Image.fromarray(pixels).save(image, format="PPM")
     doc = {"image": image.name, "resolution": grid.resolution, "origin": list(grid.origin),
            "negate": 0, "occupied_thresh": 0.65, "free_thresh": 0.196}
     path.write_text(yaml.safe_dump(doc, sort_keys=False, default_flow_style=None), encoding="utf-8")
