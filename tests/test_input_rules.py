@@ -16,8 +16,8 @@ import safenav as sn
 
 WINGS = ["safenav", "safenav.maps", "safenav.planning", "safenav.safety", "safenav.paper",
          "safenav.interactive", "safenav.study", "safenav.teaching"]
-#: Wings whose entries belong to another helper's branch (xfail, strict: add them when it lands).
-PENDING = {"safenav.interactive": "task D2", "safenav.study": "task C1", "safenav.teaching": "tasks D1/D2"}
+#: Wings whose entries are still to be written (xfail, strict: add them in tests/input_rules_<wing>.py).
+PENDING = {"safenav.interactive": "issue 20", "safenav.study": "issue 20", "safenav.teaching": "issue 20"}
 
 G = sn.Grid.from_codes([[-1, 0, 0, 0],
                         [0, 1, 1, 0],
@@ -121,6 +121,15 @@ TABLE = {
                                                   lambda: _paper().plan_with_rings(G, -1)),
     "safenav.paper.environment.route_of": (lambda: _paper().route_of(3), lambda: _paper().route_of([(0, 0, 0)])),
 }
+
+# the wings' own tables: tests/input_rules_<wing>.py holds TABLE for safenav.<wing> (same format)
+for _wing in ("interactive", "study", "teaching"):
+    try:
+        _module = importlib.import_module(f"input_rules_{_wing}")
+    except ModuleNotFoundError:
+        continue
+    TABLE.update(_module.TABLE)
+    PENDING.pop(f"safenav.{_wing}", None)
 
 
 def _public():
