@@ -536,3 +536,31 @@ def test_planner_options_are_read_only():
         planner.heuristic = "zero"  # would not change the prepared search
     assert planner.plan((0, 0), (3, 3)).expanded == sn.astar(g, start=(0, 0), goal=(3, 3),
                                                               heuristic="octile").expanded
+
+
+def test_a_finaliser_that_drops_a_map_while_the_memo_frees_does_not_deadlock():
+    """Freeing a memo value can drop the last reference to a grid whose finaliser calls drop_map."""
+    import threading
+
+    from safenav.planning._memo import ByteLRU
+
+    lru = ByteLRU(100)
+
+    class CallsBack:
+        def __del__(self):
+            lru.drop_map("other")
+
+    def work():
+        lru.put(("other", 1), "x", 10)
+        lru.put(("map", 1), CallsBack(), 10)
+        lru.drop_map("map")                      # frees CallsBack -> drop_map("other")
+        lru.put(("map", 2), CallsBack(), 10)
+        lru.put(("big", 1), "y", 95)             # evicts it -> drop_map again
+        lru.put(("map", 3), CallsBack(), 10)
+        lru.clear()
+
+    t = threading.Thread(target=work, daemon=True)
+    t.start()
+    t.join(timeout=10)
+    assert not t.is_alive(), "ByteLRU deadlocked in a finaliser's drop_map"
+    assert len(lru) == 0 and lru.nbytes == 0

@@ -40,7 +40,9 @@ class ByteLRU:
         self.max_bytes = int(max_bytes)
         self.items = OrderedDict()  # key -> (value, nbytes)
         self.nbytes = 0
-        self.lock = threading.Lock()
+        # re-entrant: freeing a value can drop the last reference to a grid, whose finaliser
+        # (``_prepared._forget``) calls :meth:`drop_map` -- possibly while this lock is held
+        self.lock = threading.RLock()
 
     def __len__(self):
         return len(self.items)
@@ -57,29 +59,40 @@ class ByteLRU:
     def put(self, key, value, nbytes):
         """Keep ``value`` (``nbytes`` large) unless it alone is over the bound; returns ``value``."""
         nbytes = int(nbytes)
+        freed = []  # values let go only after the lock is released (their finalisers may call back)
         with self.lock:
             old = self.items.pop(key, None)
             if old is not None:
                 self.nbytes -= old[1]
+                freed.append(old)
             if nbytes <= self.max_bytes:
                 self.items[key] = (value, nbytes)
                 self.nbytes += nbytes
-                while self.nbytes > self.max_bytes:
-                    _, (_, dropped) = self.items.popitem(last=False)
-                    self.nbytes -= dropped
+                while self.nbytes > self.max_bytes and self.items:
+                    _, item = self.items.popitem(last=False)
+                    self.nbytes -= item[1]
+                    freed.append(item)
+        del freed
         return value
 
     def drop_map(self, map_key):
         """Forget every entry of one map."""
+        freed = []
         with self.lock:
-            for key in [k for k in self.items if k[0] == map_key]:
-                self.nbytes -= self.items.pop(key)[1]
+            for key in [k for k in list(self.items) if k[0] == map_key]:
+                item = self.items.pop(key, None)
+                if item is not None:
+                    self.nbytes -= item[1]
+                    freed.append(item)
+        del freed
 
     def clear(self):
         """Forget everything."""
         with self.lock:
+            freed = list(self.items.values())
             self.items.clear()
             self.nbytes = 0
+        del freed
 
 
 #: What planning keeps between calls beyond the masks and bitsets (see the module docstring).
