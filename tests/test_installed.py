@@ -19,7 +19,8 @@ import pytest
 import safenav as sn
 
 HERE = Path(__file__).resolve().parent
-LAB = Path(os.environ.get("SAFENAV_LAB", HERE.parent / "notebooks" / "labs" / "03_virtual_obstacles.ipynb"))
+LABS = Path(os.environ.get("SAFENAV_LABS", HERE.parent / "notebooks" / "labs"))
+LAB_NAMES = sorted(p.name for p in LABS.glob("0*.ipynb")) if LABS.is_dir() else []
 
 
 def test_safenav_is_the_installed_package():
@@ -93,12 +94,16 @@ def test_a_plan_in_world_metres_on_a_ros_map(tmp_path):
     assert plan.xy[0] == pytest.approx(g.to_world(*plan.start)) and (plan.xy[:, 0] > -2).all()
 
 
-def test_a_lab_executes(tmp_path):
+@pytest.mark.parametrize("name", LAB_NAMES or ["(no labs)"])
+def test_every_lab_executes(name, tmp_path):
+    """Each instructor notebook runs from the installed package in an empty folder and writes nothing."""
     nbformat = pytest.importorskip("nbformat")
     nbclient = pytest.importorskip("nbclient")
-    if not LAB.is_file():
-        pytest.skip(f"no lab notebook at {LAB}")
-    nb = nbformat.read(LAB, as_version=4)
+    if not os.environ.get("SAFENAV_EXPECT_INSTALLED"):
+        pytest.skip("in the checkout nbval executes the labs; tools/wheel_check.sh runs this on the wheel")
+    if not LAB_NAMES:
+        pytest.skip(f"no lab notebooks in {LABS} (set SAFENAV_LABS)")
+    nb = nbformat.read(LABS / name, as_version=4)
     client = nbclient.NotebookClient(nb, timeout=300, kernel_name="python3",
                                      resources={"metadata": {"path": str(tmp_path)}})
     client.execute()

@@ -7,7 +7,7 @@
 # ("lowest": tools/lowest_constraints.py pins every direct requirement to its floor) -- and runs
 # tests/test_installed.py there, against the installed package: the paper map as package data,
 # the README's quick start in an empty folder, the explorer, fig1-fig9, write_all into a folder
-# of its own, a plan in world metres, and lab 03 executed.  Nothing is written into the checkout.
+# of its own, a plan in world metres, and every lab executed.  Nothing is written into the checkout.
 set -euo pipefail
 top="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 python="${PYTHON:-python3}"
@@ -49,8 +49,8 @@ for mode in "${modes[@]}"; do
   mkdir -p "$run/tests"
   cp "$top/tests/test_installed.py" "$run/tests/"
   cp "$top/README.md" "$run/"
-  cp "$top/notebooks/labs/03_virtual_obstacles.ipynb" "$run/lab.ipynb"
-  (cd "$run" && SAFENAV_LAB="$run/lab.ipynb" SAFENAV_EXPECT_INSTALLED="$env" \
+  mkdir -p "$run/labs" && cp "$top"/notebooks/labs/0*.ipynb "$run/labs/"
+  (cd "$run" && SAFENAV_LABS="$run/labs" SAFENAV_EXPECT_INSTALLED="$env" \
      "$env/bin/python" -m pytest -q -p no:cacheprovider --timeout 600 tests/test_installed.py)
 done
 echo "== the wheel works outside the checkout (${modes[*]})"
