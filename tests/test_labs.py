@@ -12,6 +12,7 @@ answers, the solutions with ``grid`` / ``start`` / ``goal`` rebound before every
 """
 
 import importlib.util
+import inspect
 import json
 import re
 from pathlib import Path
@@ -32,8 +33,10 @@ _spec.loader.exec_module(sim)
 SECRETS = {"01_cost_model": ("58.86", "44.72", "36.06", "24.14"),
            "02_heuristics": ("17.57", "70.7"),
            "03_virtual_obstacles": ("layers=3", "closes_at"),
-           "04_corner_cutting_and_robot_size": ("44.79", "53.18", "81.18", "body_gap"),
+           "04_corner_cutting_and_robot_size": ("44.79", "53.18", "81.18", "extra length (%)"),
            "05_round_robots": ("78.25", "81.18", "113", "safe_k")}
+#: The seed of the hidden tests' maps (simulate_class.make_course's default).
+HIDDEN_SEED = inspect.signature(sim.make_course).parameters["seed"].default
 #: Expected values that a summative message must not print.
 EXPECTED = ("14.142", "24.142", "58.86", "44.72", "17.57", "70.7", "0.50 cells", "44.80", "81.18", "78.25",
             "113 ", "0.15 m", "expected")
@@ -142,7 +145,9 @@ def test_student_versions_hold_no_solution(graded):
     for path in LABS:
         student = _load(graded["release"] / path.name)
         text = json.dumps(student)
-        assert "BEGIN SOLUTION" not in text and "HIDDEN TESTS" not in text and "seed=" not in text
+        # no solution, no hidden test, no hidden seed (Lab 5's visible cells seed their own random map)
+        assert "BEGIN SOLUTION" not in text and "HIDDEN TESTS" not in text
+        assert str(HIDDEN_SEED) not in text and 'mode="summative"' not in text
         assert all(not c.get("outputs") for c in student["cells"] if c["cell_type"] == "code")
         stubs = [_source(c) for c in student["cells"] if _nbg(c).get("solution")]
         assert stubs and all("raise NotImplementedError()" in s for s in stubs)
@@ -172,8 +177,8 @@ def test_every_wrong_answer_loses_its_points(graded):
     assert codes["test_radius_k1_m"] == "diameter-for-radius" and codes["test_disc_cspace"] == "disc-centre-distance"
     if graded["mode"] == "summative":
         for (lab, gid), (_, e) in wrong.items():
-            for value in EXPECTED:
-                assert value not in e[1], (lab, gid, value, e[1])
+            for value in EXPECTED:    # as a number of its own, not inside the student's 370.71
+                assert not re.search(rf"(?<![\d.]){re.escape(value)}", e[1]), (lab, gid, value, e[1])
 
 
 @pytest.mark.slow
