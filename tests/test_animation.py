@@ -67,6 +67,30 @@ def test_no_path_panel_and_options():
         sn.teaching.animate_search(wall.codes())
 
 
+def test_options_of_the_wrong_type_are_type_errors(tmp_path):
+    wall = sn.Grid.from_codes([[-1, 0, 1, 0, -2], [0, 0, 0, 0, 0]])
+    for bad in ({"max_frames": "40"}, {"hold": None}, {"size": "big"}, {"size": 3.2}, {"titles": "ab"}):
+        with pytest.raises(TypeError):
+            sn.teaching.animate_search(wall, **bad)
+    for bad in ({"size": (0, 3)}, {"weight": 3}, {"weight": 3, "algorithm": ("astar", "greedy")}):
+        with pytest.raises(InvalidOptionError):              # a weight no panel uses is not ignored
+            sn.teaching.animate_search(wall, **bad)
+    anim = sn.teaching.animate_search(wall, max_frames=2.0, hold=0, dpi=20)   # a whole float is fine
+    assert anim.frame_picks == [0, anim.histories[0].n]
+    with pytest.raises(TypeError):
+        anim.frame("last")
+    with pytest.raises(TypeError):
+        anim.histories[0].state("2")
+    with pytest.raises(TypeError):
+        sn.teaching.save_animation(anim, tmp_path / "a.gif", fps="10")
+    for bad in ({"fps": 0}, {"dpi": 0}):
+        with pytest.raises(InvalidOptionError):
+            sn.teaching.save_animation(anim, tmp_path / "a.gif", **bad)
+    with pytest.raises(InvalidOptionError, match="does not exist"):
+        sn.teaching.save_animation(anim, tmp_path / "no" / "a.gif")
+    assert not list(tmp_path.iterdir())
+
+
 def test_save_gif(tmp_path):
     from PIL import Image
 

@@ -489,3 +489,30 @@ def test_step_widget_steps_back_and_forth():
     back.click()
     assert slider.value == 1
     assert len(box.children[1].outputs) == 1
+
+
+def test_bad_arguments_fail_at_the_call():
+    g = _g([[-1, 0, -2]])
+    with pytest.raises(InvalidQueryError):
+        paper_steps(g, goal=(5, 5))                       # not at the first next()
+    with pytest.raises(TypeError):
+        backtrack([(0, 1)], (0, 0), (0, 1))
+    with pytest.raises(InvalidQueryError, match="has no prev"):
+        backtrack({(0, 2): (0, 1)}, (0, 0), (0, 2))
+    with pytest.raises(InvalidQueryError, match="circle"):
+        backtrack({(0, 2): (0, 1), (0, 1): (0, 2)}, (0, 0), (0, 2))
+    with pytest.raises(TypeError):
+        sn.teaching.algorithm_label(3)
+    with pytest.raises(TypeError):
+        PaperSearch(g, heuristic=3)
+    with pytest.raises(TypeError):
+        sn.teaching.BidirectionalSearch(g, heuristic=3)
+    rng = np.random.default_rng(0)
+    for bad in ({"rng": None}, {"n": "5"}, {"shape": 12}, {"density": "0.2"}):
+        with pytest.raises(TypeError):
+            check_against_astar(**{"rng": rng, **bad})
+    for bad in ({"n": -1}, {"shape": (1, 1)}, {"density": 1.0}, {"layers": -1}, {"method": "dstar"}):
+        with pytest.raises(InvalidOptionError):               # density 1 or a 1-cell map never ended
+            check_against_astar(rng, **bad)
+    with pytest.raises(InvalidOptionError, match="fewer than two free cells"):
+        check_against_astar(rng, n=1, shape=(2, 2), density=0.999)

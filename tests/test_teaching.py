@@ -509,6 +509,53 @@ def test_feedback_codes_counts_the_class(tmp_path):
 def test_lab_grid():
     g = teaching.lab_grid(teaching.LAB_COSTS_MAP)
     assert g.shape == (4, 6) and g.start == (3, 0) and g.goal == (0, 5) and g.occupied.sum() == 4
+    with pytest.raises(TypeError):
+        teaching.lab_grid("S.G")                          # one str is not rows (it was a column)
+    for bad in (["S.G", ".."], [], ["S.x"]):
+        with pytest.raises(sn.InvalidGridError):
+            teaching.lab_grid(bad)
+
+
+def test_the_instructors_options_are_errors_not_feedback(tmp_path, monkeypatch):
+    monkeypatch.chdir(tmp_path)
+    octile = teaching.reference_heuristic("octile")
+    with pytest.raises(TypeError):
+        teaching.check_step_cost(octile, mode="shape", seed="x")
+    with pytest.raises(InvalidOptionError):
+        teaching.check_costs([], tol=float("nan"))
+    with pytest.raises(TypeError):
+        teaching.compare_heuristics({"mine": 3})
+    with pytest.raises(TypeError):
+        teaching.check_value(3, 1.0, 1.0)
+    walled = sn.Grid.from_codes([[-1, 1, -2]])
+    with pytest.raises(sn.InvalidQueryError, match="even without rings"):   # no path at all: not the student's
+        teaching.check_max_layers(0, walled)
+    with pytest.raises(sn.InvalidQueryError):
+        teaching.admissibility(octile, sn.Grid.from_codes([[0, 1]]), (0, 1))
+    nb = {"cells": [{"cell_type": "code", "source": "teaching.check_x(", "outputs": [],
+                     "metadata": {"nbgrader": {"grade": True}}}]}
+    with pytest.raises(InvalidOptionError, match="not valid Python"):
+        teaching.lab_version(nb, "summative", seed=1)
+    with pytest.raises(InvalidOptionError):
+        teaching.lab_version(nb, "summative", seed=-1)
+    with pytest.raises(InvalidOptionError):
+        teaching.lab_version({}, "formative")
+    (tmp_path / "not.ipynb").write_text("no json")
+    with pytest.raises(InvalidOptionError, match="not a notebook"):
+        teaching.feedback_codes(tmp_path / "not.ipynb")
+    with pytest.raises(TypeError):
+        teaching.autograde_class(tmp_path, "labs", "ann")
+    with pytest.raises(TypeError):
+        teaching.autograde_class(tmp_path, 3, ["ann"])
+    for kwargs in ({"course_dir": tmp_path / "none"}, {"students": ["ann", "ann"]}, {"assignment": "../x"},
+                   {"timeout_s": 0}):
+        with pytest.raises(InvalidOptionError):
+            teaching.autograde_class(**{"course_dir": tmp_path, "assignment": "labs", "students": ["ann"], **kwargs})
+    for kwargs in ({"mode": "exam"}, {"mode": "summative"}, {"mode": "formative", "assignment": ""},
+                   {"mode": "formative", "course_dir": tmp_path / "a" / "b"}):
+        with pytest.raises((TypeError, InvalidOptionError)):
+            teaching.write_sources(tmp_path, **{"course_dir": tmp_path / "course", **kwargs})
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["not.ipynb"]     # nothing written
 
 
 def test_moved_checks_warn():

@@ -22,14 +22,15 @@ import hashlib
 import math
 import re
 from dataclasses import dataclass, field
-from pathlib import Path
 
 import numpy as np
 from matplotlib.animation import FuncAnimation
 
+from .._shared.output import check_output_path
 from ..errors import InvalidOptionError
 from ..maps.grid import require_grid
 from ..maps.inflation import inflate
+from ._options import check_number, check_numbers
 from .stepwise import PaperResult
 
 __all__ = [
@@ -77,6 +78,13 @@ class SearchHistory:
         The algorithm's honest label.
     backward : ndarray of bool
         Cells closed by the backward search of bidirectional A*.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> h = search_history(sn.Grid.from_codes([[-1, 0, 0, -2]]))
+    >>> h.n, h.picks.tolist(), h.opened_at.tolist(), h.label
+    (4, [[0, 0], [0, 1], [0, 2], [0, 3]], [[0, 1, 2, 3]], 'A* (shortest)')
     """
 
     grid: object = field(repr=False)
@@ -102,7 +110,7 @@ class SearchHistory:
         >>> h.state(0).tolist(), h.state(2).tolist()
         ([[3, 0, 0, 0]], [[4, 4, 3, 0]])
         """
-        k = min(max(int(k), 0), self.n)
+        k = min(max(int(check_number(k, "k")), 0), self.n)
         g = self.grid
         out = np.where(g.occupied, OBSTACLE, np.where(g.virtual, VIRTUAL, FREE))
         out[(self.opened_at >= 0) & (self.opened_at <= k)] = OPEN
@@ -172,6 +180,18 @@ class SearchAnimation(FuncAnimation):
         One per panel.
     frame_picks : list of int
         The number of picks shown by each frame.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> anim = animate_search(sn.Grid.from_codes([[-1, 0, -2]]), max_frames=2, hold=0, dpi=20)
+    >>> anim, anim.frame_picks
+    (<SearchAnimation: 1 panel, 2 frames>, [0, 3])
+    >>> print(anim.frame(-1).axes[0].get_title())
+    search
+    path 2.0 cells, 3 picks
+    >>> "<script" in anim.to_jshtml()
+    True
     """
 
     def to_jshtml(self, fps=None, embed_frames=True, default_mode=None):
@@ -203,23 +223,29 @@ class SearchAnimation(FuncAnimation):
     def frame(self, i):
         """Draw frame ``i`` (negative counts from the end) and return the figure."""
         n = len(self.frame_picks)
+        i = check_number(i, "i", integer=True)
         if not -n <= i < n:
             raise InvalidOptionError(f"frame {i} out of range: the animation has {n} frames")
         self._func(i % n)
         return self._fig
 
 
-def _whole(name, value, low):
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or value < low:
-        raise InvalidOptionError(f"{name} must be a whole number >= {low}, got {value!r}")
-
-
 def _check_frames(max_frames, stride, hold, interval, dpi):
-    for name, value, low in (("max_frames", max_frames, 1), ("interval", interval, 1),
-                             ("dpi", dpi, 1), ("hold", hold, 0)):
-        _whole(name, value, low)
-    if stride is not None:
-        _whole("stride", stride, 1)
+    """The frame options as ints: whole numbers >= 1 (``hold`` >= 0; ``stride`` may be None)."""
+    max_frames = check_number(max_frames, "max_frames", low=1, integer=True)
+    stride = None if stride is None else check_number(stride, "stride", low=1, integer=True)
+    hold = check_number(hold, "hold", low=0, integer=True)
+    interval = check_number(interval, "interval", low=1, integer=True)
+    dpi = check_number(dpi, "dpi", low=1, integer=True)
+    return max_frames, stride, hold, interval, dpi
+
+
+def _check_size(size):
+    if size is None:
+        return None
+    if isinstance(size, (str, bytes)) or not isinstance(size, (tuple, list)) or len(size) != 2:
+        raise TypeError(f"size must be a pair (width, height) of inches, got {size!r}")
+    return tuple(check_numbers(size, "size", low=0, strict=True))
 
 
 def _as_list(value, what):
@@ -247,6 +273,8 @@ def _panels(grid, layers, algorithms, weight, titles):
             panels.append((g, a, w, title))
     if titles is None:
         return panels
+    if isinstance(titles, (str, bytes)) or not all(isinstance(t, str) for t in titles):
+        raise TypeError(f"titles must be a sequence of str (one per panel), got {titles!r}")
     titles = list(titles)
     if len(titles) != len(panels):
         raise InvalidOptionError(f"{len(panels)} panels but {len(titles)} titles")
@@ -384,13 +412,16 @@ def animate_search(grid, start=None, goal=None, *, layers=None, algorithm="astar
     >>> anim = animate_search(g, layers=(0, 1), max_frames=5)
     >>> anim.frame_picks, [h.n for h in anim.histories]
     ([0, 4, 8, 12, 13, 13, 13, 13], [13, 13])
-    >>> html = anim.to_jshtml()
     >>> both = animate_search(g, algorithm=("astar", "dijkstra"), max_frames=3)
     >>> [h.label for h in both.histories], [h.n for h in both.histories]
     (['A* (shortest)', 'Dijkstra (shortest)'], [13, 23])
     """
     require_grid(grid)
-    _check_frames(max_frames, stride, hold, interval, dpi)
+    max_frames, stride, hold, interval, dpi = _check_frames(max_frames, stride, hold, interval, dpi)
+    size = _check_size(size)
+    if weight is not None and "weighted_astar" not in _as_list(algorithm, "algorithm"):
+        raise InvalidOptionError("weight= is the option of algorithm='weighted_astar', which is not among "
+                                 f"the algorithms {algorithm!r}")
     panels = _panels(grid, layers, algorithm, weight, titles)
     start = grid.start if start is None else start
     goal = grid.goal if goal is None else goal
@@ -460,11 +491,12 @@ def save_animation(anim, path, *, fps=None, dpi=None):
 
     if not isinstance(anim, Animation):
         raise TypeError(f"expected a matplotlib animation (from animate_search), got {type(anim).__name__}")
-    path = Path(path)
+    path = check_output_path(path, suffixes=(".gif", ".html"), what="path")
     suffix = path.suffix.lower()
-    if suffix not in (".gif", ".html"):
-        raise InvalidOptionError(f"cannot write {path.name!r}: save_animation writes .gif (with "
-                                 "Pillow) or .html files")
+    if fps is not None:
+        check_number(fps, "fps", low=0, strict=True)
+    if dpi is not None:
+        check_number(dpi, "dpi", low=1, integer=True)
     dpi = dpi or getattr(anim, "dpi", 60)
     if suffix == ".html":
         path.write_text(anim.to_jshtml(fps=fps), encoding="utf-8")

@@ -17,7 +17,7 @@ units as :class:`PaperSearch`.
 import math
 from dataclasses import replace
 
-from ..errors import InvalidOptionError
+from ..errors import InvalidOptionError, check_choice
 from .stepwise import HEURISTICS, PaperResult, PaperSearch, _found_result, algorithm_label, backtrack
 
 __all__ = ["BidirectionalSearch"]
@@ -65,12 +65,12 @@ class BidirectionalSearch:
 
     def __init__(self, grid, start=None, goal=None, *, diagonal=None, corner_cutting=None,
                  heuristic="euclidean", detail=True):
-        if heuristic not in _CONSISTENT:
-            if heuristic in HEURISTICS or callable(heuristic):
-                raise InvalidOptionError(
-                    f"bidirectional A* needs a consistent heuristic {_CONSISTENT} for its "
-                    f"stopping rule, got {heuristic!r}")
-            raise InvalidOptionError(f"heuristic must be one of {_CONSISTENT}, got {heuristic!r}")
+        if callable(heuristic) or (isinstance(heuristic, str) and heuristic in HEURISTICS
+                                   and heuristic not in _CONSISTENT):
+            raise InvalidOptionError(
+                f"bidirectional A* needs a consistent heuristic {_CONSISTENT} for its "
+                f"stopping rule, got {heuristic!r}")
+        check_choice(heuristic, _CONSISTENT, "heuristic")
         opts = {"diagonal": diagonal, "corner_cutting": corner_cutting, "heuristic": heuristic,
                 "detail": detail}
         self.forward = PaperSearch(grid, start, goal, **opts)

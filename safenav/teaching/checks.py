@@ -24,14 +24,16 @@ diagonal), cells are ``(row, col)`` tuples.
 
 import itertools
 import math
+from collections.abc import Mapping
 
 import numpy as np
 
 from .._shared.deprecation import warn_moved
-from ..errors import check_choice
-from ..maps.grid import Grid
-from .feedback import FeedbackError, _call, _check_mode, _fmt, _number, _plural, _truth, _wrong
-from .stepwise import PaperSearch
+from ..errors import InvalidGridError, InvalidOptionError, check_choice
+from ..maps.grid import Grid, require_grid
+from ._options import check_number
+from .feedback import FeedbackError, _call, _fmt, _number, _plural, _truth, _wrong, check_mode
+from .stepwise import HEURISTICS, PaperSearch
 
 __all__ = [
     "HEURISTIC_QUERY",
@@ -79,7 +81,23 @@ def lab_grid(rows):
     --------
     >>> lab_grid(LAB_COSTS_MAP).start, lab_grid(LAB_COSTS_MAP).goal
     ((3, 0), (0, 5))
+    >>> lab_grid(["S.x"])
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidGridError: rows: row 0, column 2 is 'x'; a lab map has only '#', '.', 'S' and 'G'
     """
+    if isinstance(rows, (str, bytes)) or not isinstance(rows, (list, tuple)):
+        raise TypeError(f"rows must be a list or tuple of str (one per row), got {type(rows).__name__}")
+    for r, row in enumerate(rows):
+        if not isinstance(row, str):
+            raise TypeError(f"rows: row {r} must be a str, got {type(row).__name__}")
+        for c, ch in enumerate(row):
+            if ch not in _TEXT:
+                raise InvalidGridError(f"rows: row {r}, column {c} is {ch!r}; a lab map has only "
+                                       "'#', '.', 'S' and 'G'")
+    if not rows or len({len(row) for row in rows}) != 1 or not rows[0]:
+        raise InvalidGridError(f"rows must be one or more rows of the same, non-zero length, got lengths "
+                               f"{[len(row) for row in rows]}")
     return Grid.from_codes(np.array([[_TEXT[ch] for ch in row] for row in rows]))
 
 
@@ -107,7 +125,7 @@ def check_step_cost(fn, *, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: step_cost is wrong for a diagonal step (it returned 10.0 for one). Likely cause: the diagonal priced as a straight step. [diagonal-cost]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
     if mode == "shape":
         _number(_call(fn, (2, 2), (2, 3), name="step_cost"), "step_cost((2, 2), (2, 3))")
         return
@@ -159,7 +177,7 @@ def check_path_cost(fn, *, step_cost=None, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: path_cost([(0, 0)]) returned 10.0, but G = 0.000 (a path of 0 straight and 0 diagonal steps costs the sum of its step costs). Likely cause: you counted cells, not steps (a one-cell path has no step). [path-cost]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
     if mode == "shape":
         _number(_call(fn, [(0, 0), (0, 1)], name="path_cost"), "path_cost([(0, 0), (0, 1)])")
         return
@@ -232,7 +250,11 @@ def check_costs(picks, grid=None, start=None, goal=None, *, n=4, tol=0.05, mode=
     ...
     safenav.teaching.feedback.FeedbackError: pick 1: (0, 3) is not the node Step 7 picks. Likely cause: (x, y) = (col, row) written for (row, col); rows count from the top. [xy-for-rowcol]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    if grid is not None:
+        require_grid(grid)
+    n = check_number(n, "n", low=1, integer=True)
+    check_number(tol, "tol", low=0)
     if not isinstance(picks, (list, tuple)):
         raise FeedbackError(f"give a list of picks (node, G, H, F), not {type(picks).__name__}", code="wrong-type")
     picks = list(picks)
@@ -313,9 +335,17 @@ def reference_heuristic(name):
 
 
 def true_remaining_cost(grid, goal, *, corner_cutting=False):
-    """The exact cost from every cell to ``goal`` (paper units; ``inf`` where unreachable)."""
+    """The exact cost from every cell to ``goal`` (paper units; ``inf`` where unreachable).
+
+    Examples
+    --------
+    >>> true_remaining_cost(lab_grid(["S.#", "..G"]), (1, 2)).round(2).tolist()
+    [[24.14, 20.0, inf], [20.0, 10.0, 0.0]]
+    """
     from ..planning.search import astar
 
+    require_grid(grid)
+    goal = grid.check_endpoint(goal, "goal")
     out = np.full(grid.shape, np.inf)
     for cell in map(tuple, np.argwhere(~grid.blocked)):
         p = astar(grid, cell, goal, corner_cutting=corner_cutting)
@@ -331,11 +361,19 @@ def admissibility(h, grid=None, goal=None):
     -------
     dict
         ``admissible`` (bool), ``cell`` (the worst cell), ``h`` and
-        ``true`` there.  ``grid`` defaults to an open 6 x 6 map with the
-        goal at (0, 0).
+        ``true`` there (and ``excess``, ``h`` minus ``true``).  ``grid``
+        defaults to an open 6 x 6 map with the goal at (0, 0).
+
+    Examples
+    --------
+    >>> admissibility(reference_heuristic("octile"))["admissible"]
+    True
+    >>> worst = admissibility(reference_heuristic("manhattan"))
+    >>> worst["admissible"], worst["cell"], round(worst["h"], 1), round(worst["true"], 1)
+    (False, (5, 5), 100.0, 70.7)
     """
-    grid = Grid(np.zeros((6, 6), bool)) if grid is None else grid
-    goal = (0, 0) if goal is None else goal
+    grid = Grid(np.zeros((6, 6), bool)) if grid is None else require_grid(grid)
+    goal = grid.check_endpoint((0, 0) if goal is None else goal, "goal")
     true = _open_true(grid.shape, goal) if not grid.blocked.any() else true_remaining_cost(grid, goal)
     worst = {"admissible": True, "cell": None, "h": None, "true": None, "excess": 0.0}
     for cell in map(tuple, np.argwhere(np.isfinite(true))):
@@ -390,7 +428,7 @@ def check_heuristic(h, name, *, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: your H overestimates at (5, 5): 100.0 > true remaining cost 70.7 — an inadmissible heuristic; the euclidean H is 10 x sqrt(d_row^2 + d_col^2) [inadmissible]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
     check_choice(name, tuple(_FORMULAS), "heuristic")
     if mode == "shape":
         _number(_call(h, (3, 4), (0, 0), name=f"h_{name}"), f"h_{name}((3, 4), (0, 0))")
@@ -443,7 +481,7 @@ def check_admissibility(answers, *, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: you marked 'manhattan' admissible, but on an 8-connected grid it overestimates at (5, 5): 100.0 > true remaining cost 70.7 (the goal at (0, 0)) — an inadmissible heuristic [admissibility]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
     if not isinstance(answers, dict):
         raise FeedbackError(f"give a dict {{name: True or False}}, not {type(answers).__name__}",
                             code="wrong-type")
@@ -497,9 +535,18 @@ def compare_heuristics(heuristics, grid=None, start=None, goal=None):
     from ..planning.search import astar
     from .stepwise import paper_astar
 
+    if not isinstance(heuristics, Mapping):
+        raise TypeError(f"heuristics must be a dict {{label: name or h(cell, goal)}}, got "
+                        f"{type(heuristics).__name__}")
+    if not heuristics:
+        raise InvalidOptionError("heuristics is empty: give at least one {label: name or h(cell, goal)}")
+    for label, h in heuristics.items():
+        if not callable(h):
+            check_choice(h, HEURISTICS, f"heuristics[{label!r}]")
     if grid is None:
         grid = lab_grid(LAB_HEURISTIC_MAP)
         start, goal = HEURISTIC_QUERY if start is None and goal is None else (start, goal)
+    require_grid(grid)
     best = astar(grid, start, goal).cost
     rows = []
     for label, h in heuristics.items():
@@ -528,7 +575,8 @@ def check_extra_cost(value, *, h_manhattan=None, h_euclidean=None, tol=0.05, mod
     from ..planning.search import astar
     from .stepwise import paper_astar
 
-    _check_mode(mode)
+    check_mode(mode, seed)
+    check_number(tol, "tol", low=0)
     got = _number(value, "extra_cost")
     if mode == "shape":
         return
@@ -573,8 +621,13 @@ def check_value(name, got, expected, *, tol=0.05, unit=""):
     ...
     safenav.teaching.feedback.FeedbackError: the path length with k = 1: you have 46.0 cells, the library measures 44.80 cells [wrong]
     """
+    for option, text in (("name", name), ("unit", unit)):
+        if not isinstance(text, str):
+            raise TypeError(f"{option} must be a str, got {type(text).__name__}")
+    check_number(tol, "tol", low=0)
+    e = check_number(expected, "expected", finite=False)
     g = _number(got, name)
-    e = float(expected)
+    e = float(e)
     ok = g == e if math.isinf(e) else abs(g - e) <= tol
     if not ok:
         raise FeedbackError(f"{name}: you have {_fmt(g)}{unit}, the library measures {e:.2f}{unit}")

@@ -15,10 +15,11 @@ import warnings
 
 import numpy as np
 
-from ..maps.grid import Grid
+from ..maps.grid import Grid, require_grid
 from ..maps.inflation import inflate
+from ._options import check_number, check_numbers
 from .checks import lab_grid
-from .feedback import FeedbackError, _board, _call, _check_mode, _fmt, _number, _plural, _whole, _wrong
+from .feedback import FeedbackError, _board, _call, _fmt, _number, _plural, _whole, _wrong, check_mode
 
 __all__ = ["LAB_RADII_M", "check_disc_cspace", "check_disc_lengths", "check_safe_k", "check_wasted_cells",
            "ring_disc_table"]
@@ -62,7 +63,8 @@ def check_disc_cspace(fn, *, radii_cells=_RADII_CELLS, mode="formative", seed=No
         . . . . . . . .
     cell (1, 2) should be virtual (2): a disc of radius 1.0 centred there reaches the obstacle square at (2, 3), 0.707 cells away, but your result has 0 [disc]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    radii_cells = check_numbers(radii_cells, "radii_cells", low=0)
     if mode == "summative":
         rng = np.random.default_rng(seed)
         maps = []
@@ -167,7 +169,8 @@ def ring_disc_table(grid=None, radii_m=LAB_RADII_M, start=None, goal=None):
     from ..planning.search import astar
     from ..safety.robot import collides
 
-    grid = _paper() if grid is None else grid
+    grid = _paper() if grid is None else require_grid(grid)
+    radii_m = check_numbers(radii_m, "radii_m", low=0)
     rows = []
     for r in radii_m:
         k = _safe_k(grid, r)
@@ -195,7 +198,8 @@ def check_safe_k(answers, *, radii_m=LAB_RADII_M, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: radius 0.25 m: with 2 rings a disc of radius 2.5 cells still touches an obstacle from a free cell; the fewest safe rings are 3. Likely cause: the radius in cells rounded, forgetting the half cell between an obstacle's centre and its edge. [safe-k]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    radii_m = check_numbers(radii_m, "radii_m", low=0)
     if not isinstance(answers, dict):
         raise FeedbackError(f"give a dict {{radius_m: k}}, not {type(answers).__name__}", code="wrong-type")
     missing = [r for r in radii_m if r not in answers]
@@ -238,7 +242,9 @@ def check_disc_lengths(lengths, *, radius_m=0.25, tol=0.01, mode="formative", se
     ...
     safenav.teaching.feedback.FeedbackError: the disc length is 52.01 cells, but the A* path on the exact disc C-space for 0.25 m is 78.25 cells. Likely cause: the Euclidean disc between cell centres (radius_m=), which lets the robot touch obstacles. [cost-of-rings]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    check_number(radius_m, "radius_m", low=0)
+    check_number(tol, "tol", low=0)
     if not isinstance(lengths, dict):
         raise FeedbackError(f"give a dict {{'rings': length, 'disc': length}}, not {type(lengths).__name__}",
                             code="wrong-type")
@@ -276,7 +282,8 @@ def check_wasted_cells(n, *, radius_m=0.25, mode="formative", seed=None):
     ...
     safenav.teaching.feedback.FeedbackError: 100 cells, but the safe rings for 0.25 m block 113 free cells the exact disc C-space leaves free [wasteful-cells]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    check_number(radius_m, "radius_m", low=0)
     got = _whole(n, "wasted_cells")
     if mode == "shape":
         return

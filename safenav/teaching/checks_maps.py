@@ -11,11 +11,12 @@ import math
 
 import numpy as np
 
-from ..errors import InvalidOptionError
-from ..maps.grid import Grid
+from ..errors import InvalidQueryError
+from ..maps.grid import Grid, require_grid
 from ..maps.inflation import inflate
+from ._options import check_number, check_numbers
 from .checks import lab_grid
-from .feedback import FeedbackError, _board, _call, _check_mode, _fmt, _number, _plural, _truth, _whole, _wrong
+from .feedback import FeedbackError, _board, _call, _fmt, _number, _plural, _truth, _whole, _wrong, check_mode
 
 __all__ = ["check_corner_rule", "check_inflation", "check_max_layers", "check_robot_radius",
            "check_tradeoff", "tradeoff_table"]
@@ -88,9 +89,8 @@ def check_inflation(fn, *, layers=_RING_LAYERS, mode="formative", seed=None):
         . . . . . . . .
     cell (1, 2) should be virtual (2): it is 1 cell (Chebyshev) from the obstacle at (2, 3), but your result has 0. Likely cause: 0 rings drawn for 1 ring. [off-by-one-rings]
     """
-    _check_mode(mode)
-    if any(isinstance(k, bool) or not isinstance(k, int) or k < 0 for k in layers):
-        raise InvalidOptionError(f"layers must be whole numbers >= 0, got {layers!r}")
+    check_mode(mode, seed)
+    layers = tuple(int(k) for k in check_numbers(layers, "layers", low=0, integer=True))
     maps = _inflation_maps(mode, seed)
     for k in (layers[-1:] if mode == "shape" else layers):
         for codes in (maps[:1] if mode == "shape" else maps):
@@ -181,7 +181,9 @@ def check_max_layers(k, grid=None, start=None, goal=None, *, mode="formative", s
     ...
     safenav.teaching.feedback.FeedbackError: with k = 4 rings there is no path from (40, 5) to (36, 44): the virtual obstacles close every gap; the largest k is smaller [max-layers-high]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    if grid is not None:
+        require_grid(grid)
     k = _whole(k, "largest_k")
     if k < 0:
         raise FeedbackError(f"largest_k = {k}: a number of rings is >= 0", code="not-a-number")
@@ -191,7 +193,8 @@ def check_max_layers(k, grid=None, start=None, goal=None, *, mode="formative", s
     start = grid.start if start is None else start
     goal = grid.goal if goal is None else goal
     if not _found(grid, start, goal, 0):
-        raise FeedbackError(f"there is no path from {start} to {goal} even without rings", cell=k)
+        raise InvalidQueryError(f"there is no path from {start} to {goal} even without rings: no largest k "
+                                "to check")
     if not _found(grid, start, goal, k):
         raise _wrong(mode, "max-layers-high", f"with k = {_plural(k, 'ring')} there is no path from {start} to "
                      f"{goal}: the virtual obstacles close every gap; the largest k is smaller",
@@ -267,7 +270,7 @@ def check_corner_rule(fn, *, mode="formative", seed=None):
         . S .
         . . . [on-obstacle]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
     if mode == "shape":
         _truth(_call(fn, np.zeros((3, 3), bool), (1, 1), (0, 1), name="may_step"), "may_step")
         return
@@ -319,7 +322,8 @@ def tradeoff_table(grid=None, layers=_RING_LAYERS):
     from ..safety.metrics import clearance
     from ..safety.robot import body_clearance
 
-    grid = _paper() if grid is None else grid
+    grid = _paper() if grid is None else require_grid(grid)
+    layers = check_numbers(layers, "layers", low=0, integer=True)
     rows = []
     for k in layers:
         p = astar(inflate(grid, layers=k))
@@ -348,7 +352,9 @@ def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative", 
     ...
     safenav.teaching.feedback.FeedbackError: no numbers for k = 0, 1, 2: give (length, clearance, body_gap) for every k of 0, 1, 2, 3 [incomplete]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    layers = check_numbers(layers, "layers", low=0, integer=True)
+    check_number(tol, "tol", low=0)
     if not isinstance(numbers, dict):
         raise FeedbackError(f"give a dict {{k: (length, clearance, body_gap)}}, not {type(numbers).__name__}",
                             code="wrong-type")
@@ -399,7 +405,9 @@ def check_robot_radius(radius_m, *, k=1, tol=0.005, mode="formative", seed=None)
     ...
     safenav.teaching.feedback.FeedbackError: your radius is 0.3 m, but the body gap of the path with 1 ring is 0.15 m. Likely cause: the diameter given for the radius. [diameter-for-radius]
     """
-    _check_mode(mode)
+    check_mode(mode, seed)
+    check_number(k, "k", low=0, integer=True)
+    check_number(tol, "tol", low=0)
     got = _number(radius_m, "radius_k1_m")
     if mode == "shape":
         return

@@ -28,10 +28,13 @@ import os
 import subprocess
 import sys
 import time
+from collections.abc import Iterable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from .._shared.output import check_output_path
 from ..errors import InvalidOptionError, check_choice
+from ._options import check_number, check_path, check_seed
 
 __all__ = ["autograde_class", "lab_version", "write_sources"]
 
@@ -41,7 +44,11 @@ _NOTE = ("**Graded after you hand it in.** The test cells below check only the f
 
 
 def _summative_source(source, seed):
-    tree = ast.parse(source)
+    try:
+        tree = ast.parse(source)
+    except SyntaxError as exc:
+        raise InvalidOptionError(f"an autograded cell is not valid Python ({exc.msg}, line {exc.lineno}): "
+                                 f"{source!r}") from None
     visible, hidden = [], []
     for node in tree.body:
         call = node.value if isinstance(node, ast.Expr) else None
@@ -53,6 +60,14 @@ def _summative_source(source, seed):
         visible.append(f'{head}, mode="shape")')
         hidden.append(f'{head}, mode="summative", seed={seed})')
     return "\n".join([*visible, "### BEGIN HIDDEN TESTS", *hidden, "### END HIDDEN TESTS"])
+
+
+def _check_version_options(mode, seed):
+    """``mode`` one of the two versions; ``seed`` None or an int >= 0, and an int in the summative mode."""
+    check_choice(mode, ("formative", "summative"), "mode")
+    check_seed(seed)
+    if mode == "summative" and (isinstance(seed, bool) or not isinstance(seed, int)):
+        raise TypeError(f"seed must be an int in the summative mode, got {seed!r}")
 
 
 def lab_version(nb, mode, *, seed=None):
@@ -78,12 +93,14 @@ def lab_version(nb, mode, *, seed=None):
     teaching.check_step_cost(step_cost, mode="summative", seed=7)
     ### END HIDDEN TESTS
     """
-    check_choice(mode, ("formative", "summative"), "mode")
+    if not isinstance(nb, Mapping):
+        raise TypeError(f"nb must be a notebook as a dict (json.load or nbformat.read), got {type(nb).__name__}")
+    _check_version_options(mode, seed)
+    if not isinstance(nb.get("cells"), list):
+        raise InvalidOptionError("nb is not a notebook: it has no list of 'cells'")
     out = copy.deepcopy(nb)
     if mode == "formative":
         return out
-    if isinstance(seed, bool) or not isinstance(seed, int):
-        raise TypeError(f"seed must be an int in the summative mode, got {seed!r}")
     cells = []
     for cell in out["cells"]:
         if cell.get("metadata", {}).get("safenav", {}).get("reveals"):
@@ -98,16 +115,44 @@ def lab_version(nb, mode, *, seed=None):
     return out
 
 
+def _check_name(name, what):
+    """An nbgrader name (assignment, student): a non-empty str that is one folder name."""
+    if not isinstance(name, str):
+        raise TypeError(f"{what} must be a str, got {type(name).__name__}")
+    if not name or name in (".", "..") or "/" in name or "\\" in name or name != name.strip():
+        raise InvalidOptionError(f"{what} must be a folder name (no '/', not empty), got {name!r}")
+    return name
+
+
 def write_sources(labs_dir, course_dir, *, mode, seed=None, assignment="labs"):
     """Write ``mode``'s version of every ``NN_*.ipynb`` in ``labs_dir`` to ``course_dir/source/assignment``.
 
     Returns the list of paths written.  Then, in ``course_dir``:
-    ``nbgrader generate_assignment <assignment> --force``.
+    ``nbgrader generate_assignment <assignment> --force``.  Every argument
+    is checked before a file is read or a folder made: ``course_dir`` must
+    exist or be a new folder in an existing one.
+
+    Examples
+    --------
+    >>> import json, pathlib, tempfile
+    >>> cell = {"cell_type": "code", "source": "teaching.check_step_cost(step_cost)", "outputs": [],
+    ...         "metadata": {"nbgrader": {"grade": True, "grade_id": "t", "locked": True, "points": 1}}}
+    >>> nb = {"cells": [{"cell_type": "markdown", "source": "# Lab", "metadata": {}}, cell]}
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     labs = pathlib.Path(d) / "labs"
+    ...     labs.mkdir()
+    ...     _ = (labs / "01_costs.ipynb").write_text(json.dumps(nb))
+    ...     [p.name for p in write_sources(labs, pathlib.Path(d) / "course", mode="summative", seed=7)]
+    ['01_costs.ipynb']
     """
-    labs = sorted(Path(labs_dir).glob("[0-9][0-9]_*.ipynb"))
+    _check_version_options(mode, seed)
+    labs_dir = Path(check_path(labs_dir, "labs_dir"))
+    course_dir = check_output_path(course_dir, folder=True, what="course_dir")
+    _check_name(assignment, "assignment")
+    labs = sorted(labs_dir.glob("[0-9][0-9]_*.ipynb"))
     if not labs:
         raise InvalidOptionError(f"no lab notebooks NN_*.ipynb in {labs_dir}")
-    target = Path(course_dir) / "source" / assignment
+    target = course_dir / "source" / assignment
     target.mkdir(parents=True, exist_ok=True)
     written = []
     for path in labs:
@@ -126,14 +171,35 @@ def autograde_class(course_dir, assignment, students, *, jobs=2, timeout_s=3600)
     --force`` would, students created in the gradebook as needed): the 4 s
     start-up of nbgrader is paid once per worker, not once per student.
 
+    Every argument is checked before nbgrader starts: ``course_dir`` must be
+    an existing folder, ``students`` a list of ids.
+
     Returns
     -------
     dict
         ``{student: (ok, seconds)}``.
+
+    Examples
+    --------
+    >>> autograde_class(".", "labs", [], jobs=1)          # no students: nothing to grade
+    {}
+    >>> autograde_class(".", "labs", "alice")
+    Traceback (most recent call last):
+    ...
+    TypeError: students must be a list of student ids, got the str 'alice'
     """
-    if isinstance(jobs, bool) or not isinstance(jobs, int) or jobs < 1:
-        raise InvalidOptionError(f"jobs must be a whole number >= 1, got {jobs!r}")
-    students = list(students)
+    jobs = check_number(jobs, "jobs", low=1, integer=True)
+    check_number(timeout_s, "timeout_s", low=0, strict=True)
+    if not Path(check_path(course_dir, "course_dir")).is_dir():
+        raise InvalidOptionError(f"course_dir {str(course_dir)!r} is not a folder (the nbgrader course)")
+    _check_name(assignment, "assignment")
+    if isinstance(students, (str, bytes)):
+        raise TypeError(f"students must be a list of student ids, got the str {students!r}")
+    if not isinstance(students, Iterable):
+        raise TypeError(f"students must be a list of student ids, got {type(students).__name__}")
+    students = [_check_name(s, "each student id") for s in students]
+    if len(set(students)) != len(students):
+        raise InvalidOptionError(f"students has duplicates: {sorted({s for s in students if students.count(s) > 1})}")
     env = dict(os.environ, PATH=str(Path(sys.executable).parent) + os.pathsep + os.environ.get("PATH", ""))
 
     def worker(share):

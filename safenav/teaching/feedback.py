@@ -31,9 +31,10 @@ from pathlib import Path
 
 import numpy as np
 
-from ..errors import InvalidOptionError
+from ..errors import InvalidOptionError, check_choice
+from ._options import check_path, check_seed
 
-__all__ = ["MISCONCEPTIONS", "MODES", "FeedbackError", "feedback_codes"]
+__all__ = ["MISCONCEPTIONS", "MODES", "FeedbackError", "check_mode", "feedback_codes"]
 
 #: The grading modes of the checks.
 MODES = ("formative", "shape", "summative")
@@ -113,9 +114,28 @@ class FeedbackError(AssertionError):
         self.cell = cell
 
 
-def _check_mode(mode):
-    if mode not in MODES:
-        raise InvalidOptionError(f"mode must be one of {', '.join(map(repr, MODES))}, got {mode!r}")
+def check_mode(mode, seed=None):
+    """``mode`` if it is one of :data:`MODES` and ``seed`` a valid seed (None or an int >= 0).
+
+    The two options every check takes; they are the instructor's, not the
+    student's, so a bad one is an error (:class:`TypeError` or
+    :class:`~safenav.errors.InvalidOptionError`), not feedback.
+
+    Examples
+    --------
+    >>> check_mode("summative", 7)
+    'summative'
+    >>> check_mode("exam")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: mode must be one of ('formative', 'shape', 'summative'), got 'exam'
+    >>> check_mode(3)
+    Traceback (most recent call last):
+    ...
+    TypeError: mode must be a str, one of ('formative', 'shape', 'summative'), got int 3
+    """
+    check_choice(mode, MODES, "mode")
+    check_seed(seed)
     return mode
 
 
@@ -256,6 +276,18 @@ def _board(codes, mark=None, symbols=".#+"):
     return "\n    " + "\n    ".join(rows)
 
 
+def _read_notebook(path):
+    """A notebook file as a dict; a file that is not one is an :class:`InvalidOptionError` naming it."""
+    try:
+        nb = json.loads(path.read_text(encoding="utf-8"))
+    except (UnicodeDecodeError, json.JSONDecodeError) as exc:
+        raise InvalidOptionError(f"{str(path)!r} is not a notebook (JSON): {exc}") from None
+    if not isinstance(nb, dict):
+        raise InvalidOptionError(f"{str(path)!r} is not a notebook: its JSON is a {type(nb).__name__}, "
+                                 "not an object with 'cells'")
+    return nb
+
+
 _CODE = re.compile(r"\[([a-z0-9-]+)\]\s*$")
 
 
@@ -284,20 +316,22 @@ def feedback_codes(autograded):
     >>> cell.outputs = [nbformat.v4.new_output("error", ename="FeedbackError", traceback=[],
     ...                 evalue="a diagonal step costs 10.0 [diagonal-cost]")]
     >>> nb.cells = [cell]
-    >>> folder = pathlib.Path(tempfile.mkdtemp())
-    >>> nbformat.write(nb, folder / "01_cost_model.ipynb")
-    >>> feedback_codes(folder).reset_index().loc[0, ["lab", "grade_id", "code"]].tolist()
+    >>> with tempfile.TemporaryDirectory() as d:
+    ...     nbformat.write(nb, pathlib.Path(d) / "01_cost_model.ipynb")
+    ...     feedback_codes(d).reset_index().loc[0, ["lab", "grade_id", "code"]].tolist()
     ['01_cost_model', 'test_step_cost', 'diagonal-cost']
     """
     import pandas as pd
 
-    root = Path(autograded)
+    root = Path(check_path(autograded, "autograded"))
+    if not root.exists():
+        raise InvalidOptionError(f"autograded {str(root)!r}: no such folder or notebook")
     paths = [root] if root.is_file() else sorted(root.rglob("*.ipynb"))
     rows = []
     for path in paths:
         if ".ipynb_checkpoints" in path.parts:
             continue
-        nb = json.loads(path.read_text(encoding="utf-8"))
+        nb = _read_notebook(path)
         student = path.parent.parent.name if root.is_dir() and path.parent != root else path.stem
         for cell in nb.get("cells", []):
             meta = cell.get("metadata", {}).get("nbgrader", {})

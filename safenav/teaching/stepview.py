@@ -17,8 +17,10 @@ so a test can read the numbers of a cell.  (Imports matplotlib.)
 
 import numpy as np
 
-from ..errors import InvalidOptionError
+from ._options import check_number
 from .animation import CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
+from .bidirectional import BidirectionalSearch
+from .stepwise import PaperSearch
 
 __all__ = ["BACKWARD_COLOR", "StepState", "plot_search", "state_at", "step_widget"]
 
@@ -72,10 +74,10 @@ def state_at(search, k):
     >>> st.closed, sorted(st.open)
     ({(0, 0): (20.0, 0.0, 20.0, None)}, [(0, 1)])
     """
+    _require_search(search)
     if isinstance(k, bool) or not isinstance(k, (int, np.integer)):
         raise TypeError(f"step must be a whole number of picks, got {type(k).__name__}")
-    if k < 0:
-        raise InvalidOptionError(f"step must be >= 0, got {k}")
+    check_number(k, "step", low=0, integer=True)
     steps = search.history()[:int(k)]
     sides = ([("forward", search.forward), ("backward", search.backward)]
              if hasattr(search, "forward") else [("forward", search)])
@@ -89,6 +91,13 @@ def state_at(search, k):
             opened = {e.node: (e.F, e.G, e.H, e.parent) for e in one.initial_open}
         out.append(StepState(name, closed, opened, mine[-1].node if mine else None))
     return out
+
+
+def _require_search(search):
+    if not isinstance(search, (PaperSearch, BidirectionalSearch)):
+        raise TypeError(f"search must be a PaperSearch or a BidirectionalSearch (teaching_search(grid, ...)), "
+                        f"got {type(search).__name__}")
+    return search
 
 
 def _fmt(v):
@@ -142,6 +151,8 @@ def plot_search(search, *, step, ax=None, numbers=True, arrows=True, title=None)
     from ..plotting import plot_grid
 
     states = state_at(search, step)
+    if title is not None and not isinstance(title, str):
+        raise TypeError(f"title must be a str, got {type(title).__name__}")
     n = len(search.history())
     k = min(int(step), n)
     if title is None:
@@ -206,9 +217,8 @@ def step_widget(search, *, interval_ms=600, numbers=None):
     import ipywidgets as w
     from matplotlib.figure import Figure
 
-    if isinstance(interval_ms, bool) or not isinstance(interval_ms, (int, np.integer)) \
-            or interval_ms < 1:
-        raise InvalidOptionError(f"interval_ms must be a whole number >= 1, got {interval_ms!r}")
+    _require_search(search)
+    interval_ms = check_number(interval_ms, "interval_ms", low=1, integer=True)
     n = len(search.history())
     slider = w.IntSlider(value=0, min=0, max=n, description="pick", continuous_update=False)
     play = w.Play(value=0, min=0, max=n, interval=int(interval_ms), description="play")

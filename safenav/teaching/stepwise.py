@@ -53,15 +53,17 @@ Points the paper leaves open are settled like this:
 """
 
 import math
+from collections.abc import Mapping
 from dataclasses import dataclass, field, replace
 
 import numpy as np
 
 from .._shared.values import fields_equal, fields_hash
-from ..errors import InvalidOptionError, InvalidQueryError
+from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import require_grid
 from ..planning.diagonal import diagonal_allowed, resolve_diagonal
 from ..planning.search import HEURISTICS
+from ._options import check_number
 
 __all__ = [
     "ALGORITHMS",
@@ -204,6 +206,15 @@ class Step:
     side : str
         ``"forward"`` (from the start), or ``"backward"`` for the search from
         the goal of bidirectional A*.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> s = next(paper_steps(sn.Grid.from_codes([[-1, 0, -2]])))
+    >>> s.k, s.node, s.F, s.added
+    (1, (0, 0), 20.0, ((0, 1),))
+    >>> s.open_table()["node"].tolist()
+    [(0, 1)]
     """
 
     k: int
@@ -263,6 +274,15 @@ class PaperResult:
     ties : int
         Step-7 picks at which another open node had the same ``F`` and ``G``
         (where :func:`safenav.astar` may choose differently).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> r = paper_astar(sn.Grid.from_codes([[-1, 0, -2]]))
+    >>> r.found, r.cost, r.length, r.expanded, r.reason
+    (True, 20.0, 2.0, 3, 'found')
+    >>> r.table()["F"].tolist()
+    [20.0, 20.0, 20.0]
     """
 
     found: bool
@@ -293,31 +313,47 @@ def backtrack(prev, start, goal):
     ``P_0 = G``; while ``P_n`` is not the source, ``P_{n+1} = prev(P_n)``.
     Returns the cells from start to goal.
 
+    Raises
+    ------
+    TypeError
+        For a ``prev`` that is not a mapping ``{node: prev(node)}``.
+    InvalidQueryError
+        When the chain from ``goal`` breaks off or runs in a circle before it
+        reaches ``start``.
+
     Examples
     --------
     >>> backtrack({(0, 1): (0, 0), (0, 2): (0, 1)}, (0, 0), (0, 2))
     [(0, 0), (0, 1), (0, 2)]
+    >>> backtrack({(0, 2): (0, 1)}, (0, 0), (0, 2))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidQueryError: backtracking from the goal (0, 2) to the start (0, 0): (0, 1) has no prev
     """
+    if not isinstance(prev, Mapping):
+        raise TypeError(f"prev must be a mapping {{node: prev(node)}}, got {type(prev).__name__}")
     p = [goal]                       # Step 1: P_0 = G, n = 0
+    seen = {goal}
     while p[-1] != start:            # Step 2: P_n = S ? go to Step 5
+        if p[-1] not in prev:
+            raise InvalidQueryError(f"backtracking from the goal {goal} to the start {start}: {p[-1]} has no prev")
         p.append(prev[p[-1]])        # Step 3: P_{n+1} = prev(P_n); Step 4: n = n + 1
+        if p[-1] in seen:
+            raise InvalidQueryError(f"backtracking from the goal {goal} to the start {start}: {p[-1]} comes "
+                                    "round again (the prev links run in a circle)")
+        seen.add(p[-1])
     return p[::-1]                   # Step 5: stop
 
 
 def _check_algorithm(algorithm, weight):
     """``(algorithm, weight)`` validated: ``weight`` only with ``"weighted_astar"`` (default 2)."""
-    if not isinstance(algorithm, str) or algorithm not in ALGORITHMS:
-        raise InvalidOptionError(f"algorithm must be one of {tuple(ALGORITHMS)}, got {algorithm!r}")
+    check_choice(algorithm, tuple(ALGORITHMS), "algorithm")
     if algorithm != "weighted_astar":
         if weight is not None:
             raise InvalidOptionError(f"weight= is the option of algorithm='weighted_astar', "
                                      f"not of {algorithm!r}")
         return algorithm, 1.0
-    weight = 2.0 if weight is None else weight
-    if isinstance(weight, bool) or not isinstance(weight, (int, float, np.integer, np.floating)):
-        raise TypeError(f"weight must be a number >= 1, got {type(weight).__name__}")
-    if not (math.isfinite(weight) and weight >= 1):
-        raise InvalidOptionError(f"weight must be a finite number >= 1, got {weight!r}")
+    weight = check_number(2.0 if weight is None else weight, "weight", low=1)
     return algorithm, float(weight)
 
 
@@ -413,9 +449,8 @@ class PaperSearch:
     def __init__(self, grid, start=None, goal=None, *, diagonal=None, corner_cutting=None,
                  heuristic="euclidean", algorithm="astar", weight=None, detail=True):
         require_grid(grid)
-        if not callable(heuristic) and heuristic not in HEURISTICS:
-            raise InvalidOptionError(f"heuristic must be one of {', '.join(map(repr, HEURISTICS))} "
-                                     f"or a function h(cell, goal), got {heuristic!r}")
+        if not callable(heuristic):
+            check_choice(heuristic, HEURISTICS, "heuristic (a name, or a function h(cell, goal))")
         if algorithm == "bidirectional":
             raise InvalidOptionError("PaperSearch runs one search; use teaching_search(..., "
                                      "algorithm='bidirectional') or BidirectionalSearch")
@@ -732,7 +767,8 @@ def paper_steps(grid, start=None, goal=None, **options):
     >>> [(s.node, s.F) for s in paper_steps(g)]
     [((0, 0), 20.0), ((0, 1), 20.0), ((0, 2), 20.0)]
     """
-    yield from PaperSearch(grid, start, goal, **options)
+    search = PaperSearch(grid, start, goal, **options)     # checks the arguments now, not at the first step
+    return (step for step in search)
 
 
 def paper_astar(grid, start=None, goal=None, *, diagonal=None, corner_cutting=None, record=True,
@@ -825,16 +861,39 @@ def check_against_astar(rng, n=50, shape=(12, 12), density=0.25, *, layers=0,
     """
     import pandas as pd
 
-    from ..maps.grid import Grid
+    from .._shared.rng import as_rng
+    from ..maps.grid import Grid, check_size
     from ..maps.inflation import inflate
-    from ..planning.search import shortest_path
+    from ..planning.search import METHODS, shortest_path
 
-    rows = []
+    if rng is None:
+        raise TypeError("rng must be a numpy.random.Generator (np.random.default_rng(seed)), got None")
+    rng = as_rng(rng=rng)
+    n = check_number(n, "n", low=0, integer=True)
+    if isinstance(shape, (str, bytes)) or not isinstance(shape, (tuple, list)) or len(shape) != 2:
+        raise TypeError(f"shape must be a pair (rows, cols), got {shape!r}")
+    shape = tuple(check_number(v, "each of shape", low=1, integer=True) for v in shape)
+    if shape[0] * shape[1] < 2:
+        raise InvalidOptionError(f"shape {shape} has fewer than two cells: no start and goal to draw")
+    check_size(shape, what="each map")
+    density = check_number(density, "density", low=0)
+    if density >= 1:
+        raise InvalidOptionError(f"density must be a probability below 1 (some cells free), got {density!r}")
+    check_number(layers, "layers", low=0, integer=True)
+    resolve_diagonal(diagonal, corner_cutting=corner_cutting)
+    check_choice(method, METHODS, "method")
+    rows, redrawn = [], 0
     while len(rows) < n:
         grid = inflate(Grid(rng.random(shape) < density), layers=layers)
         free = np.argwhere(grid.free)
         if len(free) < 2:
+            redrawn += 1
+            if redrawn > 1000:
+                raise InvalidOptionError(f"1000 maps in a row of shape {shape}, density {density!r} and "
+                                         f"layers={layers!r} had fewer than two free cells: fewer rings "
+                                         "or a lower density")
             continue
+        redrawn = 0
         s, g = (tuple(int(v) for v in free[i]) for i in rng.choice(len(free), 2, replace=False))
         slow = paper_astar(grid, s, g, diagonal=diagonal, corner_cutting=corner_cutting,
                            record=False)
