@@ -16,7 +16,7 @@ ROOT = Path(sn.__file__).resolve().parent
 WINGS = ["safenav", "safenav.maps", "safenav.planning", "safenav.safety", "safenav.paper",
          "safenav.interactive", "safenav.study", "safenav.teaching"]
 #: Wings whose missing Examples belong to another helper's branch (xfail, strict: remove when it lands).
-EXAMPLES_PENDING = {"safenav.interactive": "task D2", "safenav.study": "task C1", "safenav.teaching": "tasks D1/D2"}
+EXAMPLES_PENDING = {"safenav.teaching": "tasks D1/D2"}
 
 
 def _stub_names(module_name):

@@ -272,7 +272,7 @@ def test_plots_return_figures(serial):
     st = study_stats.sensitivity_table(serial, n_boot=50)
     fig = study_plots.plot_collisions(st, radii_cells=(0.5, 1.0))
     assert len(fig.axes) == 2
-    with pytest.raises(KeyError):
+    with pytest.raises(sn.InvalidOptionError, match=r"no radius 3\.0"):
         study_plots.plot_collisions(st, radii_cells=(3.0,))
     fig = study_plots.plot_sensitivity(st, width=3.5)
     assert sum(a.get_visible() for a in fig.axes) >= 3

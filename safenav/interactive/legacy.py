@@ -9,7 +9,9 @@ amounts are named by unit (``layers``, ``radius_m``, ``radius_cells``).
 
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidQueryError, check_choice
+from ..maps.grid import require_grid
 from ..maps.inflation import inflate
+from ._checks import check_count, check_flag, check_number
 from .view import inflate_disc
 
 __all__ = ["MODES", "explore", "explorer_figure", "inflation_explorer"]
@@ -55,11 +57,12 @@ def _explore(grid, layers, *, mode, units, corner_cutting, ax=None):
     from ..planning.search import astar
 
     check_choice(mode, tuple(MODES), "mode")
+    require_grid(grid)
     if mode == "rings":
         inflated = inflate(grid, layers=layers)
         label = f"k={layers}"
     else:
-        inflated = inflate_disc(grid, layers * grid.resolution)
+        inflated = inflate_disc(grid, check_number(layers, "layers") * grid.resolution)
         label = f"r={layers}"
     try:
         plan = astar(inflated, corner_cutting=corner_cutting)
@@ -86,10 +89,33 @@ def inflation_explorer(grid, *, max_layers=6, units="m"):
     -------
     ipywidgets.VBox
         ``box.update()`` redraws it; ``.children[-1]`` is the output area.
+
+    Raises
+    ------
+    TypeError
+        For a grid that is not a :class:`safenav.Grid`, or ``max_layers`` not a whole number.
+    InvalidOptionError
+        For a negative ``max_layers`` or unknown ``units``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]], resolution=0.1)
+    >>> with warnings.catch_warnings():  # deprecated: sn.explorer(grid) replaces it
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     box = inflation_explorer(g, max_layers=2)
+    >>> slider = box.children[0].children[0]
+    >>> slider.description, slider.max, len(box.children[-1].outputs)
+    ('layers', 2, 2)
+    >>> plt.close("all")
     """
     import ipywidgets as w
 
     warn_moved("safenav.inflation_explorer", "safenav.explorer(grid)", removal=_REMOVAL)
+    require_grid(grid)
+    max_layers = check_count(max_layers, "max_layers")
     slider = w.IntSlider(value=min(1, max_layers), min=0, max=max_layers, step=1,
                          description="layers", continuous_update=False)
     toggle = w.ToggleButtons(options=[("rings", "rings"), ("disc", "disc")], value="rings",
@@ -124,12 +150,31 @@ def explorer_figure(grid=None, *, shape="rings", amount=1, robot_radius_m=None, 
     -------
     (matplotlib.figure.Figure, str)
         The figure and the readout text of the setting.
+
+    Raises
+    ------
+    TypeError, InvalidOptionError, InvalidQueryError
+        As for :func:`safenav.explorer`; a ``show_*`` flag that is not a bool is a TypeError.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]], resolution=0.1)
+    >>> with warnings.catch_warnings():  # deprecated: sn.explorer(..., interactive=False) replaces it
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     fig, text = explorer_figure(g, amount=0)
+    >>> len(fig.axes), text.splitlines()[1]
+    (1, 'path found: length 5.41 cells = 0.54 m, 1.000 x the classical path (5.4 cells)')
     """
     from ..paper.environment import paper_grid
     from .view import ExplorerModel, ExplorerPlot
 
     warn_moved("safenav.interactive.explorer_figure", "safenav.explorer(..., interactive=False)"
                ".figure", removal=_REMOVAL)
+    show_classical = check_flag(show_classical, "show_classical")
+    show_virtual = check_flag(show_virtual, "show_virtual")
+    show_heat = check_flag(show_heat, "show_heat")
     model = ExplorerModel(paper_grid() if grid is None else grid, corner_cutting=corner_cutting)
     amounts = {"layers": amount} if shape == "rings" else {"radius_cells": amount}
     snap = model.compute(shape=shape, robot_radius_m=robot_radius_m, start=start, goal=goal,

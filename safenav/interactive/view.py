@@ -33,8 +33,9 @@ import numpy as np
 
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidOptionError, InvalidQueryError, check_choice
-from ..maps.grid import require_grid
+from ..maps.grid import check_resolution, require_grid
 from ..planning.diagonal import resolve_diagonal
+from ._checks import check_count, check_number
 
 __all__ = [
     "FIGSIZE",
@@ -101,14 +102,6 @@ def inflation_limit(grid, start, goal, *, distance=None):
     return res.layers, res.closes_at
 
 
-def _number(value, name):
-    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
-        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-    if not (math.isfinite(value) and value >= 0):
-        raise InvalidOptionError(f"{name} must be a finite number >= 0, got {value!r}")
-    return value
-
-
 def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radius_cells=None):
     """``(shape, layers, radius_m)``: the explorer's inflation, each amount named by its unit.
 
@@ -123,6 +116,9 @@ def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radi
         For a negative or non-finite amount, two amounts at once, or an
         amount of the wrong unit for the shape (a radius for rings, layers
         for a disc).
+    InvalidGridError
+        For a resolution that is not a positive number of metres per cell
+        (:func:`safenav.maps.grid.check_resolution`).
     TypeError
         For an amount that is not a number (``layers``: not a whole number).
 
@@ -137,6 +133,7 @@ def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radi
     ...
     safenav.errors.InvalidOptionError: shape='disc' takes radius_m= or radius_cells=, not layers=2 (rings)
     """
+    res = check_resolution(resolution)
     radii = [(n, v) for n, v in (("radius_m", radius_m), ("radius_cells", radius_cells))
              if v is not None]
     if len(radii) == 2:
@@ -160,8 +157,8 @@ def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radi
         raise InvalidOptionError(f"shape={shape!r} takes radius_m= or radius_cells=, "
                                  f"not layers={layers} (rings)")
     name, value = radii[0] if radii else ("radius_cells", 1)
-    value = float(_number(value, name))
-    return shape, None, value * resolution if name == "radius_cells" else value
+    value = float(check_number(value, name))
+    return shape, None, value * res if name == "radius_cells" else value
 
 
 def _radius_m(limit):
@@ -177,14 +174,31 @@ def axes_rect(shape, figsize=FIGSIZE):
     centre at ``x = left + (col + 0.5) / cols * width`` and
     ``y = bottom + (1 - (row + 0.5) / rows) * height`` (from the bottom).
 
+    Raises
+    ------
+    TypeError
+        For a shape that is not two whole numbers, or a figure size that is not two numbers.
+    InvalidOptionError
+        For a shape with a side below 1, or a figure too small for the margins.
+
     Examples
     --------
     >>> [round(v, 3) for v in axes_rect((50, 50))]
     [0.1, 0.162, 0.88, 0.815]
+    >>> axes_rect((0, 50))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: shape's rows must be >= 1, got 0
     """
-    rows, cols = shape
-    fw, fh = figsize
+    for value, what, names in ((shape, "shape", ("rows", "cols")), (figsize, "figsize", ("width", "height"))):
+        if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
+            raise TypeError(f"{what} must be a pair ({', '.join(names)}), got {value!r}")
+    rows, cols = (check_count(v, f"shape's {n}", 1) for v, n in zip(shape, ("rows", "cols"), strict=True))
+    fw, fh = (float(check_number(v, f"figsize's {n}")) for v, n in zip(figsize, ("width", "height"), strict=True))
     left, bottom, right, top = _MARGINS
+    if fw <= left + right or fh <= bottom + top:
+        raise InvalidOptionError(f"figsize {tuple(figsize)!r} leaves no room for the map inside the margins "
+                                 f"({left + right:g} x {bottom + top:g} inches)")
     aw, ah = fw - left - right, fh - bottom - top
     scale = min(aw / cols, ah / rows)
     w, h = cols * scale, rows * scale
@@ -229,6 +243,20 @@ class Snapshot:
     radius_limit_m : float
         :func:`safenav.max_safe_radius`: a path exists for every Euclidean
         inflation radius below it.
+
+    Examples
+    --------
+    Made by :meth:`ExplorerModel.compute`:
+
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]], resolution=0.1)
+    >>> snap = ExplorerModel(g).compute(layers=0)
+    >>> snap.label, snap.found, round(snap.plan.length, 3)
+    ('k=0', True, 5.414)
+    >>> snap.lines()[1]
+    'path found: length 5.41 cells = 0.54 m, 1.000 x the classical path (5.4 cells)'
+    >>> snap.collides, snap.limit   # one cell of robot radius touches the wall; one ring closes the way
+    (True, (0, 1))
     """
 
     grid: object
@@ -465,7 +493,7 @@ class ExplorerModel:
                 radius_cells = amount
         shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
                                                  radius_m=radius_m, radius_cells=radius_cells)
-        robot = float(_number(res if robot_radius_m is None else robot_radius_m, "robot_radius_m"))
+        robot = float(check_number(res if robot_radius_m is None else robot_radius_m, "robot_radius_m"))
         start, goal = self.endpoints(start, goal)
         weights = None
         if shape == "rings":
@@ -513,6 +541,22 @@ class ExplorerPlot:
     artists : dict
         ``image``, ``path``, ``classical``, ``start``, ``goal``, ``robot``,
         ``closest``, ``message``: updated in place by :meth:`show`.
+
+    Raises
+    ------
+    TypeError
+        For a ``fig`` that is not a matplotlib Figure.
+    InvalidOptionError
+        For a figure that already has axes (the explorer draws into an empty one).
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> model = ExplorerModel(sn.Grid.from_codes([[-1, 0, 0, 0], [0, 1, 1, 0], [0, 0, 0, -2]]))
+    >>> view = ExplorerPlot()
+    >>> view.show(model.compute(layers=0), model)
+    >>> len(view.artists["path"].get_xdata()), view.cell_at(0.2, 1.9)
+    (6, (2, 0))
     """
 
     def __init__(self, fig=None):
@@ -522,6 +566,12 @@ class ExplorerPlot:
 
         from ..plotting import OKABE_ITO, PATH_STYLES
 
+        if fig is not None:
+            if not isinstance(fig, Figure):
+                raise TypeError(f"fig must be a matplotlib Figure or None, got {type(fig).__name__}")
+            if fig.axes:
+                raise InvalidOptionError(f"fig already has {len(fig.axes)} axes: the explorer draws into an "
+                                         "empty figure (or pass fig=None for a new one)")
         if fig is None:
             fig = Figure(figsize=FIGSIZE, dpi=100)
         else:

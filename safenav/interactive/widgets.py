@@ -21,6 +21,7 @@ ipywidgets and ipympl are imported only when a widget is built.
 
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidQueryError, check_choice
+from ._checks import check_flag, check_number
 from .legacy import MODES, explore, explorer_figure, inflation_explorer
 
 __all__ = [
@@ -94,6 +95,8 @@ def _parse_cell(text, what):
 class Explorer:
     """The interactive explorer (build it with :func:`explorer`).
 
+    Its parameters are those of :func:`explorer`.
+
     Attributes
     ----------
     widget : ipywidgets.VBox
@@ -116,6 +119,30 @@ class Explorer:
         canvas, or an Output with an image).
     message : str
         The last event's note (a refused click, a load error), shown in the readout.
+
+    Raises
+    ------
+    TypeError
+        For a grid that is not a :class:`safenav.Grid`, or an amount, radius or flag of the wrong type.
+    InvalidOptionError
+        For an unknown shape or diagonal policy, or a negative amount or robot radius.
+    InvalidQueryError
+        For a start or goal outside the map or on a real obstacle.
+
+    Examples
+    --------
+    >>> import safenav as sn
+    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, 0], [0, 0, 1, 0, 0], [0, 0, 0, 0, -2]], resolution=0.1)
+    >>> ex = Explorer(g, layers=0, interactive=False)
+    >>> ex.snapshot.label, ex.snapshot.found, ex.controls["robot"].value
+    ('k=0', True, 0.1)
+    >>> ex.place((2, 0), "goal")
+    >>> ex.goal, ex.readout_text().splitlines()[-1]
+    ((2, 0), 'note: goal placed at (2, 0)')
+    >>> Explorer(g, robot_radius_m=-0.1)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: robot_radius_m must be a finite number >= 0, got -0.1
     """
 
     def __init__(self, grid=None, *, start=None, goal=None, shape=None, layers=None,
@@ -130,6 +157,7 @@ class Explorer:
                        removal=_REMOVAL)
             layers, radius_cells = ((amount, None) if (shape or "rings") == "rings"
                                     else (None, amount))
+        interactive = check_flag(interactive, "interactive")
         self.diagonal = resolve_diagonal(diagonal, corner_cutting=corner_cutting)
         self.message = ""
         self._busy = False
@@ -138,6 +166,8 @@ class Explorer:
         res = self.model.grid.resolution
         shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
                                                  radius_m=radius_m, radius_cells=radius_cells)
+        if robot_radius_m is not None:
+            check_number(robot_radius_m, "robot_radius_m")
         self.start, self.goal = self._default_ends(start, goal)
         self.view = ExplorerPlot()
         value = layers if shape == "rings" else round(radius / res)

@@ -152,8 +152,9 @@ def map_rows(config, family_index, map_index, *, setting_list=None):
     at = np.asarray(at, dtype=np.int64)
     pcols = {}
     for noise in config.noise_models:
-        zz = z if noise == "independent" else ar1_normals(z, paths, n_samples=config.n_samples,
-                                                          length_cells=config.ar1_length_cells)
+        # no noisy sigma: path_statistics reads no normals, so there are none to correlate
+        zz = z if noise == "independent" or not len(z) else ar1_normals(z, paths, n_samples=config.n_samples,
+                                                                        length_cells=config.ar1_length_cells)
         st = path_statistics(grid.occupied, d_euc, paths, zz, sigmas_cells=sig, limits=limits,
                              n_samples=config.n_samples, contact_tol=CONTACT_TOL)
         if "min_clearance" not in pcols:

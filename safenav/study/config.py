@@ -26,7 +26,7 @@ import json
 import math
 import numbers
 
-from ..errors import InvalidOptionError
+from ..errors import InvalidOptionError, check_choice
 
 __all__ = ["DEFAULT_CONFIG", "FAMILY_KINDS", "NOISE_MODELS", "REGIMES", "MapFamily", "StudyConfig"]
 
@@ -71,10 +71,14 @@ def _reals(values, name, **kw):
 def _choices(values, name, allowed):
     if isinstance(values, str):
         values = (values,)
+    if isinstance(values, bytes) or not hasattr(values, "__iter__"):
+        raise TypeError(f"StudyConfig: {name} must be a sequence of str from {allowed}, got {values!r}")
+    values = tuple(values)
+    for v in values:  # a non-str is a TypeError, an unknown name an InvalidOptionError
+        check_choice(v, allowed, f"StudyConfig: {name}")
     out = tuple(dict.fromkeys(values))
-    bad = [v for v in out if v not in allowed]
-    if bad or not out:
-        _fail(f"{name} must be a non-empty subset of {allowed}, got {tuple(values)!r}")
+    if not out:
+        _fail(f"{name} must be a non-empty subset of {allowed}, got {values!r}")
     return out
 
 
@@ -85,8 +89,32 @@ class MapFamily:
     ``density`` is the target share of occupied interior cells for
     ``"random"`` and is ignored (0) for ``"building"``.
 
+    Parameters
+    ----------
+    kind : {"random", "building"}
+        :data:`FAMILY_KINDS`.
+    size_cells : int
+        Side of the square maps (>= 20).
+    density : float
+        ``"random"``: in (0, 0.5]; ``"building"``: a number, ignored.
+
+    Raises
+    ------
+    TypeError
+        For a kind that is not a str, a size that is not an int, a density that is not a number.
+    InvalidOptionError
+        For an unknown kind, a size below 20 or a density out of range.
+
+    Examples
+    --------
     >>> MapFamily("building", 60).name
     'building-60'
+    >>> MapFamily("random", 50, 0.2).name
+    'random-50-0.2'
+    >>> MapFamily("cave", 50)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: StudyConfig: a map family's kind must be one of (...), got 'cave'
     """
 
     kind: str
@@ -94,12 +122,14 @@ class MapFamily:
     density: float = 0.0
 
     def __post_init__(self):
-        if self.kind not in FAMILY_KINDS:
-            _fail(f"a map family's kind must be one of {FAMILY_KINDS}, got {self.kind!r}")
+        check_choice(self.kind, FAMILY_KINDS, "StudyConfig: a map family's kind")
         object.__setattr__(self, "size_cells", _int(self.size_cells, "size_cells", 20))
         if self.kind == "random":
             object.__setattr__(self, "density", _real(self.density, "density", strict=True, hi=0.5))
         else:
+            if isinstance(self.density, bool) or not isinstance(self.density, numbers.Real):
+                raise TypeError(f"StudyConfig: density must be a number (ignored for buildings), "
+                                f"got {self.density!r}")
             object.__setattr__(self, "density", 0.0)
 
     @property
@@ -166,6 +196,25 @@ class StudyConfig:
     n_samples : int
         Noisy runs per path, sigma and noise model.
     seed : int
+
+    Raises
+    ------
+    TypeError
+        For a field of the wrong type (a count that is not an int, a regime that is not a str, ...).
+    InvalidOptionError
+        For a value out of range, an unknown regime or noise model, an empty sequence.
+
+    Examples
+    --------
+    >>> c = StudyConfig(families=(MapFamily("random", 30, 0.2),), maps_per_family=2, sigmas_cells=(0.2, 0))
+    >>> c.n_maps, c.sigmas_cells, c.replace(seed=1).seed
+    (2, (0.0, 0.2), 1)
+    >>> StudyConfig.from_dict(c.to_dict()) == c, len(c.key("0.3.0"))
+    (True, 16)
+    >>> StudyConfig(regimes=("somewhere",))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: StudyConfig: regimes must be one of ('open', 'anywhere'), got 'somewhere'
     """
 
     families: tuple = (MapFamily("random", 50, 0.2),)
@@ -236,6 +285,8 @@ class StudyConfig:
     @classmethod
     def from_dict(cls, d):
         """The configuration of :meth:`to_dict` (unknown keys are an error)."""
+        if not isinstance(d, dict):
+            raise TypeError(f"StudyConfig.from_dict needs a dict (of to_dict), got {type(d).__name__}")
         names = {f.name for f in dataclasses.fields(cls)}
         unknown = sorted(set(d) - names)
         if unknown:

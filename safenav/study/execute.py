@@ -21,12 +21,12 @@ Examples
 import io
 import json
 import os
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
-from pathlib import Path
+from concurrent.futures import ProcessPoolExecutor, as_completed
 
 import pandas as pd
 
 from ..errors import InvalidOptionError
+from ._checks import check_executor, check_flag, check_frame, check_int, check_path
 
 __all__ = ["STUDY_TABLES", "default_workers", "read_study", "read_table", "run_study", "write_study"]
 
@@ -41,6 +41,12 @@ def default_workers():
     Free cores are ``len(os.sched_getaffinity(0))`` minus the 1-minute load
     average.  More than one free: that many processes rounded (at least 2,
     at most the cores); otherwise 1 (the sweep runs in this process).
+
+    Examples
+    --------
+    >>> n = default_workers()
+    >>> isinstance(n, int) and 1 <= n <= (os.cpu_count() or 1)
+    True
     """
     try:
         n = len(os.sched_getaffinity(0))
@@ -52,14 +58,6 @@ def default_workers():
         busy = 0.0
     free = n - busy
     return min(n, max(2, round(free))) if free > 1 and n > 1 else 1
-
-
-def _check_executor(executor):
-    if executor is None or isinstance(executor, Executor) or hasattr(executor, "submit"):
-        return executor
-    if isinstance(executor, str) and executor == "serial":
-        return executor
-    raise InvalidOptionError(f"executor must be None, 'serial' or a concurrent.futures.Executor, got {executor!r}")
 
 
 def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=False):
@@ -83,6 +81,26 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
     pandas.DataFrame
         ``attrs``: ``config`` (its dict), ``key``, ``version``, ``merged`` (settings
         merged because they block identical cells).
+
+    Raises
+    ------
+    TypeError
+        For a config that is not a StudyConfig, or workers, chunk_size or progress of the wrong type.
+    InvalidOptionError
+        For an unknown executor, or workers or chunk_size below 1 (before any map is drawn).
+
+    Examples
+    --------
+    >>> from safenav.study.config import StudyConfig, MapFamily
+    >>> c = StudyConfig(families=(MapFamily("random", 24, 0.2),), maps_per_family=2, queries_per_map=1,
+    ...                 regimes=("open",), n_samples=4)
+    >>> df = run_study(c, executor="serial")
+    >>> df["map_id"].tolist()[:1], df["setting"].iloc[0], df.attrs["key"] == c.key(df.attrs["version"])
+    ([0], 'classical', True)
+    >>> run_study(c, chunk_size=0)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: chunk_size must be an int >= 1, got 0
     """
     from .. import __version__
     from .compute import chunk_rows
@@ -91,8 +109,10 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
 
     if not isinstance(config, StudyConfig):
         raise TypeError(f"run_study needs a StudyConfig, got {type(config).__name__}")
-    executor = _check_executor(executor)
-    workers = default_workers() if workers is None else int(workers)
+    executor = check_executor(executor)
+    workers = default_workers() if workers is None else check_int(workers, "workers", 1)
+    chunk_size = check_int(chunk_size, "chunk_size", 1)
+    progress = check_flag(progress, "progress")
     tasks = [(f, m) for f in range(len(config.families)) for m in range(config.maps_per_family)]
     chunks = [tuple(tasks[i:i + chunk_size]) for i in range(0, len(tasks), max(1, int(chunk_size)))]
     from tqdm.auto import tqdm
@@ -137,13 +157,16 @@ def _write_csv(frame, path):
 
 
 def _read_bytes(name, directory):
+    if not isinstance(name, str):
+        raise TypeError(f"name must be the file name (str) of a study table, one of {STUDY_TABLES}, "
+                        f"got {type(name).__name__}")
     if name not in STUDY_TABLES:
         raise InvalidOptionError(f"no study table {name!r}; the tables are {', '.join(STUDY_TABLES)}")
     if directory is None:
         from .._shared.resources import read_data_bytes
 
         return read_data_bytes("safenav.study", name)
-    path = Path(directory) / name
+    path = check_path(directory, "directory") / name
     if not path.is_file():
         raise InvalidOptionError(f"directory {directory}: no study table {name} there (write_study writes them)")
     return path.read_bytes()
@@ -174,7 +197,8 @@ def read_table(name, directory=None):
 def read_study(directory=None):
     """The rows (``study_rows.csv.gz``) with their metadata in ``attrs``.
 
-    Without ``directory``: the committed rows shipped in the package.
+    Without ``directory``: the committed rows shipped in the package;
+    with it, the files :func:`write_study` wrote there.
 
     Examples
     --------
@@ -182,19 +206,63 @@ def read_study(directory=None):
     >>> len(df) > 0, sorted(df.attrs)[:2]
     (True, ['config', 'equivalent'])
     """
+    if directory is not None:
+        check_path(directory, "directory")
     df = read_table(STUDY_TABLES[0], directory)
     df.attrs.update(json.loads(_read_bytes(STUDY_TABLES[1], directory).decode("utf-8")))
     return df
 
 
-def write_study(df, directory):
-    """Write the rows of :func:`run_study` and every derived table into ``directory``; return the paths."""
-    from . import outcomes
+_META = ("config", "key", "version", "merged", "equivalent")
 
-    d = Path(directory)
+
+def write_study(df, directory):
+    """Write the rows of :func:`run_study` and every derived table into ``directory``; return the paths.
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The rows of :func:`run_study` (with their ``attrs``).
+    directory : str or os.PathLike
+        The folder to write into (created when only its last part is missing).
+
+    Returns
+    -------
+    list of pathlib.Path
+        The files of :data:`STUDY_TABLES`, in that order.
+
+    Raises
+    ------
+    TypeError
+        For rows that are not a DataFrame, or a directory that is not a path.
+    InvalidOptionError
+        For rows that are not those of :func:`run_study` (columns or metadata missing), or a
+        directory that cannot be written (checked before anything is written).
+
+    Examples
+    --------
+    >>> import tempfile
+    >>> from safenav.study.config import StudyConfig, MapFamily
+    >>> c = StudyConfig(families=(MapFamily("random", 24, 0.2),), maps_per_family=1, queries_per_map=1,
+    ...                 regimes=("open",), sigmas_cells=(0.0, 0.2), n_samples=4)
+    >>> rows = run_study(c, executor="serial")
+    >>> with tempfile.TemporaryDirectory() as tmp:
+    ...     paths = write_study(rows, tmp)
+    ...     [p.name for p in paths] == list(STUDY_TABLES), read_study(tmp).attrs["key"] == rows.attrs["key"]
+    (True, True)
+    """
+    from .._shared.output import check_output_path
+    from . import outcomes
+    from .compute import base_columns
+
+    check_frame(df, "df", base_columns(), what="study rows (run_study)")
+    missing = [k for k in _META if k not in df.attrs]
+    if missing:
+        raise InvalidOptionError(f"df lacks the metadata {missing} in attrs: write the rows run_study returns")
+    d = check_output_path(directory, folder=True, what="directory")
     d.mkdir(parents=True, exist_ok=True)
     out = [_write_csv(df, d / STUDY_TABLES[0])]
-    meta = {k: df.attrs[k] for k in ("config", "key", "version", "merged", "equivalent")}
+    meta = {k: df.attrs[k] for k in _META}
     tmp = d / (STUDY_TABLES[1] + ".tmp")
     tmp.write_text(json.dumps(meta, indent=1, sort_keys=True) + "\n")
     os.replace(tmp, d / STUDY_TABLES[1])

@@ -19,6 +19,7 @@ Examples
 import numpy as np
 
 from ..errors import InvalidQueryError
+from ._checks import check_int
 
 __all__ = ["building_map", "draw_map", "map_seed"]
 
@@ -63,10 +64,31 @@ def building_map(size_cells, *, rng, min_room_cells=7):
     Returns
     -------
     Grid
+
+    Raises
+    ------
+    TypeError
+        For a size or room size that is not an int, or an rng that is not a Generator.
+    InvalidOptionError
+        For a size below 20 or a room size below 1.
+
+    Examples
+    --------
+    >>> import numpy as np
+    >>> g = building_map(30, rng=np.random.default_rng(1))
+    >>> g.shape, bool(g.occupied[0].all()), g == building_map(30, rng=np.random.default_rng(1))
+    ((30, 30), True, True)
+    >>> building_map(30, rng=1)
+    Traceback (most recent call last):
+    ...
+    TypeError: rng must be a numpy.random.Generator, got int
     """
     from ..maps.grid import Grid
 
-    n = int(size_cells)
+    n = check_int(size_cells, "size_cells", 20)
+    min_room_cells = check_int(min_room_cells, "min_room_cells", 1)
+    if not isinstance(rng, np.random.Generator):  # required: the map must come from the caller's stream
+        raise TypeError(f"rng must be a numpy.random.Generator, got {type(rng).__name__}")
     occ = np.zeros((n, n), bool)
     occ[0, :] = occ[-1, :] = occ[:, 0] = occ[:, -1] = True
     # a corridor three cells wide across the middle third, walls on both sides with doors

@@ -7,10 +7,13 @@ None) and return the figure.  The study's figures are now those of
 """
 
 import contextlib
+import numbers
 
 import numpy as np
 
+from ..errors import InvalidOptionError, check_choice
 from ..safety.robot import wilson_interval
+from ._checks import check_axes, check_frame, check_number, check_numbers
 
 __all__ = [
     "figure_width",
@@ -29,17 +32,30 @@ _FAMILY = {  # colour, marker, label, prefix of a point's label
     "classical": ("#000000", "D", "classical A*", ""),
 }
 _WIDTHS = {"single": 3.5, "double": 7.16}
+_TRADEOFF = ("family", "param", "length_ratio_median", "length_ratio_q25", "length_ratio_q75",
+             "min_clearance_median", "min_clearance_q25", "min_clearance_q75")
+_SUCCESS = ("family", "param", "n", "success")
+_SENSITIVITY = ("rule", "k", "sigma_cells", "radius_cells", "closed")
+_SENS_WHAT = "a sensitivity table (safenav.study.stats.sensitivity_table)"
 
 
 def figure_width(width):
-    """Inches for ``width``: ``"single"`` 3.5, ``"double"`` 7.16, or a positive number."""
-    from ..errors import InvalidOptionError
+    """Inches for ``width``: ``"single"`` 3.5, ``"double"`` 7.16, or a positive number.
 
+    Examples
+    --------
+    >>> figure_width("single"), figure_width("double"), figure_width(5)
+    (3.5, 7.16, 5.0)
+    >>> figure_width("wide")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: width must be 'single', 'double' or inches, got 'wide'
+    """
     if isinstance(width, str):
         if width not in _WIDTHS:
             raise InvalidOptionError(f"width must be 'single', 'double' or inches, got {width!r}")
         return _WIDTHS[width]
-    if isinstance(width, bool) or not isinstance(width, (int, float)):
+    if isinstance(width, (bool, np.bool_)) or not isinstance(width, numbers.Real):
         raise TypeError(f"width must be 'single', 'double' or a number of inches, got {width!r}")
     if not (0 < width < 50):
         raise InvalidOptionError(f"width must be between 0 and 50 inches, got {width!r}")
@@ -48,22 +64,27 @@ def figure_width(width):
 
 def style_context(style):
     """The house style (``"safenav"``) as a context manager, or no change (None)."""
-    from ..errors import InvalidOptionError
     from ..plotting import style as house
 
     if style is None:
         return contextlib.nullcontext()
-    if style == "safenav":
-        return house()
-    raise InvalidOptionError(f"style must be 'safenav' or None, got {style!r}")
+    check_choice(style, ("safenav",), "style")
+    return house()
 
 
-def _summary(data):
-    if "map_id" in getattr(data, "columns", ()):
+def _values(column):
+    """The distinct values of a column as plain floats, for messages."""
+    return sorted({float(v) for v in column})
+
+
+def _summary(data, columns):
+    """A sweep's summary: :func:`safenav.study.stats.summarize` of a sweep, or a summary as given."""
+    check_frame(data, "data", what="a sweep or its summary (safenav.study.run.summarize)")
+    if "map_id" in data.columns:
         from .stats import summarize
 
         return summarize(data)
-    return data
+    return check_frame(data, "data", columns, what="a sweep or its summary (safenav.study.run.summarize)")
 
 
 def _axes(ax, width=3.5, height=2.6, **subplots):
@@ -90,8 +111,34 @@ def plot_tradeoff(data, *, ax=None):
     classical point (drawn last, on top, as a black diamond); labels sit on
     the side of their own family so that coinciding points (one ring and a
     disc of radius 1.5 give the same paths) stay readable.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        A sweep, or its :func:`safenav.study.run.summarize`.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; default a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> from safenav.study.run import summarize, sweep
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(1.5,), soft=(), tie_breaks=False,
+    ...                robot_radii_cells=(0.5,), sigmas_cells=(0.0,), executor="serial", progress=False)
+    >>> fig = plot_tradeoff(summarize(df))
+    >>> len(fig.axes), fig.axes[0].get_ylabel()
+    (1, 'length / classical length')
+    >>> plt.close(fig)
     """
-    s = _summary(data)
+    ax = check_axes(ax, "ax")
+    s = _summary(data, _TRADEOFF)
     fig, ax = _axes(ax)
     cl = s[s["family"] == "classical"]
     labels = []
@@ -157,8 +204,34 @@ def plot_success(data, *, ax=None):
     Rings are plotted against ``k`` and discs against ``r`` (both in cells),
     with Wilson 95% intervals; soft costs are horizontal lines, merged into
     one legend entry when they coincide.
+
+    Parameters
+    ----------
+    data : pandas.DataFrame
+        A sweep, or its :func:`safenav.study.run.summarize`.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw; default a new figure.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> from safenav.study.run import sweep
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(1.5,), soft=(1.0,), tie_breaks=False,
+    ...                robot_radii_cells=(0.5,), sigmas_cells=(0.0,), executor="serial", progress=False)
+    >>> fig = plot_success(df)   # a sweep is summarised first
+    >>> fig.axes[0].get_legend_handles_labels()[1]
+    ['soft cost, c = 1', 'rings (k layers)', 'disc (radius r cells)']
+    >>> plt.close(fig)
     """
-    s = _summary(data)
+    ax = check_axes(ax, "ax")
+    s = _summary(data, _SUCCESS)
     fig, ax = _axes(ax)
     cl = s[s["family"] == "classical"]
     for fam in ("rings", "radius"):
@@ -209,8 +282,46 @@ def plot_collisions(sensitivity, *, sigma_cells=0.2, radii_cells=(0.5, 1.0, 1.5)
     on the same queries between the clearance-seeking and the
     clearance-avoiding tie-break, the open marker the path A* returns.  The
     lower panel is the share of queries ``k`` rings close.
+
+    Raises
+    ------
+    TypeError
+        For a table that is not a DataFrame, axes that are not two Axes, or a number of the wrong type.
+    InvalidOptionError
+        For a table that is not a sensitivity table, an unknown rule, or a noise level or radius
+        the table does not have.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> from safenav.study.run import sweep
+    >>> from safenav.study.stats import sensitivity_table
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(), soft=(), robot_radii_cells=(0.5, 1.0),
+    ...                sigmas_cells=(0.0, 0.2), n_samples=8, executor="serial", progress=False)
+    >>> fig = plot_collisions(sensitivity_table(df, n_boot=50), radii_cells=(0.5, 1.0))
+    >>> len(fig.axes), fig.axes[1].get_xlabel()
+    (2, 'virtual-obstacle rings k')
+    >>> plt.close(fig)
     """
+    check_frame(sensitivity, "sensitivity", (*_SENSITIVITY, "p_classical", "p_classical_best",
+                                             "p_classical_worst", "p_rings"), what=_SENS_WHAT)
+    check_choice(rule, ("no corner cutting", "corner cutting"), "rule")
+    check_number(sigma_cells, "sigma_cells")
+    check_numbers(radii_cells, "radii_cells")
+    radii_cells = tuple(radii_cells)  # in the order given: one colour each
+    if not radii_cells:
+        raise InvalidOptionError("radii_cells must name at least one robot radius")
+    axes = check_axes(axes, "axes", 2)
     t = sensitivity[(sensitivity["rule"] == rule) & np.isclose(sensitivity["sigma_cells"], sigma_cells)]
+    if not len(t):
+        raise InvalidOptionError(f"no rows of rule {rule!r} at sigma_cells={sigma_cells!r} in the table; it has "
+                                 f"sigma_cells {_values(sensitivity['sigma_cells'])}")
+    for r in radii_cells:
+        if not np.isclose(t["radius_cells"], r).any():
+            raise InvalidOptionError(f"no radius {r} in the table; it has {_values(t['radius_cells'])}")
     if axes is None:
         fig, axes = _axes(None, 3.5, 3.2, nrows=2, sharex=True, gridspec_kw=dict(height_ratios=(3, 1)))
     top, bottom = axes
@@ -218,8 +329,6 @@ def plot_collisions(sensitivity, *, sigma_cells=0.2, radii_cells=(0.5, 1.0, 1.5)
     colors = ("#0072B2", "#D55E00", "#CC79A7", "#009E73", "#000000")
     for i, r in enumerate(radii_cells):
         d = t[np.isclose(t["radius_cells"], r)].sort_values("k")
-        if not len(d):
-            raise KeyError(f"no radius {r} in the table; it has {sorted(t['radius_cells'].unique())}")
         c = colors[i % len(colors)]
         k = d["k"].to_numpy()
         top.fill_between(k, d["p_classical_best"], d["p_classical_worst"], color=c, alpha=0.15, linewidth=0)
@@ -252,14 +361,63 @@ def plot_sensitivity(sensitivity, *, panels=None, target=0.98, width=7.16):
     against the best-case classical path on the same queries, the mark the
     verdict against ``target`` (check: holds, cross: fails, ?: the interval
     straddles it, dash: even the classical path never collides).
+
+    Parameters
+    ----------
+    sensitivity : pandas.DataFrame
+        :func:`safenav.study.stats.sensitivity_table`.
+    panels : sequence of (rule, k), optional
+        Default every ring count without corner cutting, then ``k = 1`` with it.
+    target : float
+        The reduction the verdict is against, in (0, 1].
+    width : float or {"single", "double"}
+        Figure width (:func:`figure_width`).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> from safenav.study.run import sweep
+    >>> from safenav.study.stats import sensitivity_table
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1, 2), cc_layers=(0, 1), radii_cells=(), soft=(), robot_radii_cells=(0.5,),
+    ...                sigmas_cells=(0.0, 0.2), n_samples=8, executor="serial", progress=False)
+    >>> fig = plot_sensitivity(sensitivity_table(df, n_boot=50), width="single")
+    >>> [a.get_title().splitlines()[0] for a in fig.axes if a.get_visible() and a.get_title()]
+    ['k = 1', 'k = 2', 'k = 1, corner cut']
+    >>> plt.close(fig)
     """
     from matplotlib.colors import Normalize
 
+    check_frame(sensitivity, "sensitivity", (*_SENSITIVITY, "reduction_vs_best", "verdict"), what=_SENS_WHAT)
+    width = figure_width(width)
+    check_number(target, "target", strict=True, hi=1.0)
+    unknown = sorted(set(sensitivity["verdict"]) - set(_MARK))
+    if unknown:
+        raise InvalidOptionError(f"sensitivity has verdicts {unknown}: it is not {_SENS_WHAT}")
     if panels is None:
         panels = [("no corner cutting", k) for k in sorted(sensitivity.loc[
             sensitivity["rule"] == "no corner cutting", "k"].unique())]
         if (sensitivity["rule"] == "corner cutting").any():
             panels.append(("corner cutting", 1))
+    else:
+        if isinstance(panels, (str, bytes)) or not hasattr(panels, "__iter__"):
+            raise TypeError(f"panels must be a sequence of (rule, k) pairs, got {type(panels).__name__}")
+        panels = list(panels)
+        for panel in panels:
+            if isinstance(panel, (str, bytes)) or not hasattr(panel, "__len__") or len(panel) != 2:
+                raise TypeError(f"panels must hold (rule, k) pairs, got {panel!r}")
+            rule, k = panel
+            check_choice(rule, ("no corner cutting", "corner cutting"), "a panel's rule")
+            if not ((sensitivity["rule"] == rule) & (sensitivity["k"] == k)).any():
+                raise InvalidOptionError(f"panel {panel!r}: the table has no rows of rule {rule!r} with k = {k!r}")
+    if not panels:
+        raise InvalidOptionError("sensitivity has no rows to draw (no ring count with a baseline)")
     ncols = 3 if width < 5 else len(panels)
     nrows = int(np.ceil(len(panels) / ncols))
     fig, axes = _axes(None, width, 1.35 * nrows + 0.55, nrows=nrows, ncols=ncols, sharex=True, sharey=True,
@@ -301,8 +459,39 @@ def plot_robots(table, *, sigma_m=0.02, axes=None):
     ``table`` is :func:`safenav.study.stats.robot_table`.  Rings are drawn
     against their clearance ``k x resolution`` (metres), Euclidean
     inflations against their radius; the classical path at 0.
+
+    Raises
+    ------
+    TypeError
+        For a table that is not a DataFrame, axes that are not two Axes, or a noise level that is not
+        a number.
+    InvalidOptionError
+        For a table that is not a robot table, or a noise level it does not have.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import matplotlib.pyplot as plt
+    >>> import safenav as sn
+    >>> from safenav.study.run import robot_study
+    >>> with warnings.catch_warnings():  # robot_study runs the deprecated sweep (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     _, table = robot_study([sn.DiscRobot(radius_m=0.1, name="small")], n_maps=2, queries_per_map=1,
+    ...                            shape=(24, 24), resolution_m=0.1, sigmas_m=(0.0, 0.02), n_samples=4,
+    ...                            executor="serial", progress=False)
+    >>> fig = plot_robots(table, sigma_m=0.02)
+    >>> len(fig.axes), fig.axes[1].get_ylabel()
+    (2, 'queries with a path')
+    >>> plt.close(fig)
     """
+    check_frame(table, "table", ("robot", "radius_m", "setting", "inflation_m", "sigma_m", "p", "success"),
+                what="a robot table (safenav.study.stats.robot_table)")
+    check_number(sigma_m, "sigma_m")
+    axes = check_axes(axes, "axes", 2)
     t = table[np.isclose(table["sigma_m"], sigma_m)]
+    if not len(t):
+        raise InvalidOptionError(f"no rows at sigma_m={sigma_m!r} in the table; it has sigma_m "
+                                 f"{_values(table['sigma_m'])}")
     if axes is None:
         fig, axes = _axes(None, 3.5, 3.0, nrows=2, sharex=True)
     top, bottom = axes

@@ -25,7 +25,8 @@ import time
 
 import numpy as np
 
-from ..errors import InvalidQueryError
+from ..errors import InvalidOptionError, InvalidQueryError
+from ._checks import check_int, check_number, check_params
 
 __all__ = ["COLUMNS", "chunk_rows", "draw_map", "map_rows", "pcoll_column", "settings"]
 
@@ -37,6 +38,11 @@ COLUMNS = ("map_id", "query_id", "method", "family", "k", "param", "corner_cutti
            "start_c", "goal_r", "goal_c", "found", "reason", "length", "length_ratio",
            "min_clearance", "mean_clearance", "body_clearance", "expanded", "time_s",
            "max_safe_k", "max_safe_k_cc", "max_safe_radius", "redraws")
+#: The sweep parameters each function reads (``df.attrs["params"]`` of a sweep has them all).
+_SETTINGS_KEYS = ("tie_breaks", "layers", "cc_layers", "radii_cells", "soft")
+_DRAW_KEYS = ("seed", "shape", "density", "queries_per_map", "min_distance", "endpoint_clearance")
+_ROW_KEYS = (*_DRAW_KEYS, *_SETTINGS_KEYS, "robot_radii_cells", "sigmas_cells", "n_samples",
+             "soft_inscribed_cells", "soft_alpha", "planner_method")
 
 
 def _label(x):
@@ -46,9 +52,28 @@ def _label(x):
 def pcoll_column(sigma_cells, radius_cells):
     """Name of the collision column for noise ``sigma_cells`` and robot radius ``radius_cells``.
 
-    >>> pcoll_column(0.2, 1)
-    'pcoll_s0.2_r1'
+    Parameters
+    ----------
+    sigma_cells : float
+        Lateral noise, cells (>= 0; 0 is the deterministic column).
+    radius_cells : float
+        Robot radius, cells (> 0).
+
+    Returns
+    -------
+    str
+
+    Examples
+    --------
+    >>> pcoll_column(0.2, 1), pcoll_column(0, 0.5)
+    ('pcoll_s0.2_r1', 'pcoll_s0_r0.5')
+    >>> pcoll_column(-0.2, 1)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: sigma_cells must be a finite number >= 0, got -0.2
     """
+    check_number(sigma_cells, "sigma_cells")
+    check_number(radius_cells, "radius_cells", strict=True)
     return f"pcoll_s{_label(sigma_cells)}_r{_label(radius_cells)}"
 
 
@@ -64,12 +89,20 @@ def settings(p):
     -------
     list of tuple
 
+    Raises
+    ------
+    TypeError
+        For parameters that are not a dict.
+    InvalidOptionError
+        For parameters without ``tie_breaks``, ``layers``, ``cc_layers``, ``radii_cells`` or ``soft``.
+
     Examples
     --------
     >>> p = dict(tie_breaks=False, layers=(0, 2), cc_layers=(0,), radii_cells=(1.5,), soft=())
     >>> [s[0] for s in settings(p)]
     ['classical', 'rings_2', 'classical_cc', 'radius_1.5']
     """
+    check_params(p, _SETTINGS_KEYS)
     out = [("classical", "classical", 0.0, 0.0, False)]
     if p["tie_breaks"]:
         out += [("classical_far", "tie_break", 0.0, 0.0, False),
@@ -89,8 +122,30 @@ def draw_map(p, map_id):
     children of ``SeedSequence(p["seed"], spawn_key=(map_id,))``; a map that
     admits no query fitting ``min_distance`` and ``endpoint_clearance`` is
     redrawn from the same map generator (``redraws`` counts them).
+
+    Raises
+    ------
+    TypeError
+        For parameters that are not a dict, or a map id that is not an int.
+    InvalidOptionError
+        For parameters missing a key, or a negative map id.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from safenav import study
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     p = study.sweep(1, 1, shape=(20, 20), min_distance=8.0, layers=(0,), cc_layers=(), radii_cells=(),
+    ...                     soft=(), executor="serial", progress=False).attrs["params"]
+    >>> grid, queries, redraws, mc_rng = draw_map(p, 3)
+    >>> grid.shape, len(queries), grid == draw_map(p, 3)[0]
+    ((20, 20), 1, True)
     """
     from ..maps.generators import random_map, random_queries
+
+    check_params(p, _DRAW_KEYS)
+    map_id = check_int(map_id, "map_id")
 
     ss_map, ss_query, ss_mc = np.random.SeedSequence(p["seed"], spawn_key=(int(map_id),)).spawn(3)
     map_rng = np.random.Generator(np.random.PCG64(ss_map))
@@ -126,6 +181,26 @@ def map_rows(p, map_id):
     -------
     dict of ndarray
         Keys :data:`COLUMNS` then the ``pcoll_s<sigma>_r<r>`` columns.
+
+    Raises
+    ------
+    TypeError
+        For parameters that are not a dict, or a map id that is not an int.
+    InvalidOptionError
+        For parameters missing a key, or a negative map id.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from safenav import study
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     p = study.sweep(1, 2, shape=(20, 20), min_distance=8.0, layers=(0, 1), cc_layers=(), radii_cells=(),
+    ...                     soft=(), tie_breaks=False, robot_radii_cells=(0.5,), sigmas_cells=(0.0,),
+    ...                     executor="serial", progress=False).attrs["params"]
+    >>> rows = map_rows(p, 0)
+    >>> rows["method"].tolist(), list(rows)[-1]
+    (['classical', 'classical', 'rings_1', 'rings_1'], 'pcoll_s0_r0.5')
     """
     from ..maps.costmap import soft_costmap
     from ..maps.inflation import obstacle_distance
@@ -134,6 +209,8 @@ def map_rows(p, map_id):
     from ..safety.montecarlo import normals_needed, path_statistics
     from ..safety.robot import CONTACT_TOL
 
+    check_params(p, _ROW_KEYS)
+    map_id = check_int(map_id, "map_id")
     grid, queries, redraws, mc_rng = draw_map(p, map_id)
     occ = grid.occupied
     d_euc = obstacle_distance(grid, metric="euclidean")
@@ -247,6 +324,35 @@ def map_rows(p, map_id):
 
 
 def chunk_rows(p, lo, hi):
-    """Rows of maps ``lo .. hi - 1`` (:func:`map_rows`, concatenated): a dict of arrays, cheap to pickle."""
+    """Rows of maps ``lo .. hi - 1`` (:func:`map_rows`, concatenated): a dict of arrays, cheap to pickle.
+
+    Raises
+    ------
+    TypeError
+        For parameters that are not a dict, or bounds that are not ints.
+    InvalidOptionError
+        For parameters missing a key, or bounds that are not ``0 <= lo < hi``.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from safenav import study
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     p = study.sweep(1, 1, shape=(20, 20), min_distance=8.0, layers=(0,), cc_layers=(), radii_cells=(),
+    ...                     soft=(), tie_breaks=False, robot_radii_cells=(0.5,), sigmas_cells=(0.0,),
+    ...                     executor="serial", progress=False).attrs["params"]
+    >>> rows = chunk_rows(p, 0, 3)
+    >>> rows["map_id"].tolist()
+    [0, 1, 2]
+    >>> chunk_rows(p, 3, 3)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: chunk_rows needs 0 <= lo < hi, got lo=3, hi=3
+    """
+    check_params(p, _ROW_KEYS)
+    lo, hi = check_int(lo, "lo"), check_int(hi, "hi")
+    if lo >= hi:
+        raise InvalidOptionError(f"chunk_rows needs 0 <= lo < hi, got lo={lo}, hi={hi}")
     parts = [map_rows(p, m) for m in range(lo, hi)]
     return {key: np.concatenate([np.asarray(part[key]) for part in parts]) for key in parts[0]}

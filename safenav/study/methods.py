@@ -32,9 +32,26 @@ from typing import NamedTuple
 import numpy as np
 from numba import njit
 
-__all__ = ["Setting", "equivalences", "planning_inputs", "settings", "voronoi_field", "widest_shortest_path"]
+from ..errors import InvalidOptionError
+from ._checks import check_number
 
+__all__ = ["METHODS", "Setting", "equivalences", "planning_inputs", "settings", "voronoi_field",
+           "widest_shortest_path"]
+
+#: The planners of the study (``Setting.method``): the baselines, then the safety methods.
+METHODS = ("classical", "widest_shortest", "cspace", "rings", "rings_cc", "disc", "nav2", "inverse", "voronoi")
 _TOL = 1e-9
+
+
+def _field(values, grid, name):
+    """A per-cell array of numbers of the grid's shape (TypeError / InvalidOptionError otherwise)."""
+    a = np.asarray(values)
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must be an array of numbers, one per cell, got {type(values).__name__} "
+                        f"of dtype {a.dtype}")
+    if a.shape != grid.shape:
+        raise InvalidOptionError(f"{name} has shape {a.shape}, the grid has {grid.shape}")
+    return a
 
 
 class Setting(NamedTuple):
@@ -178,9 +195,20 @@ def voronoi_field(grid, *, alpha, dmax_cells, distance=None):
     >>> g = sn.Grid.from_codes([[1, 0, 0, 0, 0, 0, 1]] * 3)
     >>> [round(float(v), 3) for v in voronoi_field(g, alpha=1.0, dmax_cells=4.0)[1]]
     [1.0, 0.188, 0.028, 0.0, 0.0, 0.141, 1.0]
+    >>> voronoi_field(g, alpha=1.0, dmax_cells=0)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: dmax_cells must be a finite number > 0, got 0
     """
     from scipy import ndimage
 
+    from ..maps.grid import require_grid
+
+    require_grid(grid)
+    check_number(alpha, "alpha", strict=True)
+    check_number(dmax_cells, "dmax_cells", strict=True)
+    if distance is not None:
+        _field(distance, grid, "distance")
     occ = grid.occupied
     d_o = (np.asarray(distance, float) if distance is not None
            else ndimage.distance_transform_edt(~occ))
@@ -286,6 +314,7 @@ def widest_shortest_path(grid, start, goal, *, clearance, graph=None):
     grid : Grid
         Bare map (8 moves, no corner cutting; virtual cells ignored).
     start, goal : (int, int)
+        Free cells of the map (:class:`~safenav.InvalidQueryError` otherwise).
     clearance : ndarray of float
         Per-cell clearance, e.g. the Euclidean :func:`safenav.obstacle_distance`.
     graph : scipy.sparse matrix, optional
@@ -304,9 +333,26 @@ def widest_shortest_path(grid, start, goal, *, clearance, graph=None):
     >>> path, length, worst = widest_shortest_path(g, (0, 0), (3, 3), clearance=d)
     >>> round(length, 3), round(float(worst), 3)
     (5.414, 1.0)
+    >>> widest_shortest_path(g, (0, 0), (1, 1), clearance=d)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidQueryError: goal (1, 1) is on a real obstacle
     """
     from scipy.sparse.csgraph import dijkstra
 
+    from ..maps.grid import require_grid
+
+    require_grid(grid)
+    start = grid.check_endpoint(start, "start")
+    goal = grid.check_endpoint(goal, "goal")
+    _field(clearance, grid, "clearance")
+    n = grid.shape[0] * grid.shape[1]
+    if graph is not None:
+        if getattr(graph, "format", None) != "csr":
+            raise TypeError(f"graph must be a scipy.sparse CSR matrix (the map's move graph), "
+                            f"got {type(graph).__name__}")
+        if graph.shape != (n, n):
+            raise InvalidOptionError(f"graph has shape {graph.shape}, the grid's move graph is {(n, n)}")
     free = ~grid.occupied
     rows, cols = free.shape
     graph = _graph(free) if graph is None else graph

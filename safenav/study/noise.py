@@ -24,22 +24,50 @@ import math
 import numpy as np
 from numba import njit
 
-from ..errors import InvalidOptionError
+from ..errors import InvalidOptionError, check_choice
+from ._checks import check_number
 
 __all__ = ["ar1_normals", "heading_noise_deg"]
 
 
 def heading_noise_deg(sigma_cells, model, *, length_cells=None):
-    """Rms heading error (degrees) that lateral noise ``sigma_cells`` implies on a 1-cell step."""
+    """Rms heading error (degrees) that lateral noise ``sigma_cells`` implies on a 1-cell step.
+
+    Parameters
+    ----------
+    sigma_cells : float
+        Lateral noise, cells (>= 0).
+    model : {"independent", "ar1"}
+        The noise model (:data:`safenav.study.config.NOISE_MODELS`).
+    length_cells : float, optional
+        The AR(1) correlation length, cells (> 0; required for ``"ar1"``).
+
+    Returns
+    -------
+    float
+
+    Examples
+    --------
+    >>> round(heading_noise_deg(0.1, "independent"), 2), round(heading_noise_deg(0.1, "ar1", length_cells=5.0), 2)
+    (8.05, 3.45)
+    >>> heading_noise_deg(0.1, "ar1")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: heading_noise_deg: the ar1 model needs length_cells=
+    """
+    from .config import NOISE_MODELS
+
+    check_choice(model, NOISE_MODELS, "heading_noise_deg: model")
+    sigma = check_number(sigma_cells, "sigma_cells")
+    if length_cells is not None:
+        length_cells = check_number(length_cells, "length_cells", strict=True)
     if model == "independent":
         rho = 0.0
-    elif model == "ar1":
+    else:
         if length_cells is None:
             raise InvalidOptionError("heading_noise_deg: the ar1 model needs length_cells=")
         rho = math.exp(-1.0 / float(length_cells))
-    else:
-        raise InvalidOptionError(f"heading_noise_deg: model must be 'independent' or 'ar1', got {model!r}")
-    return math.degrees(math.atan(float(sigma_cells) * math.sqrt(2.0 * (1.0 - rho))))
+    return math.degrees(math.atan(sigma * math.sqrt(2.0 * (1.0 - rho))))
 
 
 @njit(cache=True, nogil=True)
@@ -78,8 +106,22 @@ def ar1_normals(z, paths, *, n_samples, length_cells):
     >>> e = ar1_normals(np.random.default_rng(0).standard_normal(2000), [path], n_samples=1, length_cells=10.0)
     >>> round(float(np.corrcoef(e[:-1], e[1:])[0, 1]), 2), round(float(e.std()), 1)
     (0.91, 1.0)
+    >>> ar1_normals(np.zeros(10), [path], n_samples=1, length_cells=10.0)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: z must hold n_samples * (len(path) - 2) = 2000 normals for these paths, got 10
     """
+    from ._checks import check_int
+
+    n_samples = check_int(n_samples, "n_samples", 1)
+    length_cells = check_number(length_cells, "length_cells", strict=True)
+    paths = list(paths)
     lengths = np.fromiter((len(p) for p in paths), dtype=np.int64, count=len(paths))
+    z = np.asarray(z)
+    need = int(n_samples * np.maximum(lengths - 2, 0).sum())
+    if z.ndim != 1 or z.size != need:  # the kernel writes one value per normal: never past the end
+        raise InvalidOptionError(f"z must hold n_samples * (len(path) - 2) = {need} normals for these paths, "
+                                 f"got {z.size}")
     bounds = np.zeros(len(paths) + 1, np.int64)
     np.cumsum(lengths, out=bounds[1:])
     cells = np.concatenate(paths).astype(np.int64) if len(paths) else np.zeros((0, 2), np.int64)

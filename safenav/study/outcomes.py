@@ -43,6 +43,9 @@ import numpy as np
 import pandas as pd
 from scipy import stats as sps
 
+from ..errors import InvalidOptionError, check_choice
+from ._checks import check_frame, check_names
+
 __all__ = [
     "MIN_BASELINE_FAILURES",
     "best_table",
@@ -59,6 +62,9 @@ __all__ = [
 #: A comparison needs at least this many queries on which the baseline fails (closed or collided).
 MIN_BASELINE_FAILURES = 10
 _KEYS = ["family", "regime", "setting", "method", "param", "param2", "radius_cells", "noise", "sigma_cells"]
+#: The columns of the study's rows that the outcomes read (besides the ``p_...`` collision columns).
+_ROW_COLUMNS = ("family", "regime", "map_id", "query_id", "setting", "method", "param", "param2",
+                "robot_cells", "found", "length_ratio", "body_clearance")
 _BOOT = 500
 
 
@@ -111,14 +117,29 @@ def design_effect(y, clusters):
 def _p_columns(df):
     out = []
     for c in df.columns:
-        if not c.startswith("p_"):
+        if not (isinstance(c, str) and c.startswith("p_")):
             continue
         parts = c.split("_")
-        if parts[1] == "s0":
-            out.append((c, "geometry", 0.0, float(parts[2][1:])))
-        else:
-            out.append((c, parts[1], float(parts[2][1:]), float(parts[3][1:])))
+        try:
+            if parts[1] == "s0" and len(parts) == 3 and parts[2][:1] == "r":
+                out.append((c, "geometry", 0.0, float(parts[2][1:])))
+            elif len(parts) == 4 and parts[2][:1] == "s" and parts[3][:1] == "r":
+                out.append((c, parts[1], float(parts[2][1:]), float(parts[3][1:])))
+            else:
+                raise ValueError(c)
+        except (IndexError, ValueError):
+            raise InvalidOptionError(f"column {c!r} is not a collision column p_s0_r<r> or "
+                                     "p_<noise>_s<sigma>_r<r> of the study's rows") from None
     return out
+
+
+def _rows(df):
+    """The study's rows (:func:`safenav.study.run_study`), checked: the columns read, one p column."""
+    check_frame(df, "df", _ROW_COLUMNS, what="study rows (run_study)")
+    if not _p_columns(df):
+        raise InvalidOptionError("df has no collision column p_s0_r<r> or p_<noise>_s<sigma>_r<r>: "
+                                 "it is not a table of study rows (run_study)")
+    return df
 
 
 def long_outcomes(df):
@@ -126,8 +147,8 @@ def long_outcomes(df):
 
     Robot-specific settings (``cspace``, ``nav2``) appear only with their own robot.
     """
-    base = ["family", "regime", "map_id", "query_id", "setting", "method", "param", "param2",
-            "robot_cells", "found", "length_ratio", "body_clearance"]
+    base = list(_ROW_COLUMNS)
+    _rows(df)
     parts = []
     for col, noise, sigma, r in _p_columns(df):
         sub = df[base].copy()
@@ -158,7 +179,38 @@ def _clustered(long, keys, value):
 
 
 def outcome_table(df):
-    """One row per cell: the mission-level outcomes and their intervals (see the module docstring)."""
+    """One row per cell: the mission-level outcomes and their intervals (see the module docstring).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The study's rows (:func:`safenav.study.run_study` or :func:`safenav.study.read_study`).
+
+    Returns
+    -------
+    pandas.DataFrame
+        Per family x regime x setting x robot radius x noise x sigma: ``safe_arrival``, ``closed``,
+        ``collision_given_found``, length and gap statistics, ``deff``, ``lo``/``hi`` and
+        ``lo_sim``/``hi_sim``.
+
+    Raises
+    ------
+    TypeError
+        For rows that are not a DataFrame.
+    InvalidOptionError
+        For a table that is not the study's rows (a column read here is missing).
+
+    Examples
+    --------
+    >>> from safenav.study.config import StudyConfig, MapFamily
+    >>> from safenav.study.execute import run_study
+    >>> c = StudyConfig(families=(MapFamily("random", 24, 0.2),), maps_per_family=2, queries_per_map=1,
+    ...                 regimes=("open",), sigmas_cells=(0.0,), robot_radii_cells=(0.5,), n_samples=4)
+    >>> cells = outcome_table(run_study(c, executor="serial"))
+    >>> row = cells[cells["setting"] == "classical"].iloc[0]
+    >>> row["noise"], int(row["n_queries"]), bool(row["lo"] <= row["safe_arrival"] <= row["hi"])
+    ('geometry', 2, True)
+    """
     long = long_outcomes(df)
     long["unsafe"] = long["safe"] < 1
     long["collided"] = long["p"] > 0
@@ -228,7 +280,47 @@ def compare_table(df, *, baselines=("classical", "cspace")):
     """Paired comparisons of every setting against each baseline, cell by cell (module docstring).
 
     The ``cspace`` baseline of a robot is its C-space without margin (``param`` 0).
+
+    Parameters
+    ----------
+    df : pandas.DataFrame
+        The study's rows (:func:`safenav.study.run_study` or :func:`safenav.study.read_study`).
+    baselines : sequence of str
+        Methods of :data:`safenav.study.methods.METHODS` to compare against (those absent from
+        the rows are skipped).
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per setting, baseline and cell: ``diff`` with its interval, ``p_value`` and
+        ``p_holm``, ``failure_reduction`` with its interval, ``verdict``.
+
+    Raises
+    ------
+    TypeError
+        For rows that are not a DataFrame, or baselines that are not a sequence of str.
+    InvalidOptionError
+        For a table that is not the study's rows, or an unknown baseline method.
+
+    Examples
+    --------
+    >>> from safenav.study.config import StudyConfig, MapFamily
+    >>> from safenav.study.execute import run_study
+    >>> c = StudyConfig(families=(MapFamily("random", 24, 0.2),), maps_per_family=2, queries_per_map=1,
+    ...                 regimes=("open",), sigmas_cells=(0.0,), robot_radii_cells=(0.5,), n_samples=4)
+    >>> rows = run_study(c, executor="serial")
+    >>> t = compare_table(rows, baselines=("classical",))
+    >>> sorted(set(t["baseline"])), set(t["verdict"])
+    (['classical'], {'too few failures to judge'})
+    >>> compare_table(rows, baselines=("clasical",))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: baselines must be one of ('classical', ...), got 'clasical'
     """
+    from .methods import METHODS
+
+    for base in check_names(baselines, "baselines"):
+        check_choice(base, METHODS, "baselines")
     long = long_outcomes(df)
     key = ["family", "regime", "radius_cells", "noise", "sigma_cells"]
     gk = [*key, "setting", "method", "param", "param2"]

@@ -66,9 +66,8 @@ Examples
 import hashlib
 import json
 import math
-import numbers
 import os
-from concurrent.futures import Executor, ProcessPoolExecutor, as_completed
+from concurrent.futures import ProcessPoolExecutor, as_completed
 from pathlib import Path
 
 import numpy as np
@@ -76,6 +75,15 @@ import pandas as pd
 
 from .. import __version__
 from ..errors import InvalidOptionError
+from ._checks import (
+    check_executor,
+    check_flag,
+    check_int,
+    check_number,
+    check_numbers,
+    check_params,
+    check_shape,
+)
 from .execute import default_workers
 from .maps import COLUMNS, chunk_rows, pcoll_column
 
@@ -113,45 +121,37 @@ TABLES = ("study_rows.csv.gz", "study_meta.json", "study_selection.csv", "study_
 _CACHE_FORMAT = 2
 _OLD = {"radii": "radii_cells", "robot_radii": "robot_radii_cells", "sigma": "sigmas_cells",
         "soft_inscribed": "soft_inscribed_cells"}
-
-def _int(v, name, lo=0):
-    if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Integral):
-        raise TypeError(f"{name} must be an int >= {lo}, got {v!r}")
-    if v < lo:
-        raise InvalidOptionError(f"{name} must be an int >= {lo}, got {v!r}")
-    return int(v)
+#: What :func:`study_key` hashes: every parameter of :data:`DEFAULT_STUDY` but ``n_maps``.
+_KEYED = tuple(k for k in DEFAULT_STUDY if k != "n_maps")
 
 
-def _floats(values, name, *, zero=False):
-    out = []
-    for v in values:
-        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-            raise TypeError(f"{name} must hold numbers, got {v!r}")
-        if not math.isfinite(v) or v < 0 or (v == 0 and not zero):
-            raise InvalidOptionError(f"{name} must hold finite numbers {'>=' if zero else '>'} 0, got {v!r}")
-        out.append(float(v))
-    return tuple(sorted(set(out)))
+def _ints(values, name):
+    if isinstance(values, (str, bytes)) or not hasattr(values, "__iter__"):
+        raise TypeError(f"{name} must be a sequence of ints, got {type(values).__name__} {values!r}")
+    return [check_int(k, name) for k in values]
 
 
 def _params(n_maps, queries_per_map, **kw):
     p = dict(DEFAULT_STUDY)
     p.update(kw, n_maps=n_maps, queries_per_map=queries_per_map)
-    p["shape"] = tuple(int(v) for v in p["shape"])
+    p["shape"] = check_shape(p["shape"])
     for name in ("layers", "cc_layers"):
-        ks = [_int(k, name) for k in p[name]]
+        ks = _ints(p[name], name)
         p[name] = tuple(sorted(set(ks) | ({0} if name == "layers" else set())))
     for name in ("radii_cells", "soft", "robot_radii_cells"):
-        p[name] = _floats(p[name], name)
-    p["sigmas_cells"] = _floats(p["sigmas_cells"], "sigmas_cells", zero=True)
+        p[name] = check_numbers(p[name], name)
+    p["sigmas_cells"] = check_numbers(p["sigmas_cells"], "sigmas_cells", zero=True)
+    p["soft_inscribed_cells"] = check_number(p["soft_inscribed_cells"], "soft_inscribed_cells")
     if p["endpoint_clearance"] is None:  # endpoints outside every zone tested
         p["endpoint_clearance"] = int(max(max(p["layers"] + p["cc_layers"]),
                                           math.ceil(max(p["radii_cells"], default=0.0)),
                                           math.ceil(p["soft_inscribed_cells"]))) + 1
     for name in ("n_maps", "queries_per_map", "endpoint_clearance", "n_samples", "seed"):
-        p[name] = _int(p[name], name)
-    for name in ("density", "min_distance", "soft_alpha", "soft_inscribed_cells"):
-        p[name] = float(p[name])
-    p["tie_breaks"] = bool(p["tie_breaks"])
+        p[name] = check_int(p[name], name)
+    p["density"] = check_number(p["density"], "density", hi=0.9)  # the range of safenav.random_map
+    for name in ("min_distance", "soft_alpha"):
+        p[name] = check_number(p[name], name)
+    p["tie_breaks"] = check_flag(p["tie_breaks"], "tie_breaks")
     from ..errors import check_choice
     from ..planning.search import METHODS
 
@@ -160,7 +160,39 @@ def _params(n_maps, queries_per_map, **kw):
 
 
 def study_key(params):
-    """Hash of everything that determines a sweep's rows except ``n_maps``."""
+    """Hash of everything that determines a sweep's rows except ``n_maps``.
+
+    Parameters
+    ----------
+    params : dict
+        A sweep's parameters (``df.attrs["params"]``): every key of :data:`DEFAULT_STUDY`.
+
+    Returns
+    -------
+    str
+        16 hex digits; the sweep's ``df.attrs["key"]`` and the name of its chunk cache.
+
+    Raises
+    ------
+    TypeError
+        For parameters that are not a dict.
+    InvalidOptionError
+        For parameters missing a key of :data:`DEFAULT_STUDY` (other than ``n_maps``).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(1, 1, layers=(0,), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
+    ...                executor="serial", progress=False)
+    >>> p = df.attrs["params"]
+    >>> study_key(p) == df.attrs["key"], study_key({**p, "n_maps": 5}) == df.attrs["key"]
+    (True, True)
+    >>> study_key({**p, "seed": 1}) == df.attrs["key"]
+    False
+    """
+    check_params(params, _KEYED, "params")
     keyed = {k: v for k, v in params.items() if k != "n_maps"}
     blob = json.dumps([keyed, __version__, _CACHE_FORMAT], sort_keys=True, default=list)
     return hashlib.sha256(blob.encode()).hexdigest()[:16]
@@ -252,6 +284,29 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
         holds ``params``, ``key``, ``computed_chunks`` and ``cached_chunks``.
         Rows are in map, setting, query order, whatever the executor; only
         ``time_s`` varies between runs.
+
+    Raises
+    ------
+    TypeError
+        For a parameter of the wrong type, or a keyword of before 0.3 (its message names the new one).
+    InvalidOptionError
+        For a parameter out of range (all are checked before any map is drawn).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(2, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
+    ...                robot_radii_cells=(0.5,), sigmas_cells=(0.0,), executor="serial", progress=False)
+    >>> sorted(df["method"].unique()), len(df), df.columns[-1]
+    (['classical', 'rings_1'], 8, 'pcoll_s0_r0.5')
+    >>> with warnings.catch_warnings():
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     sweep(2, 2, layers=(-1,))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: layers must be an int >= 0, got -1
     """
     from .._shared.deprecation import warn_moved
 
@@ -268,12 +323,15 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
                 min_distance=min_distance, endpoint_clearance=endpoint_clearance,
                 soft_alpha=soft_alpha, soft_inscribed_cells=soft_inscribed_cells,
                 tie_breaks=tie_breaks, planner_method=planner_method, seed=seed)
-    chunk_size = _int(chunk_size, "chunk_size", 1)
-    if not (executor is None or isinstance(executor, Executor) or hasattr(executor, "submit")):
-        if not (isinstance(executor, str) and executor == "serial"):
-            raise InvalidOptionError(f"executor must be None, 'serial' or a concurrent.futures.Executor, "
-                                     f"got {executor!r}")
-    workers = default_workers() if workers is None else _int(workers, "workers", 1)
+    chunk_size = check_int(chunk_size, "chunk_size", 1)
+    executor = check_executor(executor)
+    workers = default_workers() if workers is None else check_int(workers, "workers", 1)
+    progress = check_flag(progress, "progress")
+    resume = check_flag(resume, "resume")
+    if cache_dir is not None:
+        from .._shared.output import check_output_path
+
+        cache_dir = check_output_path(cache_dir, folder=True, what="cache_dir")
     key = study_key(p)
     chunks = [(lo, min(lo + chunk_size, p["n_maps"])) for lo in range(0, p["n_maps"], chunk_size)]
     directory = None
@@ -331,7 +389,24 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
 
 
 def summarize(df, **kw):
-    """Publication table of a sweep, one row per setting: see :func:`safenav.study.stats.summarize`."""
+    """Publication table of a sweep, one row per setting: see :func:`safenav.study.stats.summarize`.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(2, 2, layers=(0, 1), cc_layers=(), radii_cells=(), soft=(), tie_breaks=False,
+    ...                robot_radii_cells=(0.5,), sigmas_cells=(0.0, 0.2), n_samples=4,
+    ...                executor="serial", progress=False)
+    >>> t = summarize(df)
+    >>> t["method"].tolist(), float(t.loc[0, "success"]), "pcoll_r0.5" in t.columns
+    (['classical', 'rings_1'], 1.0, True)
+    >>> summarize(df, sigma_cells="0.2")
+    Traceback (most recent call last):
+    ...
+    TypeError: sigma_cells must be a number, got str '0.2'
+    """
     from .stats import summarize as _summarize
 
     return _summarize(df, **kw)
@@ -387,14 +462,49 @@ def run_default_study(*, force=False, executor=None, workers=None, progress=True
     Returns
     -------
     pandas.DataFrame
+
+    Raises
+    ------
+    TypeError, InvalidOptionError
+        For an argument of the wrong type or value (checked before anything is computed or written).
+
+    Examples
+    --------
+    The default study takes minutes; here a tiny stand-in for :data:`DEFAULT_STUDY`:
+
+    >>> import tempfile, warnings
+    >>> from pathlib import Path
+    >>> from unittest import mock
+    >>> from safenav.study import run
+    >>> tiny = {**DEFAULT_STUDY, "n_maps": 2, "queries_per_map": 1, "shape": (20, 20), "min_distance": 8.0,
+    ...         "layers": (0, 1), "cc_layers": (), "radii_cells": (), "soft": (), "tie_breaks": False,
+    ...         "robot_radii_cells": (0.5,), "sigmas_cells": (0.0,)}
+    >>> with tempfile.TemporaryDirectory() as tmp, mock.patch.object(run, "DEFAULT_STUDY", tiny):
+    ...     with warnings.catch_warnings():  # it runs the deprecated sweep (removal in 0.4.0)
+    ...         warnings.simplefilter("ignore", FutureWarning)
+    ...         df = run_default_study(path=Path(tmp) / DEFAULT_STUDY_FILE, executor="serial", progress=False)
+    ...     again = run_default_study(path=Path(tmp) / DEFAULT_STUDY_FILE)   # read back: no sweep runs
+    >>> len(df), df.equals(again), df.attrs["key"] == again.attrs["key"]
+    (4, True, True)
     """
+    force = check_flag(force, "force")
+    executor = check_executor(executor)
+    if workers is not None:
+        check_int(workers, "workers", 1)
+    progress = check_flag(progress, "progress")
+    if cache_dir is not None:
+        from .._shared.output import check_output_path
+
+        check_output_path(cache_dir, folder=True, what="cache_dir")
     if path is None:        # nothing is written unless the caller names a file
         import tempfile
 
         with tempfile.TemporaryDirectory() as tmp:
             return run_default_study(force=True, executor=executor, workers=workers, progress=progress,
                                      path=Path(tmp) / DEFAULT_STUDY_FILE, cache_dir=cache_dir)
-    path = Path(path)
+    from .._shared.output import check_output_path
+
+    path = check_output_path(path, what="path")
     meta_path = path.with_name(path.name.split(".")[0] + "_meta.csv")
     params = _params(**dict(DEFAULT_STUDY))
     key = study_key(params)
@@ -449,14 +559,48 @@ def robot_study(robots=None, *, n_maps=ROBOT_STUDY["n_maps"], queries_per_map=RO
     -------
     (pandas.DataFrame, pandas.DataFrame)
         The sweep rows, and the table of :func:`safenav.study.stats.robot_table`.
+
+    Raises
+    ------
+    TypeError
+        For robots that are not DiscRobots, or another argument of the wrong type.
+    InvalidOptionError
+        For a value out of range (checked before any map is drawn).
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import safenav as sn
+    >>> with warnings.catch_warnings():  # it runs the deprecated sweep (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df, table = robot_study([sn.DiscRobot(radius_m=0.1, name="small")], n_maps=2, queries_per_map=1,
+    ...                             shape=(24, 24), resolution_m=0.1, sigmas_m=(0.0,), n_samples=4,
+    ...                             executor="serial", progress=False)
+    >>> table["setting"].tolist()
+    ['classical', 'rings_1', 'rings_2', 'euclid_r', 'euclid_r+margin']
+    >>> robot_study(["TurtleBot3"])
+    Traceback (most recent call last):
+    ...
+    TypeError: robots must hold safenav.DiscRobot objects, got str
     """
-    from ..safety.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE
+    from ..safety.robot import TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE, DiscRobot
     from .stats import robot_table
 
-    robots = (TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE) if robots is None else tuple(robots)
-    res = float(_floats([resolution_m], "resolution_m")[0])
-    margin = _floats([margin_m], "margin_m", zero=True)[0]
-    sig = _floats(sigmas_m, "sigmas_m", zero=True)
+    if robots is None:
+        robots = (TURTLEBOT3_BURGER, TURTLEBOT3_WAFFLE)
+    else:
+        if isinstance(robots, DiscRobot) or not hasattr(robots, "__iter__"):
+            raise TypeError(f"robots must be a sequence of safenav.DiscRobot, got {type(robots).__name__}")
+        robots = tuple(robots)
+        bad = [rb for rb in robots if not isinstance(rb, DiscRobot)]
+        if bad:
+            raise TypeError(f"robots must hold safenav.DiscRobot objects, got {type(bad[0]).__name__}")
+        if not robots:
+            raise InvalidOptionError("robots must hold at least one DiscRobot")
+    res = check_number(resolution_m, "resolution_m", strict=True)
+    margin = check_number(margin_m, "margin_m")
+    sig = check_numbers(sigmas_m, "sigmas_m", zero=True)
+    shape = check_shape(shape)
     r_cells = [round(rb.radius_m / res, 9) if rb.radius_m is not None else rb.radius_cells for rb in robots]
     infl = sorted({round(r + margin / res, 9) for r in r_cells} | set(r_cells))
     top = math.ceil(max(infl) - 1e-9)
@@ -490,12 +634,44 @@ def reproduce_tables(*, progress=True, directory=None, executor=None, workers=No
     -------
     list of pathlib.Path
         The files written, in the order of :data:`TABLES`.
+
+    Raises
+    ------
+    TypeError, InvalidOptionError
+        For a missing or unwritable directory, or another argument of the wrong type or value:
+        all checked before the study runs.
+
+    Examples
+    --------
+    The default study takes minutes; here a tiny stand-in for
+    :data:`~safenav.study.config.DEFAULT_CONFIG`:
+
+    >>> import tempfile
+    >>> from unittest import mock
+    >>> from safenav.study import config
+    >>> tiny = config.StudyConfig(families=(config.MapFamily("random", 24, 0.2),), maps_per_family=1,
+    ...                           queries_per_map=1, regimes=("open",), robot_radii_cells=(0.5,),
+    ...                           sigmas_cells=(0.0, 0.2), n_samples=4)
+    >>> with tempfile.TemporaryDirectory() as tmp, mock.patch.object(config, "DEFAULT_CONFIG", tiny):
+    ...     paths = reproduce_tables(directory=tmp, executor="serial", progress=False)
+    ...     [p.name for p in paths] == list(TABLES)
+    True
+    >>> reproduce_tables()
+    Traceback (most recent call last):
+    ...
+    TypeError: reproduce_tables() needs directory= (it writes nothing by default; ...)
     """
-    from .config import DEFAULT_CONFIG
+    from .._shared.output import check_output_path
+    from . import config
     from .execute import run_study, write_study
 
     if directory is None:
         raise TypeError("reproduce_tables() needs directory= (it writes nothing by default; "
                         "safenav reproduce passes the checkout's safenav/study/data/)")
-    df = run_study(DEFAULT_CONFIG, executor=executor, workers=workers, progress=progress)
+    directory = check_output_path(directory, folder=True, what="directory")
+    progress = check_flag(progress, "progress")
+    check_executor(executor)
+    if workers is not None:
+        check_int(workers, "workers", 1)
+    df = run_study(config.DEFAULT_CONFIG, executor=executor, workers=workers, progress=progress)
     return write_study(df, Path(directory))

@@ -35,11 +35,14 @@ import math
 import numpy as np
 import pandas as pd
 
+from ..errors import InvalidOptionError, check_choice
 from ..safety.robot import wilson_interval
+from ._checks import check_frame, check_int, check_names, check_number, check_numbers
 from .maps import pcoll_column
 
 __all__ = [
     "PAIRED_METHODS",
+    "RULES",
     "TARGET",
     "paired_table",
     "reduction",
@@ -54,7 +57,37 @@ TARGET = 0.98
 #: Settings compared on common queries by :func:`paired_table` (those present in the sweep).
 PAIRED_METHODS = ("classical", "classical_far", "classical_near", "classical_cc", "rings_1",
                   "rings_1_cc", "radius_1", "radius_1.5", "soft_0.5", "soft_1", "soft_2")
+#: The move rules of :func:`sensitivity_table` (its ``rule`` column).
+RULES = ("no corner cutting", "corner cutting")
 _EPS = 1e-9
+#: What the tables below read of a sweep (besides its ``pcoll_s<sigma>_r<r>`` columns).
+_PAIRED = ("method", "family", "found", "reason", "map_id", "query_id")
+_SUMMARY = ("method", "family", "k", "param", "corner_cutting", "found", "reason", "length_ratio",
+            "min_clearance", "body_clearance", "expanded", "max_safe_k", "max_safe_k_cc", "max_safe_radius")
+_SWEEP = "a sweep (safenav.study.sweep)"
+
+
+def _sweep(df, columns):
+    check_frame(df, "df", columns, what=_SWEEP)
+    _axes(df)
+    return df
+
+
+def _target(target):
+    return check_number(target, "target", strict=True, hi=1.0)
+
+
+def _probabilities(values, name):
+    a = np.asarray(values)
+    if a.dtype.kind not in "biuf":
+        raise TypeError(f"{name} must be an array of probabilities, got {type(values).__name__} of dtype {a.dtype}")
+    a = a.astype(float)
+    if a.ndim not in (1, 2):
+        raise InvalidOptionError(f"{name} must have shape (n,) or (n, m), got {a.shape}")
+    bad = a[~((a >= 0) & (a <= 1))]  # also nan
+    if bad.size:
+        raise InvalidOptionError(f"{name} must hold probabilities in [0, 1], got {float(bad.flat[0])!r}")
+    return a
 
 
 def _params(df):
@@ -65,10 +98,14 @@ def _axes(df):
     """(sigmas, radii) of the pcoll columns, as floats, in column order."""
     sig, rad = [], []
     for c in df.columns:
-        if c.startswith("pcoll_s"):
-            s, r = c[len("pcoll_s"):].split("_r")
-            sig.append(float(s))
-            rad.append(float(r))
+        if isinstance(c, str) and c.startswith("pcoll_s"):
+            try:
+                s, r = c[len("pcoll_s"):].split("_r")
+                sig.append(float(s))
+                rad.append(float(r))
+            except ValueError:
+                raise InvalidOptionError(f"column {c!r} is not a collision column pcoll_s<sigma>_r<r> "
+                                         "of a sweep") from None
     return sorted(set(sig)), sorted(set(rad))
 
 
@@ -124,6 +161,8 @@ def summarize(df, *, sigma_cells=0.2):
     >>> t["method"].tolist(), float(t.loc[0, "success"])
     (['classical', 'rings_1'], 1.0)
     """
+    _sweep(df, _SUMMARY)
+    check_number(sigma_cells, "sigma_cells")
     sigmas, radii = _axes(df)
     inscribed = _params(df).get("soft_inscribed_cells", 0.5)
     rows = []
@@ -191,14 +230,32 @@ def reduction(p_setting, p_base, map_ids, *, n_boot=2000, seed=0):
     (estimate, lo, hi) : ndarrays of shape (m,)
         ``nan`` where the baseline never collides.
 
+    Raises
+    ------
+    TypeError
+        For probabilities or map ids that are not numbers, or n_boot or seed not an int.
+    InvalidOptionError
+        For probabilities outside [0, 1], shapes that differ, no query at all, or n_boot < 1.
+
     Examples
     --------
     >>> est, lo, hi = reduction([0.0, 0.1, 0.0, 0.1], [1.0, 0.9, 0.8, 1.0], [0, 0, 1, 1], n_boot=200)
     >>> round(float(est[0]), 4), bool(lo[0] <= est[0] <= hi[0])
     (0.9459, True)
     """
-    a = np.asarray(p_setting, dtype=float)
-    b = np.asarray(p_base, dtype=float)
+    a = _probabilities(p_setting, "p_setting")
+    b = _probabilities(p_base, "p_base")
+    if a.shape != b.shape:
+        raise InvalidOptionError(f"p_setting and p_base must have the same shape, got {a.shape} and {b.shape}")
+    ids = np.asarray(map_ids)
+    if ids.dtype.kind not in "biufU":
+        raise TypeError(f"map_ids must be a sequence of map ids, got {type(map_ids).__name__} of dtype {ids.dtype}")
+    if ids.ndim != 1 or len(ids) != len(a):
+        raise InvalidOptionError(f"map_ids must name the map of each of the {len(a)} queries, got {len(ids)} ids")
+    if not len(a):
+        raise InvalidOptionError("no queries: p_setting and p_base are empty")
+    check_int(n_boot, "n_boot", 1)
+    check_int(seed, "seed")
     if a.ndim == 1:
         a, b = a[:, None], b[:, None]
     index, n_maps, counts = _boot(map_ids, n_boot, seed)
@@ -251,9 +308,44 @@ def paired_table(df, *, methods=PAIRED_METHODS, sigma_cells=0.2, n_boot=2000, se
         / ``p_classical_worst``, and ``reduction`` (against the returned
         classical path) and ``reduction_vs_best`` with map-clustered
         bootstrap 95% intervals.
+
+    Raises
+    ------
+    TypeError
+        For a table that is not a DataFrame, methods that are not a sequence of str, or a
+        number of the wrong type.
+    InvalidOptionError
+        For a table that is not a sweep, no method of ``methods`` in it, a noise level it does
+        not have, or n_boot < 1.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from safenav.study.run import sweep
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1), cc_layers=(), radii_cells=(1.5,), soft=(), robot_radii_cells=(0.5,),
+    ...                sigmas_cells=(0.0, 0.2), n_samples=8, executor="serial", progress=False)
+    >>> t = paired_table(df, n_boot=50)
+    >>> t["method"].tolist()
+    ['classical', 'classical_far', 'classical_near', 'rings_1', 'radius_1.5']
+    >>> bool((t["n_paired"] <= t["n_queries"]).all()), float(t["paired_share"].max()) <= 1.0
+    (True, True)
+    >>> paired_table(df, sigma_cells=0.3)
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: no noise sigma_cells=0.3 in the sweep: it has [0.0, 0.2]
     """
-    methods = [m for m in methods if m in set(df["method"])]
-    _, radii = _axes(df)
+    _sweep(df, _PAIRED)
+    names = check_names(methods, "methods")
+    methods = [m for m in names if m in set(df["method"])]
+    if not methods:
+        raise InvalidOptionError(f"none of methods {names} is in the sweep; it has {sorted(set(df['method']))}")
+    sigmas, radii = _axes(df)
+    if check_number(sigma_cells, "sigma_cells") not in sigmas:
+        raise InvalidOptionError(f"no noise sigma_cells={sigma_cells!r} in the sweep: it has {sigmas}")
+    check_int(n_boot, "n_boot", 1)
+    check_int(seed, "seed")
     w = _wide(df, methods)
     first = w[methods[0]]
     solved = np.logical_and.reduce([w[m]["found"].to_numpy(bool) for m in methods])
@@ -297,7 +389,32 @@ def sensitivity_table(df, *, n_boot=1000, seed=0, target=TARGET):
     at least ``target``, ``"fails"`` when its upper bound is below,
     ``"undecided"`` in between, ``"no collisions to reduce"`` when even the
     classical path never collides.
+
+    Raises
+    ------
+    TypeError
+        For a table that is not a DataFrame, or a number of the wrong type.
+    InvalidOptionError
+        For a table that is not a sweep, n_boot < 1, or a target outside (0, 1].
+
+    Examples
+    --------
+    >>> import warnings
+    >>> from safenav.study.run import sweep
+    >>> with warnings.catch_warnings():  # sweep is deprecated (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df = sweep(3, 2, layers=(0, 1, 2), cc_layers=(), radii_cells=(), soft=(), robot_radii_cells=(0.5,),
+    ...                sigmas_cells=(0.0, 0.2), n_samples=8, executor="serial", progress=False)
+    >>> t = sensitivity_table(df, n_boot=50)
+    >>> t[["k", "sigma_cells"]].values.tolist()
+    [[1.0, 0.0], [1.0, 0.2], [2.0, 0.0], [2.0, 0.2]]
+    >>> set(t["verdict"]) <= {"holds", "fails", "undecided", "no collisions to reduce"}
+    True
     """
+    _sweep(df, (*_PAIRED, "k"))
+    check_int(n_boot, "n_boot", 1)
+    check_int(seed, "seed")
+    _target(target)
     sigmas, radii = _axes(df)
     cols = [pcoll_column(s, r) for s in sigmas for r in radii]
     have = set(df["method"])
@@ -342,7 +459,15 @@ def verdict_sentence(table, *, rule="no corner cutting", target=TARGET):
     >>> verdict_sentence(t)  # doctest: +NORMALIZE_WHITESPACE
     'A >= 98% reduction holds in 1 of 2 (sigma, r, k) cells that have collisions to reduce
     and fails in 1; it holds for k = 1 up to sigma = 0.1 cells at r = 0.5 cells.'
+    >>> verdict_sentence(t, rule="cutting corners")
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: rule must be one of ('no corner cutting', ...), got 'cutting corners'
     """
+    check_frame(table, "table", ("rule", "verdict", "k", "radius_cells", "sigma_cells"),
+                what="a sensitivity table (sensitivity_table)")
+    check_choice(rule, RULES, "rule")
+    _target(target)
     t = table[table["rule"] == rule]
     live = t[t["verdict"] != "no collisions to reduce"]
     holds = live[live["verdict"] == "holds"]
@@ -369,7 +494,62 @@ def robot_table(df, *, robots, resolution_m, margin_m, sigmas_m, n_boot=1000, se
     classical path's ``p_classical`` and best-case ``p_classical_best``, the
     reduction against the latter with a map-clustered bootstrap interval,
     and the verdict against 98%.
+
+    Raises
+    ------
+    TypeError
+        For a table that is not a DataFrame, robots that are not DiscRobots, or a number of the
+        wrong type.
+    InvalidOptionError
+        For a table without the settings or noise columns the robots need (not the sweep of
+        :func:`safenav.study.robot_study` for them), or a value out of range.
+
+    Examples
+    --------
+    >>> import warnings
+    >>> import safenav as sn
+    >>> from safenav.study.run import robot_study
+    >>> robot = sn.DiscRobot(radius_m=0.1, name="small")
+    >>> with warnings.catch_warnings():  # robot_study runs the deprecated sweep (removal in 0.4.0)
+    ...     warnings.simplefilter("ignore", FutureWarning)
+    ...     df, _ = robot_study([robot], n_maps=2, queries_per_map=1, shape=(24, 24), resolution_m=0.1,
+    ...                         sigmas_m=(0.0,), n_samples=4, executor="serial", progress=False)
+    >>> t = robot_table(df, robots=[robot], resolution_m=0.1, margin_m=0.05, sigmas_m=(0.0,), n_boot=50)
+    >>> t["setting"].tolist(), t["inflation_m"].round(3).tolist()
+    (['classical', 'rings_1', 'rings_2', 'euclid_r', 'euclid_r+margin'], [0.0, 0.1, 0.2, 0.1, 0.15])
+    >>> robot_table(df, robots=[robot], resolution_m=0.05, margin_m=0.05, sigmas_m=(0.0,))
+    Traceback (most recent call last):
+    ...
+    safenav.errors.InvalidOptionError: df lacks the settings ['rings_3', 'radius_2', 'radius_3'] that ...
     """
+    from ..safety.robot import DiscRobot
+
+    check_frame(df, "df", (*_PAIRED, "length_ratio", "body_clearance"), what=_SWEEP)
+    if isinstance(robots, DiscRobot) or isinstance(robots, str) or not hasattr(robots, "__iter__"):
+        raise TypeError(f"robots must be a sequence of safenav.DiscRobot, got {type(robots).__name__}")
+    robots = tuple(robots)
+    if not all(isinstance(rb, DiscRobot) for rb in robots):
+        raise TypeError(f"robots must hold safenav.DiscRobot objects, got {[type(rb).__name__ for rb in robots]}")
+    check_number(resolution_m, "resolution_m", strict=True)
+    check_number(margin_m, "margin_m")
+    check_numbers(sigmas_m, "sigmas_m", zero=True)
+    check_int(n_boot, "n_boot", 1)
+    check_int(seed, "seed")
+    need_methods, need_cols = {"classical", "classical_far"}, set()
+    for rb in robots:  # the settings and columns the loop below reads, named before it runs
+        r = round(rb.radius_m / resolution_m, 9) if rb.radius_m is not None else rb.radius_cells
+        top = math.ceil(r + margin_m / resolution_m - 1e-9)
+        need_methods |= {f"rings_{k}" for k in range(1, top + 1)}
+        need_methods |= {f"radius_{r:g}", f"radius_{round(r + margin_m / resolution_m, 9):g}"}
+        need_cols |= {pcoll_column(round(sig_m / resolution_m, 9), r) for sig_m in sigmas_m}
+    have = set(df["method"])
+    missing = sorted(need_methods - have, key=lambda m: (len(m), m))
+    if missing:
+        raise InvalidOptionError(f"df lacks the settings {missing} that these robots need: pass the sweep of "
+                                 "robot_study for the same robots, resolution_m and margin_m")
+    missing = sorted(need_cols - set(df.columns))
+    if missing:
+        raise InvalidOptionError(f"df lacks the columns {missing}: it has no such noise or robot radius")
     rows = []
     for rb in robots:
         r = round(rb.radius_m / resolution_m, 9) if rb.radius_m is not None else rb.radius_cells
