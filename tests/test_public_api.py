@@ -15,7 +15,6 @@ import safenav as sn
 ROOT = Path(sn.__file__).resolve().parent
 WINGS = ["safenav", "safenav.maps", "safenav.planning", "safenav.safety", "safenav.paper",
          "safenav.interactive", "safenav.study", "safenav.teaching"]
-#: Wings whose missing Examples belong to another helper's branch (xfail, strict: remove when it lands).
 #: Wings whose Examples are still to be written (xfail, strict); none since 0.3.0.
 EXAMPLES_PENDING = {}
 
