@@ -119,3 +119,22 @@ def _close_pyplot_figures():
 
     if "matplotlib.pyplot" in sys.modules:
         sys.modules["matplotlib.pyplot"].close("all")
+
+
+#: Tests that take seconds each, marked ``slow`` here so that ``pytest -m "not slow"`` stays quick
+#: (CI runs everything): the real-browser tests, every test of the ``written`` fixture (write_all of
+#: every figure), and these by name.
+_SLOW_FILES = {"test_browser.py"}
+_SLOW_FIXTURES = {"written"}
+_SLOW_TESTS = {"test_jps_is_optimal_on_every_row", "test_write_all_options", "test_serial_and_dask_give_the_same_rows",
+               "test_dask_client_executor", "test_save_figure_is_byte_reproducible",
+               "test_write_all_writes_where_it_is_told"}
+
+
+def pytest_collection_modifyitems(config, items):
+    """Mark the tests above ``slow``."""
+    for item in items:
+        name = getattr(item, "originalname", item.name)
+        if (item.path.name in _SLOW_FILES or name in _SLOW_TESTS
+                or _SLOW_FIXTURES & set(getattr(item, "fixturenames", ()))):
+            item.add_marker(pytest.mark.slow)
