@@ -45,7 +45,7 @@ TABLE = {
     "safenav.teaching.bidirectional.BidirectionalSearch": (
         lambda: teaching.BidirectionalSearch(G, heuristic=3),
         lambda: teaching.BidirectionalSearch(G, heuristic="manhattan")),
-    "safenav.teaching.stepwise.teaching_search": (lambda: teaching.teaching_search(G, algorithm=3),
+    "safenav.teaching.searches.teaching_search": (lambda: teaching.teaching_search(G, algorithm=3),
                                                   lambda: teaching.teaching_search(G, algorithm="bfs")),
     "safenav.teaching.stepwise.paper_astar": (lambda: teaching.paper_astar(G.codes()),
                                               lambda: teaching.paper_astar(G, heuristic="l2")),

@@ -419,7 +419,7 @@ def test_reprs_round_and_the_closed_list_is_readable():
 
 # ------------------------------------------------------------ the teaching algorithms
 def test_algorithm_options_are_checked():
-    from safenav.teaching.stepwise import teaching_search
+    from safenav.teaching.searches import teaching_search
 
     g = _g([[-1, 0, -2]])
     with pytest.raises(InvalidOptionError, match="algorithm"):
@@ -441,7 +441,7 @@ def test_algorithm_options_are_checked():
 def test_algorithms_on_random_maps_against_networkx():
     import networkx as nx
 
-    from safenav.teaching.stepwise import teaching_search
+    from safenav.teaching.searches import teaching_search
 
     rng = np.random.default_rng(11)
     seen = {"weighted_longer": 0, "greedy_longer": 0, "astar_fewer": 0}

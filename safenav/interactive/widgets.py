@@ -483,8 +483,8 @@ class Explorer:
             The step widget (:func:`safenav.teaching.stepview.step_widget`),
             None when no search can run (the readout says why).
         """
+        from ..teaching.searches import teaching_search
         from ..teaching.stepview import step_widget
-        from ..teaching.stepwise import teaching_search
 
         out, snap = self.controls["stepview"], self.snapshot
         out.outputs = ()

@@ -2,7 +2,19 @@
 search (animation).
 """
 
-from . import animation, bidirectional, checks, checks_disc, checks_maps, course, feedback, stepview, stepwise
+from . import (
+    animation,
+    bidirectional,
+    checks,
+    checks_disc,
+    checks_maps,
+    course,
+    feedback,
+    palette,
+    searches,
+    stepview,
+    stepwise,
+)
 from .animation import (
     CLOSED,
     CLOSED_COLOR,
@@ -65,6 +77,9 @@ from .feedback import (
     FeedbackError,
     feedback_codes,
 )
+from .searches import (
+    teaching_search,
+)
 from .stepview import (
     plot_search,
     step_widget,
@@ -85,7 +100,6 @@ from .stepwise import (
     check_against_astar,
     paper_astar,
     paper_steps,
-    teaching_search,
 )
 
 __all__ = [
@@ -150,6 +164,7 @@ __all__ = [
     "feedback_codes",
     "lab_grid",
     "lab_version",
+    "palette",
     "paper_astar",
     "paper_steps",
     "plot_search",
@@ -157,6 +172,7 @@ __all__ = [
     "ring_disc_table",
     "save_animation",
     "search_history",
+    "searches",
     "step_widget",
     "stepview",
     "stepwise",

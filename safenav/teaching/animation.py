@@ -31,6 +31,7 @@ from ..errors import InvalidOptionError
 from ..maps.grid import require_grid
 from ..maps.inflation import inflate
 from ._options import check_number, check_numbers
+from .palette import BACKWARD_COLOR, CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
 from .stepwise import PaperResult
 
 __all__ = [
@@ -53,10 +54,6 @@ __all__ = [
 
 #: Cell states of :meth:`SearchHistory.state`.
 FREE, OBSTACLE, VIRTUAL, OPEN, CLOSED, CLOSED_BACKWARD = 0, 1, 2, 3, 4, 5
-OPEN_COLOR = "#F0E442"      # Okabe-Ito yellow
-CLOSED_COLOR = "#56B4E9"    # Okabe-Ito sky blue
-CURRENT_COLOR = "#E69F00"   # Okabe-Ito orange
-BACKWARD_COLOR = "#CC79A7"  # Okabe-Ito reddish purple: closed by bidirectional A*'s backward search
 
 
 @dataclass(frozen=True)
@@ -125,7 +122,7 @@ def search_history(grid, start=None, goal=None, *, diagonal=None, corner_cutting
                    heuristic="euclidean", algorithm="astar", weight=None):
     """Run a step-through search on ``grid`` and keep when each cell was opened and closed.
 
-    Parameters are those of :func:`safenav.teaching.stepwise.teaching_search`
+    Parameters are those of :func:`safenav.teaching.searches.teaching_search`
     (``algorithm`` one of :data:`safenav.teaching.stepwise.ALGORITHMS`).
 
     Returns
@@ -143,7 +140,7 @@ def search_history(grid, start=None, goal=None, *, diagonal=None, corner_cutting
     >>> search_history(sn.Grid.from_codes([[-1, 0, 0, -2]]), algorithm="bidirectional").label
     'bidirectional A* (shortest)'
     """
-    from .stepwise import teaching_search
+    from .searches import teaching_search
 
     options = {"diagonal": diagonal, "corner_cutting": corner_cutting, "heuristic": heuristic,
                "detail": False}

@@ -18,14 +18,10 @@ so a test can read the numbers of a cell.  (Imports matplotlib.)
 import numpy as np
 
 from ._options import check_number
-from .animation import CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
-from .bidirectional import BidirectionalSearch
-from .stepwise import PaperSearch
+from .palette import BACKWARD_COLOR, CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
 
 __all__ = ["BACKWARD_COLOR", "StepState", "plot_search", "state_at", "step_widget"]
 
-#: Closed cells of the backward search of bidirectional A* (Okabe-Ito reddish purple).
-BACKWARD_COLOR = "#CC79A7"
 
 
 class StepState:
@@ -94,7 +90,10 @@ def state_at(search, k):
 
 
 def _require_search(search):
-    if not isinstance(search, (PaperSearch, BidirectionalSearch)):
+    # a step-through search by what it offers (this module sits below stepwise and bidirectional,
+    # whose plot methods call it): its history and its first open list, or two searches
+    if not callable(getattr(search, "history", None)) or not (
+            hasattr(search, "initial_open") or hasattr(search, "forward")):
         raise TypeError(f"search must be a PaperSearch or a BidirectionalSearch (teaching_search(grid, ...)), "
                         f"got {type(search).__name__}")
     return search

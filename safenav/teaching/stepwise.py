@@ -81,7 +81,6 @@ __all__ = [
     "check_against_astar",
     "paper_astar",
     "paper_steps",
-    "teaching_search",
 ]
 
 #: ``(d_row, d_col)`` of the neighbours Q = 1..8 (clockwise from north).
@@ -731,28 +730,6 @@ def _found_result(cells, expanded, trace, closed_at_start, ties):
     cost = _SCALE * (len(path) - 1 - diagonal) + _R2 * diagonal
     return PaperResult(True, path, cost, cost / _SCALE, expanded, "found", trace, closed_at_start,
                        ties)
-
-
-def teaching_search(grid, start=None, goal=None, *, algorithm="astar", **options):
-    """A step-through search of any teaching algorithm (:data:`ALGORITHMS`).
-
-    ``"bidirectional"`` gives a
-    :class:`safenav.teaching.bidirectional.BidirectionalSearch`, the others a
-    :class:`PaperSearch`; ``options`` are theirs (``diagonal``, ``heuristic``,
-    ``weight``, ``detail``).
-
-    Examples
-    --------
-    >>> import safenav as sn
-    >>> g = sn.Grid.from_codes([[-1, 0, 0, 0, -2]])
-    >>> [teaching_search(g, algorithm=a).result().expanded for a in ALGORITHMS]
-    [5, 5, 5, 5, 4]
-    """
-    if algorithm == "bidirectional":
-        from .bidirectional import BidirectionalSearch
-
-        return BidirectionalSearch(grid, start, goal, **options)
-    return PaperSearch(grid, start, goal, algorithm=algorithm, **options)
 
 
 def paper_steps(grid, start=None, goal=None, **options):
