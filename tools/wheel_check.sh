@@ -17,8 +17,16 @@ work="$(mktemp -d "${TMPDIR:-/tmp}/safenav-wheel.XXXXXX")"
 trap 'rm -rf "$work"' EXIT
 export MPLBACKEND=Agg PIP_DISABLE_PIP_VERSION_CHECK=1
 
-echo "== building the wheel (in $work)"
-"$python" -m pip wheel --quiet --no-deps -w "$work/dist" "$top"
+echo "== building the wheel (in $work, from a copy of the source: nothing is written into the checkout)"
+src="$work/src"
+mkdir -p "$src"
+if git -C "$top" rev-parse --git-dir >/dev/null 2>&1; then
+  # the files git tracks and the new ones it does not ignore, as they are in the working tree
+  (cd "$top" && git ls-files -z --cached --others --exclude-standard | xargs -0 tar -cf -) | tar -xf - -C "$src"
+else
+  cp -R "$top/." "$src"
+fi
+"$python" -m pip wheel --quiet --no-deps -w "$work/dist" "$src"
 wheel="$(ls "$work"/dist/safenav-*.whl)"
 "$python" - "$wheel" <<'PY'
 import sys, zipfile
