@@ -30,7 +30,6 @@ from ._checks import check_int, check_number, check_params
 
 __all__ = ["COLUMNS", "chunk_rows", "draw_map", "map_rows", "pcoll_column", "settings"]
 
-_STRICT_EPS = 1e-9
 _TIE_EPS = 1e-6
 
 #: Columns of a sweep, before the ``pcoll_s<sigma>_r<r>`` columns.
@@ -203,7 +202,7 @@ def map_rows(p, map_id):
     (['classical', 'classical', 'rings_1', 'rings_1'], 'pcoll_s0_r0.5')
     """
     from ..maps.costmap import soft_costmap
-    from ..maps.inflation import obstacle_distance
+    from ..maps.inflation import inflate, obstacle_distance
     from ..planning.bottleneck import bottleneck_values
     from ..planning.search import Planner
     from ..safety.montecarlo import normals_needed, path_statistics
@@ -246,13 +245,14 @@ def map_rows(p, map_id):
     row = 0
     for name, family, k, param, cc in methods:
         weights = None
+        # the zones are sn.inflate's own (one implementation of the rings and discs)
         if family in ("classical", "rings", "corner_cutting", "tie_break"):
-            virtual = (d_cheb <= k) & free
+            virtual = inflate(grid, layers=int(k)).virtual & free
             weights = tie.get(name)
         elif family == "radius":
-            virtual = (d_euc <= param + _STRICT_EPS) & free
+            virtual = inflate(grid, radius_m=param * grid.resolution).virtual & free
         else:
-            virtual = (d_euc <= p["soft_inscribed_cells"] + _STRICT_EPS) & free
+            virtual = inflate(grid, radius_m=p["soft_inscribed_cells"] * grid.resolution).virtual & free
             weights = soft_costmap(grid, inscribed_radius_cells=p["soft_inscribed_cells"],
                                    cost_scaling_factor=param, alpha=p["soft_alpha"], distance=d_euc)
         zone = virtual.tobytes()
