@@ -15,6 +15,7 @@ PYPROJECT = Path(__file__).resolve().parents[1] / "pyproject.toml"
 
 
 def floors(extras=()):
+    """``{name: floor}`` of safenav's requirements and those of ``extras`` (names lower-cased)."""
     project = tomllib.loads(PYPROJECT.read_text(encoding="utf-8"))["project"]
     reqs = list(project["dependencies"])
     for extra in extras:
