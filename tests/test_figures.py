@@ -549,19 +549,9 @@ def test_greyscale_lightness_of_overlapping_marks(tmp_path):
 
 
 # ------------------------------------------------------------ every figure
-#: Study figures that fail a print test today, per test (none since the study's round two).
-STUDY_XFAIL = {"greyscale": set(), "text": set()}
-
-
-def _every_figure(test):
-    """(name, kind) of every figure write_all writes, study ones xfail where known."""
-    out = []
-    for name, (_func, stem, kind) in figures.select().items():
-        marks = []
-        if kind == "study" and name in STUDY_XFAIL[test]:
-            marks = [pytest.mark.xfail(strict=True, reason="study figures: task C1")]
-        out.append(pytest.param(name, kind, id=stem, marks=marks))
-    return out
+def _every_figure():
+    """(name, kind) of every figure write_all writes, paper and study."""
+    return [pytest.param(name, kind, id=stem) for name, (_func, stem, kind) in figures.select().items()]
 
 
 def _make(name, kind, **options):
@@ -605,7 +595,7 @@ def _handle_lightness(L, fig, handle, renderer):
     return float(np.median(ink)) if ink.size else 100.0
 
 
-@pytest.mark.parametrize(("name", "kind"), _every_figure("greyscale"))
+@pytest.mark.parametrize(("name", "kind"), _every_figure())
 def test_greyscale_on_every_png_write_all_writes(name, kind, written, tmp_path):
     """Series told apart by colour alone differ by >= 25 L* in the PNG write_all wrote."""
     from PIL import Image
@@ -628,7 +618,7 @@ def test_greyscale_on_every_png_write_all_writes(name, kind, written, tmp_path):
         assert abs(a - b) >= 25, f"{stem}: {la!r} (L* {a:.0f}) and {lb!r} (L* {b:.0f})"
 
 
-@pytest.mark.parametrize(("name", "kind"), _every_figure("text"))
+@pytest.mark.parametrize(("name", "kind"), _every_figure())
 def test_text_at_least_7_pt_at_its_final_width(name, kind):
     import matplotlib as mpl
 

@@ -16,8 +16,6 @@ import safenav as sn
 
 WINGS = ["safenav", "safenav.maps", "safenav.planning", "safenav.safety", "safenav.paper",
          "safenav.interactive", "safenav.study", "safenav.teaching"]
-#: Wings whose entries are still to be written (xfail, strict: add them in tests/input_rules_<wing>.py).
-PENDING = {"safenav.interactive": "issue 20", "safenav.study": "issue 20", "safenav.teaching": "issue 20"}
 
 G = sn.Grid.from_codes([[-1, 0, 0, 0],
                         [0, 1, 1, 0],
@@ -124,12 +122,7 @@ TABLE = {
 
 # the wings' own tables: tests/input_rules_<wing>.py holds TABLE for safenav.<wing> (same format)
 for _wing in ("interactive", "study", "teaching"):
-    try:
-        _module = importlib.import_module(f"input_rules_{_wing}")
-    except ModuleNotFoundError:
-        continue
-    TABLE.update(_module.TABLE)
-    PENDING.pop(f"safenav.{_wing}", None)
+    TABLE.update(importlib.import_module(f"input_rules_{_wing}").TABLE)
 
 
 def _public():
@@ -148,15 +141,7 @@ def _public():
 PUBLIC = _public()
 
 
-def _params():
-    for key, wing in sorted(PUBLIC.items()):
-        marks = ()
-        if key not in TABLE and wing in PENDING:
-            marks = pytest.mark.xfail(reason=f"entries of {wing} are {PENDING[wing]}'s", strict=True)
-        yield pytest.param(key, marks=marks, id=key)
-
-
-@pytest.mark.parametrize("key", list(_params()))
+@pytest.mark.parametrize("key", sorted(PUBLIC))
 def test_every_public_callable_has_an_entry(key):
     assert key in TABLE, f"{key} is public: add its bad-type and bad-value calls to TABLE"
 
@@ -166,24 +151,16 @@ def test_the_table_names_only_public_callables():
 
 
 CALLS = sorted(k for k, v in TABLE.items() if isinstance(v, tuple))
-#: Known breaks of the rule in another helper's files (xfail, strict: remove when fixed there).
-KNOWN = {}
 
 
-def _calls(which):
-    for key in CALLS:
-        reason = KNOWN.get((key, which))
-        yield pytest.param(key, id=key, marks=pytest.mark.xfail(reason=reason, strict=True) if reason else ())
-
-
-@pytest.mark.parametrize("key", list(_calls(0)))
+@pytest.mark.parametrize("key", CALLS)
 def test_a_wrong_type_is_a_type_error(key, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     with pytest.raises(TypeError):
         TABLE[key][0]()
 
 
-@pytest.mark.parametrize("key", list(_calls(1)))
+@pytest.mark.parametrize("key", CALLS)
 def test_a_bad_value_is_a_safenav_error(key, tmp_path, monkeypatch):
     monkeypatch.chdir(tmp_path)
     with pytest.raises(sn.SafenavError):

@@ -15,8 +15,6 @@ import safenav as sn
 ROOT = Path(sn.__file__).resolve().parent
 WINGS = ["safenav", "safenav.maps", "safenav.planning", "safenav.safety", "safenav.paper",
          "safenav.interactive", "safenav.study", "safenav.teaching"]
-#: Wings whose Examples are still to be written (xfail, strict); none since 0.3.0.
-EXAMPLES_PENDING = {}
 
 
 def _stub_names(module_name):
@@ -69,16 +67,7 @@ def _public_objects(module_name):
             yield name, obj
 
 
-def _examples_params():
-    for module_name in WINGS:
-        marks = ()
-        if module_name in EXAMPLES_PENDING:
-            marks = pytest.mark.xfail(reason=f"Examples of this wing are {EXAMPLES_PENDING[module_name]}'s",
-                                      strict=True)
-        yield pytest.param(module_name, marks=marks, id=module_name)
-
-
-@pytest.mark.parametrize("module_name", list(_examples_params()))
+@pytest.mark.parametrize("module_name", WINGS)
 def test_every_public_function_and_class_has_a_runnable_example(module_name):
     missing = []
     for name, obj in _public_objects(module_name):

@@ -7,11 +7,11 @@ setting of the explorer) are replaced by :func:`safenav.explorer`, whose
 amounts are named by unit (``layers``, ``radius_m``, ``radius_cells``).
 """
 
+from .._shared.checks import check_flag, check_number
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidQueryError, check_choice
 from ..maps.grid import require_grid
 from ..maps.inflation import inflate
-from ._checks import check_count, check_flag, check_number
 from .view import inflate_disc
 
 __all__ = ["MODES", "explore", "explorer_figure", "inflation_explorer"]
@@ -62,7 +62,7 @@ def _explore(grid, layers, *, mode, units, corner_cutting, ax=None):
         inflated = inflate(grid, layers=layers)
         label = f"k={layers}"
     else:
-        inflated = inflate_disc(grid, check_number(layers, "layers") * grid.resolution)
+        inflated = inflate_disc(grid, check_number(layers, "layers", low=0) * grid.resolution)
         label = f"r={layers}"
     try:
         plan = astar(inflated, corner_cutting=corner_cutting)
@@ -115,7 +115,7 @@ def inflation_explorer(grid, *, max_layers=6, units="m"):
 
     warn_moved("safenav.inflation_explorer", "safenav.explorer(grid)", removal=_REMOVAL)
     require_grid(grid)
-    max_layers = check_count(max_layers, "max_layers")
+    max_layers = check_number(max_layers, "max_layers", low=0, integer=True)
     slider = w.IntSlider(value=min(1, max_layers), min=0, max=max_layers, step=1,
                          description="layers", continuous_update=False)
     toggle = w.ToggleButtons(options=[("rings", "rings"), ("disc", "disc")], value="rings",

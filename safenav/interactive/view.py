@@ -31,11 +31,11 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from .._shared.checks import check_number
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import check_resolution, require_grid
 from ..planning.diagonal import resolve_diagonal
-from ._checks import check_count, check_number
 
 __all__ = [
     "FIGSIZE",
@@ -157,7 +157,7 @@ def inflation_amount(resolution, *, shape=None, layers=None, radius_m=None, radi
         raise InvalidOptionError(f"shape={shape!r} takes radius_m= or radius_cells=, "
                                  f"not layers={layers} (rings)")
     name, value = radii[0] if radii else ("radius_cells", 1)
-    value = float(check_number(value, name))
+    value = float(check_number(value, name, low=0))
     return shape, None, value * res if name == "radius_cells" else value
 
 
@@ -188,13 +188,15 @@ def axes_rect(shape, figsize=FIGSIZE):
     >>> axes_rect((0, 50))
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: shape's rows must be >= 1, got 0
+    safenav.errors.InvalidOptionError: shape's rows must be a whole number >= 1, got 0
     """
     for value, what, names in ((shape, "shape", ("rows", "cols")), (figsize, "figsize", ("width", "height"))):
         if isinstance(value, (str, bytes)) or not hasattr(value, "__len__") or len(value) != 2:
             raise TypeError(f"{what} must be a pair ({', '.join(names)}), got {value!r}")
-    rows, cols = (check_count(v, f"shape's {n}", 1) for v, n in zip(shape, ("rows", "cols"), strict=True))
-    fw, fh = (float(check_number(v, f"figsize's {n}")) for v, n in zip(figsize, ("width", "height"), strict=True))
+    rows, cols = (check_number(v, f"shape's {n}", low=1, integer=True)
+                  for v, n in zip(shape, ("rows", "cols"), strict=True))
+    fw, fh = (float(check_number(v, f"figsize's {n}", low=0))
+              for v, n in zip(figsize, ("width", "height"), strict=True))
     left, bottom, right, top = _MARGINS
     if fw <= left + right or fh <= bottom + top:
         raise InvalidOptionError(f"figsize {tuple(figsize)!r} leaves no room for the map inside the margins "
@@ -493,7 +495,7 @@ class ExplorerModel:
                 radius_cells = amount
         shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
                                                  radius_m=radius_m, radius_cells=radius_cells)
-        robot = float(check_number(res if robot_radius_m is None else robot_radius_m, "robot_radius_m"))
+        robot = float(check_number(res if robot_radius_m is None else robot_radius_m, "robot_radius_m", low=0))
         start, goal = self.endpoints(start, goal)
         weights = None
         if shape == "rings":

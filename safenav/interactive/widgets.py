@@ -19,9 +19,9 @@ them.
 ipywidgets and ipympl are imported only when a widget is built.
 """
 
+from .._shared.checks import check_flag, check_number
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidQueryError, check_choice
-from ._checks import check_flag, check_number
 from .legacy import MODES, explore, explorer_figure, inflation_explorer
 
 __all__ = [
@@ -142,7 +142,7 @@ class Explorer:
     >>> Explorer(g, robot_radius_m=-0.1)
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: robot_radius_m must be a finite number >= 0, got -0.1
+    safenav.errors.InvalidOptionError: robot_radius_m must be a number >= 0, got -0.1
     """
 
     def __init__(self, grid=None, *, start=None, goal=None, shape=None, layers=None,
@@ -167,7 +167,7 @@ class Explorer:
         shape, layers, radius = inflation_amount(res, shape=shape, layers=layers,
                                                  radius_m=radius_m, radius_cells=radius_cells)
         if robot_radius_m is not None:
-            check_number(robot_radius_m, "robot_radius_m")
+            check_number(robot_radius_m, "robot_radius_m", low=0)
         self.start, self.goal = self._default_ends(start, goal)
         self.view = ExplorerPlot()
         value = layers if shape == "rings" else round(radius / res)

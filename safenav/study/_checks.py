@@ -10,73 +10,51 @@ keeps its own checks, whose messages start with ``StudyConfig:``.)
 
 import math
 import numbers
-import os
 from collections.abc import Iterable, Mapping
 from concurrent.futures import Executor
 from pathlib import Path
 
 import numpy as np
 
+from .._shared import checks as shared
+from .._shared.checks import check_flag, shown
 from ..errors import InvalidOptionError
 
 __all__ = ["check_axes", "check_executor", "check_flag", "check_frame", "check_int", "check_names",
            "check_number", "check_numbers", "check_params", "check_path", "check_shape"]
 
 
-def _shown(value):
-    text = repr(value)
-    return text if len(text) <= 60 else text[:57] + "..."
-
-
 def check_int(value, name, lo=0):
-    """``value`` as an int >= ``lo`` (a bool is not an int here)."""
+    """``value`` as an int >= ``lo``: the study takes counts as ints only (``2.0`` is a TypeError),
+    then the shared bound check (:func:`safenav._shared.checks.check_number`).
+    """
     if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Integral):
-        raise TypeError(f"{name} must be an int >= {lo}, got {_shown(value)}")
-    if value < lo:
-        raise InvalidOptionError(f"{name} must be an int >= {lo}, got {value!r}")
-    return int(value)
+        raise TypeError(f"{name} must be an int >= {lo}, got {shown(value)}")
+    return shared.check_number(value, name, low=lo, integer=True)
 
 
 def check_number(value, name, *, lo=0.0, strict=False, hi=math.inf):
-    """``value`` as a finite float >= ``lo`` (> with ``strict``) and <= ``hi``."""
-    if isinstance(value, (bool, np.bool_)) or not isinstance(value, numbers.Real):
-        raise TypeError(f"{name} must be a number, got {type(value).__name__} {_shown(value)}")
-    v = float(value)
-    if not math.isfinite(v) or v < lo or (strict and v == lo) or v > hi:
-        raise InvalidOptionError(f"{name} must be a finite number {'>' if strict else '>='} {lo:g}"
-                                 + (f" and <= {hi:g}" if math.isfinite(hi) else "") + f", got {value!r}")
-    return v
+    """``value`` as a finite float >= ``lo`` (> with ``strict``) and <= ``hi``.
+
+    The shared rule (:func:`safenav._shared.checks.check_number`) with the study's default bound 0.
+    """
+    return float(shared.check_number(value, name, low=lo, strict=strict, high=None if math.isinf(hi) else hi))
 
 
 def check_numbers(values, name, *, zero=False):
-    """``values`` (finite numbers > 0, or >= 0 with ``zero``) as a sorted tuple without repeats."""
-    if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-        raise TypeError(f"{name} must be a sequence of numbers, got {type(values).__name__} {_shown(values)}")
-    out = []
-    for v in values:
-        if isinstance(v, (bool, np.bool_)) or not isinstance(v, numbers.Real):
-            raise TypeError(f"{name} must hold numbers, got {v!r}")
-        if not math.isfinite(v) or v < 0 or (v == 0 and not zero):
-            raise InvalidOptionError(f"{name} must hold finite numbers {'>=' if zero else '>'} 0, got {v!r}")
-        out.append(float(v))
-    return tuple(sorted(set(out)))
-
-
-def check_flag(value, name):
-    """``value`` as a bool (True, False, or an int as a truth value)."""
-    if not isinstance(value, (bool, np.bool_, numbers.Integral)):
-        raise TypeError(f"{name} must be True or False, got {type(value).__name__} {_shown(value)}")
-    return bool(value)
+    """``values`` (finite numbers > 0, or >= 0 with ``zero``) as a sorted tuple without repeats (may be empty)."""
+    return tuple(sorted({float(v) for v in shared.check_numbers(values, name, low=0, strict=not zero,
+                                                                allow_empty=True)}))
 
 
 def check_names(values, name):
     """``values`` (a sequence of str, not one str) as a tuple."""
     if isinstance(values, (str, bytes)) or not isinstance(values, Iterable):
-        raise TypeError(f"{name} must be a sequence of names (str), got {type(values).__name__} {_shown(values)}")
+        raise TypeError(f"{name} must be a sequence of names (str), got {type(values).__name__} {shown(values)}")
     out = tuple(values)
     bad = [v for v in out if not isinstance(v, str)]
     if bad:
-        raise TypeError(f"{name} must hold names (str), got {_shown(bad[0])}")
+        raise TypeError(f"{name} must hold names (str), got {shown(bad[0])}")
     return out
 
 
@@ -120,18 +98,16 @@ def check_params(p, keys, name="p"):
 def check_shape(shape, name="shape"):
     """``shape`` as ``(rows, cols)``, two ints >= 1."""
     if isinstance(shape, (str, bytes)) or not isinstance(shape, Iterable):
-        raise TypeError(f"{name} must be (rows, cols), two ints, got {type(shape).__name__} {_shown(shape)}")
+        raise TypeError(f"{name} must be (rows, cols), two ints, got {type(shape).__name__} {shown(shape)}")
     dims = tuple(shape)
     if len(dims) != 2:
-        raise InvalidOptionError(f"{name} must be (rows, cols), two ints, got {_shown(shape)}")
+        raise InvalidOptionError(f"{name} must be (rows, cols), two ints, got {shown(shape)}")
     return tuple(check_int(v, name, 1) for v in dims)
 
 
 def check_path(path, name):
     """``path`` (a str or os.PathLike) as a :class:`pathlib.Path`."""
-    if isinstance(path, bytes) or not isinstance(path, (str, os.PathLike)):
-        raise TypeError(f"{name} must be a str or path, got {type(path).__name__}")
-    return Path(path)
+    return Path(shared.check_path(path, name))
 
 
 def check_axes(axes, name, count=1):

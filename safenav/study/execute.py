@@ -100,7 +100,7 @@ def run_study(config, *, executor=None, workers=None, chunk_size=5, progress=Fal
     >>> run_study(c, chunk_size=0)
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: chunk_size must be an int >= 1, got 0
+    safenav.errors.InvalidOptionError: chunk_size must be a whole number >= 1, got 0
     """
     from .. import __version__
     from .compute import chunk_rows

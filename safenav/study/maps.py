@@ -69,7 +69,7 @@ def pcoll_column(sigma_cells, radius_cells):
     >>> pcoll_column(-0.2, 1)
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: sigma_cells must be a finite number >= 0, got -0.2
+    safenav.errors.InvalidOptionError: sigma_cells must be a number >= 0, got -0.2
     """
     check_number(sigma_cells, "sigma_cells")
     check_number(radius_cells, "radius_cells", strict=True)

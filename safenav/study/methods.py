@@ -198,7 +198,7 @@ def voronoi_field(grid, *, alpha, dmax_cells, distance=None):
     >>> voronoi_field(g, alpha=1.0, dmax_cells=0)
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: dmax_cells must be a finite number > 0, got 0
+    safenav.errors.InvalidOptionError: dmax_cells must be a number > 0, got 0
     """
     from scipy import ndimage
 

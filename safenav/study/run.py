@@ -306,7 +306,7 @@ def sweep(n_maps=1000, queries_per_map=5, *, shape=(50, 50), density=0.2, layers
     ...     sweep(2, 2, layers=(-1,))
     Traceback (most recent call last):
     ...
-    safenav.errors.InvalidOptionError: layers must be an int >= 0, got -1
+    safenav.errors.InvalidOptionError: layers must be a whole number >= 0, got -1
     """
     from .._shared.deprecation import warn_moved
 

@@ -26,11 +26,11 @@ from dataclasses import dataclass, field
 import numpy as np
 from matplotlib.animation import FuncAnimation
 
+from .._shared.checks import check_number, check_numbers
 from .._shared.output import check_output_path
 from ..errors import InvalidOptionError
 from ..maps.grid import require_grid
 from ..maps.inflation import inflate
-from ._options import check_number, check_numbers
 from .palette import BACKWARD_COLOR, CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
 from .stepwise import PaperResult
 

@@ -28,11 +28,11 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from .._shared.checks import check_number
 from .._shared.deprecation import warn_moved
 from ..errors import InvalidGridError, InvalidOptionError, check_choice
 from ..maps.grid import Grid, require_grid
-from ._options import check_number
-from .feedback import FeedbackError, _call, _fmt, _number, _plural, _truth, _wrong, check_mode
+from .feedback import FeedbackError, _call, _dict_with, _fmt, _number, _plural, _truth, _wrong, check_mode
 from .stepwise import HEURISTICS, PaperSearch
 
 __all__ = [
@@ -482,13 +482,9 @@ def check_admissibility(answers, *, mode="formative", seed=None):
     safenav.teaching.feedback.FeedbackError: you marked 'manhattan' admissible, but on an 8-connected grid it overestimates at (5, 5): 100.0 > true remaining cost 70.7 (the goal at (0, 0)) — an inadmissible heuristic [admissibility]
     """
     check_mode(mode, seed)
-    if not isinstance(answers, dict):
-        raise FeedbackError(f"give a dict {{name: True or False}}, not {type(answers).__name__}",
-                            code="wrong-type")
-    missing = [n for n in _FORMULAS if n not in answers]
-    if missing:
-        raise FeedbackError(f"no answer for {', '.join(map(repr, missing))}: give one for each of "
-                            f"{', '.join(map(repr, _FORMULAS))}", code="incomplete", cell=missing[0])
+    _dict_with(answers, _FORMULAS, form="{name: True or False}",
+               missing=lambda m: (f"no answer for {', '.join(map(repr, m))}: give one for each of "
+                                  f"{', '.join(map(repr, _FORMULAS))}"))
     said = {name: _truth(answers[name], f"the answer for {name!r}") for name in _FORMULAS}
     if mode == "shape":
         return

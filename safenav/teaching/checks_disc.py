@@ -15,11 +15,11 @@ import warnings
 
 import numpy as np
 
+from .._shared.checks import check_number, check_numbers
 from ..maps.grid import Grid, require_grid
 from ..maps.inflation import inflate
-from ._options import check_number, check_numbers
 from .checks import lab_grid
-from .feedback import FeedbackError, _board, _call, _fmt, _number, _plural, _whole, _wrong, check_mode
+from .feedback import FeedbackError, _board, _call, _dict_with, _fmt, _number, _plural, _whole, _wrong, check_mode
 
 __all__ = ["LAB_RADII_M", "check_disc_cspace", "check_disc_lengths", "check_safe_k", "check_wasted_cells",
            "ring_disc_table"]
@@ -200,12 +200,9 @@ def check_safe_k(answers, *, radii_m=LAB_RADII_M, mode="formative", seed=None):
     """
     check_mode(mode, seed)
     radii_m = check_numbers(radii_m, "radii_m", low=0)
-    if not isinstance(answers, dict):
-        raise FeedbackError(f"give a dict {{radius_m: k}}, not {type(answers).__name__}", code="wrong-type")
-    missing = [r for r in radii_m if r not in answers]
-    if missing:
-        raise FeedbackError(f"no k for the radii {', '.join(map(str, missing))} m: give one for each of "
-                            f"{', '.join(map(str, radii_m))}", code="incomplete", cell=missing[0])
+    _dict_with(answers, radii_m, form="{radius_m: k}",
+               missing=lambda m: (f"no k for the radii {', '.join(map(str, m))} m: give one for each of "
+                                  f"{', '.join(map(str, radii_m))}"))
     given = {r: _whole(answers[r], f"k for radius {r} m") for r in radii_m}
     if mode == "shape":
         return
@@ -245,12 +242,8 @@ def check_disc_lengths(lengths, *, radius_m=0.25, tol=0.01, mode="formative", se
     check_mode(mode, seed)
     check_number(radius_m, "radius_m", low=0)
     check_number(tol, "tol", low=0)
-    if not isinstance(lengths, dict):
-        raise FeedbackError(f"give a dict {{'rings': length, 'disc': length}}, not {type(lengths).__name__}",
-                            code="wrong-type")
-    missing = [key for key in ("rings", "disc") if key not in lengths]
-    if missing:
-        raise FeedbackError(f"no length for {', '.join(map(repr, missing))}", code="incomplete", cell=missing[0])
+    _dict_with(lengths, ("rings", "disc"), form="{'rings': length, 'disc': length}",
+               missing=lambda m: f"no length for {', '.join(map(repr, m))}")
     given = {key: _number(lengths[key], f"the {key} length") for key in ("rings", "disc")}
     if mode == "shape":
         return

@@ -11,12 +11,24 @@ import math
 
 import numpy as np
 
+from .._shared.checks import check_number, check_numbers
 from ..errors import InvalidQueryError
 from ..maps.grid import Grid, require_grid
 from ..maps.inflation import inflate
-from ._options import check_number, check_numbers
 from .checks import lab_grid
-from .feedback import FeedbackError, _board, _call, _fmt, _number, _plural, _truth, _whole, _wrong, check_mode
+from .feedback import (
+    FeedbackError,
+    _board,
+    _call,
+    _dict_with,
+    _fmt,
+    _number,
+    _plural,
+    _truth,
+    _whole,
+    _wrong,
+    check_mode,
+)
 
 __all__ = ["check_corner_rule", "check_inflation", "check_max_layers", "check_robot_radius",
            "check_tradeoff", "tradeoff_table"]
@@ -355,14 +367,9 @@ def check_tradeoff(numbers, *, layers=_RING_LAYERS, tol=0.01, mode="formative", 
     check_mode(mode, seed)
     layers = check_numbers(layers, "layers", low=0, integer=True)
     check_number(tol, "tol", low=0)
-    if not isinstance(numbers, dict):
-        raise FeedbackError(f"give a dict {{k: (length, clearance, body_gap)}}, not {type(numbers).__name__}",
-                            code="wrong-type")
-    missing = [k for k in layers if k not in numbers]
-    if missing:
-        raise FeedbackError(f"no numbers for k = {', '.join(map(str, missing))}: give (length, clearance, "
-                            f"body_gap) for every k of {', '.join(map(str, layers))}", code="incomplete",
-                            cell=missing[0])
+    _dict_with(numbers, layers, form="{k: (length, clearance, body_gap)}",
+               missing=lambda m: (f"no numbers for k = {', '.join(map(str, m))}: give (length, clearance, "
+                                  f"body_gap) for every k of {', '.join(map(str, layers))}"))
     given = {}
     for k in layers:
         row = numbers[k]

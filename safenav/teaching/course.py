@@ -32,9 +32,9 @@ from collections.abc import Iterable, Mapping
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from .._shared.checks import check_number, check_path, check_seed
 from .._shared.output import check_output_path
 from ..errors import InvalidOptionError, check_choice
-from ._options import check_number, check_path, check_seed
 
 __all__ = ["autograde_class", "lab_version", "write_sources"]
 

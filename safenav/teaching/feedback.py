@@ -31,8 +31,8 @@ from pathlib import Path
 
 import numpy as np
 
+from .._shared.checks import check_path, check_seed
 from ..errors import InvalidOptionError, check_choice
-from ._options import check_path, check_seed
 
 __all__ = ["MISCONCEPTIONS", "MODES", "FeedbackError", "check_mode", "feedback_codes"]
 
@@ -152,6 +152,18 @@ def _plural(n, word):
 def _fmt(value):
     """A number as Python writes it (``10.0``, ``14.142135623730951``)."""
     return repr(float(value))
+
+
+def _dict_with(answers, keys, *, form, missing):
+    """``answers`` if it is a dict holding every one of ``keys``; else the ``wrong-type`` or the
+    ``incomplete`` feedback (``form`` shows the dict asked for, ``missing(keys)`` says what is absent).
+    """
+    if not isinstance(answers, dict):
+        raise FeedbackError(f"give a dict {form}, not {type(answers).__name__}", code="wrong-type")
+    absent = [k for k in keys if k not in answers]
+    if absent:
+        raise FeedbackError(missing(absent), code="incomplete", cell=absent[0])
+    return answers
 
 
 def _number(value, call):

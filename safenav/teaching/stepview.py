@@ -17,7 +17,7 @@ so a test can read the numbers of a cell.  (Imports matplotlib.)
 
 import numpy as np
 
-from ._options import check_number
+from .._shared.checks import check_number
 from .palette import BACKWARD_COLOR, CLOSED_COLOR, CURRENT_COLOR, OPEN_COLOR
 
 __all__ = ["BACKWARD_COLOR", "StepState", "plot_search", "state_at", "step_widget"]

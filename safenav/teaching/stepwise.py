@@ -58,12 +58,12 @@ from dataclasses import dataclass, field, replace
 
 import numpy as np
 
+from .._shared.checks import check_number
 from .._shared.values import fields_equal, fields_hash
 from ..errors import InvalidOptionError, InvalidQueryError, check_choice
 from ..maps.grid import require_grid
 from ..planning.diagonal import diagonal_allowed, resolve_diagonal
 from ..planning.search import HEURISTICS
-from ._options import check_number
 
 __all__ = [
     "ALGORITHMS",
