@@ -22,7 +22,8 @@ Parts (``--parts startup,options,maps,memory``, default all):
 * **maps** -- 40 queries per Moving AI map (evenly spread over its rows), one
   call per query on a freshly loaded grid per map and engine, so each map's
   preparation is counted (compile time is not: every kernel is loaded on
-  another map first).  Peers are timed the same way, their per-map
+  another map first; parsing the map file is not, for any engine: every
+  engine gets its grid from ``sn.load_map`` before the clock starts).  Peers are timed the same way, their per-map
   preparation counted on their first query: pyastar2d (a different problem:
   it cuts corners and prices diagonals as 1, so "optimal N of M" says on
   how many rows its path is optimal under safenav's rules), scikit-image's
@@ -190,8 +191,9 @@ def _engines(occ_of, path):
     from skimage.graph import route_through_array
 
     def safenav(call, **kw):
-        def make():
-            grid = sn.load_map(path)  # a grid of its own: its preparation is counted
+        grid = sn.load_map(path)  # a grid of its own, loaded like the peers' (not timed)
+
+        def make():  # its preparation (move masks, bitsets, work arrays) is in the first query
 
             def run(s, t):
                 p = call(grid, start=s, goal=t, **kw)

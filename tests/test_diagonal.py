@@ -82,7 +82,7 @@ def test_jps_only_where_its_rules_hold():
     g = sn.Grid(np.zeros((4, 4), bool))
     big = sn.Grid(np.zeros((200, 200), bool))  # auto runs A* on small maps (SMALL_CELLS)
     for policy in DIAGONALS:
-        expect = "jps" if policy == "if_both_free" else "astar"
+        expect = "jps" if policy in ("if_both_free", "always") else "astar"
         assert sn.Planner(g, diagonal=policy).method == "astar"
         assert sn.Planner(big, diagonal=policy).method == expect
         assert sn.shortest_path(big, (0, 0), (199, 199), diagonal=policy).method == expect

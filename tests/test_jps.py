@@ -216,11 +216,13 @@ def test_auto_picks_jps_only_when_valid_and_the_grid_is_not_small():
     g = sn.Grid(np.zeros((130, 130), bool))
     assert sn.Planner(g).method == "jps"
     assert sn.shortest_path(g, (0, 0), (4, 4)).method == "jps"
-    assert sn.Planner(g, corner_cutting=True).method == "astar"
+    assert sn.Planner(g, corner_cutting=True).method == "jps"  # the corner-cutting rules
+    assert sn.Planner(g, diagonal="if_one_free").method == "astar"
     assert sn.Planner(g, connectivity=4).method == "astar"
     assert sn.Planner(g, weights=np.ones((130, 130))).method == "astar"
     assert sn.Planner(g, method="astar").method == "astar"
-    assert sn.shortest_path(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
+    assert sn.shortest_path(g, (0, 0), (4, 4), corner_cutting=True).method == "jps"
+    assert sn.astar(g, (0, 0), (4, 4), corner_cutting=True).method == "astar"
     # at most 128 x 128 cells: A* (served without a compiler until the kernels are loaded)
     assert sn.Planner(sn.Grid(np.zeros((128, 128), bool))).method == "astar"
     assert sn.Planner(sn.Grid(np.zeros((5, 5), bool))).method == "astar"
@@ -228,7 +230,7 @@ def test_auto_picks_jps_only_when_valid_and_the_grid_is_not_small():
 
 
 @pytest.mark.parametrize(("kwargs", "fragment"), [
-    (dict(corner_cutting=True), "corner_cutting"),
+    (dict(diagonal="if_one_free"), "if_one_free"),
     (dict(connectivity=4), "connectivity"),
     (dict(weights=np.ones((3, 3))), "weights"),
 ])
@@ -272,15 +274,17 @@ def test_expanded_counts_jump_points_and_message_says_so():
 
 
 # -------------------------------------------------------- tables and growth
-@pytest.mark.parametrize("compiled", [False, True])
-def test_stop_bitsets_match_a_cell_by_cell_scan(compiled):
-    """Both ways of building the bitsets (numpy for small maps, compiled for large ones)."""
+@pytest.mark.parametrize(("compiled", "cc"), [(False, False), (True, False), (False, True), (True, True)])
+def test_stop_bitsets_match_a_cell_by_cell_scan(compiled, cc):
+    """Both ways of building the bitsets (numpy for small maps, compiled for large ones),
+    and the corner-cutting bitsets both ways."""
     rng = np.random.default_rng(5)
+    jump = _jps.JUMP_POINT_CC if cc else _jps.JUMP_POINT
     for shape in [(1, 1), (1, 70), (70, 1), (13, 130), (131, 7), (62, 64), (64, 63)]:
         occ = rng.random(shape) < 0.25
-        mask = _kernel.move_masks(~occ)
+        mask = _kernel.move_masks(~occ, diagonal="always" if cc else None)
         rows_p, cols_p = shape[0] + 2, shape[1] + 2
-        bits = _jps.jps_tables(mask, rows_p, cols_p, compiled=compiled)
+        bits = _jps.jps_tables(mask, rows_p, cols_p, compiled=compiled, corner_cutting=cc)
         we, ws = (cols_p + 63) // 64, (rows_p + 63) // 64
         m = mask.reshape(rows_p, cols_p)
 
@@ -290,10 +294,10 @@ def test_stop_bitsets_match_a_cell_by_cell_scan(compiled):
         for r in range(rows_p):
             for c in range(cols_p):
                 v = int(m[r, c])
-                want = [not (v >> 1) & 1 or _jps.JUMP_POINT[1, v],
-                        not (v >> 3) & 1 or _jps.JUMP_POINT[3, v],
-                        not (v >> 2) & 1 or _jps.JUMP_POINT[2, v],
-                        not v & 1 or _jps.JUMP_POINT[0, v]]
+                want = [not (v >> 1) & 1 or jump[1, v],
+                        not (v >> 3) & 1 or jump[3, v],
+                        not (v >> 2) & 1 or jump[2, v],
+                        not v & 1 or jump[0, v]]
                 got = [bit(0, r, we, c), bit(rows_p * we, r, we, cols_p - 1 - c),
                        bit(2 * rows_p * we, c, ws, r),
                        bit(2 * rows_p * we + cols_p * ws, c, ws, rows_p - 1 - r)]
@@ -323,6 +327,94 @@ def test_forced_neighbour_tables():
     assert _jps.JUMP_POINT[1, m2] == 0 and _jps.SUCC[1, m2] == 1 << 1
     # diagonals have no forced neighbours: their two components and themselves
     assert all(_jps.SUCC[4, v] == (1 << 4) | 1 | 2 for v in range(256))
+
+
+def test_forced_neighbour_tables_with_corner_cutting():
+    # moving east (d=1): north (0) blocked and north-east (4) free -> north-east is forced
+    m = (1 << 1) | (1 << 4)
+    assert _jps.JUMP_POINT_CC[1, m] == 1 and _jps.SUCC_CC[1, m] & m == (1 << 1) | (1 << 4)
+    # north free: north-east is reached without this cell (via the diagonal to north)
+    m2 = m | 1
+    assert _jps.JUMP_POINT_CC[1, m2] == 0 and _jps.SUCC_CC[1, m2] & m2 == 1 << 1
+    # the no-corner-cutting rule would not stop there (it looks behind, not ahead)
+    assert _jps.JUMP_POINT[1, m] == 0
+    # north-east (4) arriving with west (3) blocked and north-west (7) free: north-west forced
+    m3 = (1 << 0) | (1 << 1) | (1 << 4) | (1 << 7)
+    assert _jps.DIAG_JUMP_CC[4, m3] == 1
+    assert _jps.SUCC_CC[4, m3] & m3 == (1 << 4) | 1 | 2 | (1 << 7)
+    # south (2) blocked and south-east (5) free: south-east forced
+    m4 = (1 << 0) | (1 << 1) | (1 << 3) | (1 << 4) | (1 << 5)
+    assert _jps.DIAG_JUMP_CC[4, m4] == 1 and _jps.SUCC_CC[4, m4] & (1 << 5)
+    assert _jps.DIAG_JUMP_CC[4, m4 | (1 << 2)] == 0  # south free: nothing forced
+    assert not _jps.DIAG_JUMP_CC[:4].any()
+
+
+def test_corner_cutting_jps_squeezes_between_touching_corners():
+    # two obstacles touching at a corner: the only way through is the diagonal between them
+    occ = np.zeros((6, 6), bool)
+    occ[:3, 3] = True
+    occ[3, :3] = True
+    occ[3, 4:] = True
+    occ[4:, 3] = True
+    occ[3, 3] = True
+    occ[2, 3] = occ[3, 2] = True
+    occ[3, 3] = False  # the centre is free; its four straight neighbours are blocked
+    g = sn.Grid(occ)
+    p = sn.shortest_path(g, (0, 0), (5, 5), corner_cutting=True, method="jps")
+    q = sn.astar(g, (0, 0), (5, 5), corner_cutting=True)
+    assert p.found and q.found and p.length == pytest.approx(q.length)
+    assert_valid_path(g, p, corner_cutting=True)
+    assert [3, 3] in p.path.tolist()
+    assert not sn.shortest_path(g, (0, 0), (5, 5), method="jps").found  # without corner cutting
+
+
+def test_corner_cutting_jps_equals_astar_on_random_grids():
+    found = unreachable = 0
+    for occ, s, t in CASES:
+        g = sn.Grid(occ)
+        p = sn.shortest_path(g, s, t, corner_cutting=True, method="jps")
+        q = sn.astar(g, s, t, corner_cutting=True)
+        assert p.found == q.found, (occ.shape, s, t)
+        assert p.method == "jps"
+        assert_valid_path(g, p, corner_cutting=True)
+        if q.found:
+            assert abs(p.length - q.length) <= 1e-6, (occ.shape, s, t, p.length, q.length)
+            found += 1
+        else:
+            unreachable += 1
+    assert found > 300 and unreachable > 10
+
+
+def test_corner_cutting_jps_on_dense_random_grids():
+    """Dense clutter, where the corner-cutting rules differ most from the default ones."""
+    rng = np.random.default_rng(77)
+    for i in range(400):
+        shape = tuple(int(x) for x in rng.integers(2, 40, size=2))
+        occ = rng.random(shape) < (0.3, 0.4, 0.5, 0.6)[i % 4]
+        free = np.argwhere(~occ)
+        if len(free) < 2:
+            continue
+        s, t = (tuple(int(x) for x in free[j]) for j in rng.choice(len(free), 2, replace=False))
+        g = sn.Grid(occ)
+        p = sn.shortest_path(g, s, t, corner_cutting=True, method="jps")
+        q = sn.astar(g, s, t, corner_cutting=True, heuristic="octile")
+        assert p.found == q.found and (not q.found or abs(p.length - q.length) <= 1e-6), (i, s, t)
+        assert_valid_path(g, p, corner_cutting=True)
+
+
+@pytest.mark.parametrize("name", MAPS)
+def test_corner_cutting_jps_on_movingai(suite, name):
+    """Corner cutting (``diagonal="always"``): JPS against A* on 120 rows of each map (the
+    scenario optima are for the default rule, so A* is the reference)."""
+    grid, rows = suite[name]
+    jps = sn.Planner(grid, corner_cutting=True)
+    astar = sn.Planner(grid, corner_cutting=True, method="astar", heuristic="octile")
+    assert jps.method == "jps"
+    for start, goal, best in rows[:: max(1, len(rows) // 120)]:
+        p, q = jps.plan(start, goal), astar.plan(start, goal)
+        assert p.found and abs(p.length - q.length) <= 1e-6, (name, start, goal)
+        assert p.length <= best + 1e-4  # cutting corners never makes a path longer
+        assert_valid_path(grid, p, corner_cutting=True)
 
 
 def test_move_masks_match_the_numpy_reference():

@@ -1,10 +1,12 @@
-"""Jump point search (Harabor & Grastien 2011) without corner cutting (numba).
+"""Jump point search (Harabor & Grastien 2011), with and without corner cutting (numba).
 
 JPS finds the same optimal length as A* on a uniform-cost 8-connected grid
 (straight step 1, diagonal sqrt 2) while putting only *jump points* on the
-open list.  This is the variant whose moves are those of the rest of
-safenav: a diagonal step needs both orthogonal neighbours free (no corner
-cutting).  Its rules (Harabor & Grastien 2014 use the same ones):
+open list.  Two move sets have pruning rules here: the default of the rest
+of safenav, where a diagonal step needs both orthogonal neighbours free (no
+corner cutting), and ``diagonal="always"`` (``corner_cutting=True``), where it
+needs only its target free (the rules at the end of this docstring).  The
+default variant's rules (Harabor & Grastien 2014 use the same ones):
 
 * **Diagonal moves have no forced neighbours.**  Arriving at ``x`` by the
   diagonal ``(dr, dc)`` means both cells ``x - (dr, 0)`` and ``x - (0, dc)``
@@ -27,6 +29,18 @@ cutting).  Its rules (Harabor & Grastien 2014 use the same ones):
   the goal, at a cell with a forced neighbour, or (dead end) before a
   blocked cell.
 
+With corner cutting (``diagonal="always"``; :data:`SUCC_CC`, :data:`JUMP_POINT_CC`,
+:data:`DIAG_JUMP_CC`, :data:`STOP_CC`), the rules of Harabor & Grastien (2011):
+
+* a straight move east to ``x`` forces the diagonal ahead on a side,
+  ``x + (-1, 1)``, when the side cell ``x + (-1, 0)`` is blocked and that
+  diagonal is free (with the side free, ``p -> x + (-1, 0) -> x + (-1, 1)``
+  is as short; the same mirrored to the south);
+* a diagonal move ``(dr, dc)`` arriving at ``x`` forces ``x + (dr, -dc)``
+  when ``x - (0, dc)`` is blocked and ``x + (-dr, dc)`` when ``x - (dr, 0)``
+  is blocked, so a diagonal scan also stops at such a cell, which becomes a
+  successor (a jump point) itself.
+
 Straight scans do not walk cell by cell: per map, :func:`jps_tables` builds
 one "stop" bitset per straight direction (a bit per cell: the scan must stop
 here, either forced or facing a wall), rows for east/west and columns for
@@ -40,9 +54,10 @@ list is the 4-ary heap with the tie stack of :mod:`safenav.planning._kernel` (sm
 integer costs (:func:`safenav.planning._kernel.fixed_point_units`), with the octile
 heuristic: ties are real ties and the lengths compared are exact sums of
 steps.  The returned path lists every cell (jump points and the cells between
-them), so it has the semantics of A*'s: connected, on free cells, never
-cutting a corner, its length the sum of its steps.  These rules are checked
-against A* on all 18,820 Moving AI rows and on 620 random grids
+them), so it has the semantics of A*'s: connected, on free cells, cutting
+a corner only under ``diagonal="always"``, its length the sum of its steps.
+The default rules are checked against A* on all 18,820 Moving AI rows and on
+620 random grids, the corner-cutting ones on 600 rows and 1,020 random grids
 (``tests/test_jps.py``).
 
 ``expanded`` counts jump points taken off the open list; one JPS expansion
@@ -56,7 +71,8 @@ from numba import uint64 as U  # unsigned indices: no negative-index wrap-around
 from ._moves import DC, DR, HORZ, VERT
 from ._openlist import ctz, open_init, open_pop, open_push
 
-__all__ = ["JUMP_POINT", "STOP", "SUCC", "jps_kernel", "jps_margin", "jps_tables", "tables_compiled"]
+__all__ = ["DIAG_JUMP_CC", "JUMP_POINT", "JUMP_POINT_CC", "STOP", "STOP_CC", "SUCC", "SUCC_CC", "jps_kernel",
+           "jps_margin", "jps_tables", "tables_compiled"]
 
 # Directions as in safenav.planning._moves: 0 N, 1 E, 2 S, 3 W, 4 NE, 5 SE, 6 SW, 7 NW.
 _DR = tuple(int(x) for x in DR)
@@ -86,15 +102,35 @@ def _side_rules():
     return rules
 
 
-def _tables():
+def _d_of(dr, dc):
+    for d in range(8):
+        if (_DR[d], _DC[d]) == (dr, dc):
+            return d
+    raise AssertionError
+
+
+def _tables(corner_cutting=False):
     """``SUCC[pd, mask]``: successor directions of a jump point reached by
     direction ``pd`` (8: the start), before the legality mask is applied;
     ``JUMP_POINT[d, mask]``: 1 if a straight scan in direction ``d`` stops
-    at a cell with this mask because the cell has a forced neighbour.
+    at a cell with this mask because the cell has a forced neighbour;
+    ``DIAG_JUMP[d, mask]``: 1 if a diagonal scan in direction ``d`` (4..7) stops
+    at a cell with this mask because the cell has a forced neighbour (never,
+    without corner cutting).
+
+    Without corner cutting a straight move's side neighbour is forced when the
+    cell diagonally *behind* it is blocked (see the module docstring).  With
+    ``corner_cutting`` (the move set of ``diagonal="always"``: a diagonal step
+    needs only its target free) the rules are those of Harabor & Grastien
+    (2011): a straight move's diagonal *ahead* on a side is forced when the side
+    cell is blocked, and a diagonal move ``(dr, dc)`` arriving at ``x`` forces
+    ``x + (dr, -dc)`` when ``x - (0, dc)`` is blocked and ``x + (-dr, dc)``
+    when ``x - (dr, 0)`` is blocked.
     """
     rules = _side_rules()
     succ = np.zeros((9, 256), dtype=np.uint8)
     jp = np.zeros((4, 256), dtype=np.uint8)
+    djp = np.zeros((8, 256), dtype=np.uint8)
     for m in range(256):
         def legal(d):
             return (m >> d) & 1  # noqa: B023 (called only within this iteration)
@@ -102,32 +138,46 @@ def _tables():
         for d in range(4):
             s = 1 << d
             for side, behind, ahead in rules[d]:
-                if legal(side) and not legal(behind):
-                    s |= (1 << side) | (1 << ahead)
+                forced = (not legal(side) and legal(ahead)) if corner_cutting else (
+                    legal(side) and not legal(behind))
+                if forced:
+                    s |= (1 << ahead) if corner_cutting else (1 << side) | (1 << ahead)
                     jp[d, m] = 1
             succ[d, m] = s
         for d in range(4, 8):
-            succ[d, m] = (1 << d) | (1 << int(VERT[d])) | (1 << int(HORZ[d]))
+            s = (1 << d) | (1 << int(VERT[d])) | (1 << int(HORZ[d]))
+            if corner_cutting:
+                dr, dc = _DR[d], _DC[d]
+                for side, fwd in ((_d_of(0, -dc), _d_of(dr, -dc)), (_d_of(-dr, 0), _d_of(-dr, dc))):
+                    if not legal(side) and legal(fwd):
+                        s |= 1 << fwd
+                        djp[d, m] = 1
+            succ[d, m] = s
         succ[8, m] = 0xFF
-    return succ, jp
+    return succ, jp, djp
 
 
-SUCC, JUMP_POINT = _tables()
+SUCC, JUMP_POINT, _NO_DIAG_JUMP = _tables()
+#: The tables of the corner-cutting rules (``diagonal="always"``).
+SUCC_CC, JUMP_POINT_CC, DIAG_JUMP_CC = _tables(corner_cutting=True)
 
 
-def _stop_table():
+def _stop_table(jump_point):
     """``STOP[mask]``: bit 0 east, 1 west, 2 south, 3 north -- a straight scan in that
     direction stops at a cell with this move mask (it cannot go on, or it is forced).
     """
     out = np.zeros(256, dtype=np.uint8)
     for m in range(256):
         for bit, d in enumerate((1, 3, 2, 0)):
-            if not (m >> d) & 1 or JUMP_POINT[d, m]:
+            if not (m >> d) & 1 or jump_point[d, m]:
                 out[m] |= 1 << bit
     return out
 
 
-STOP = _stop_table()
+STOP = _stop_table(JUMP_POINT)
+STOP_CC = _stop_table(JUMP_POINT_CC)
+for _a in (SUCC, JUMP_POINT, SUCC_CC, JUMP_POINT_CC, DIAG_JUMP_CC, STOP, STOP_CC):
+    _a.setflags(write=False)
 
 
 #: Compile options of the JPS kernels.  ``error_model="numpy"`` leaves out the
@@ -148,7 +198,7 @@ def tables_compiled():
     return bool(_fill_tables.signatures)
 
 
-def jps_tables(mask, rows_p, cols_p, *, compiled=None):
+def jps_tables(mask, rows_p, cols_p, *, compiled=None, corner_cutting=False):
     """Per-direction stop bitsets of a padded move mask.
 
     Returns one int64 array: ``rows_p`` rows of ``we = ceil(cols_p / 64)``
@@ -164,6 +214,8 @@ def jps_tables(mask, rows_p, cols_p, *, compiled=None):
     ``compiled`` picks the implementation: ``None`` (default) numpy for maps
     of at most :data:`NUMPY_TABLE_CELLS` padded cells, the compiled
     :func:`_fill_tables` for larger ones; ``True`` or ``False`` forces one.
+    ``corner_cutting`` builds the bitsets of the corner-cutting rules
+    (:data:`STOP_CC`, for the move mask of ``diagonal="always"``).
 
     Examples
     --------
@@ -182,12 +234,12 @@ def jps_tables(mask, rows_p, cols_p, *, compiled=None):
     if compiled is None:
         compiled = rows_p * cols_p > NUMPY_TABLE_CELLS
     if not compiled:
-        return _tables_numpy(mask, rows_p, cols_p)
+        return _tables_numpy(mask, rows_p, cols_p, STOP_CC if corner_cutting else STOP)
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     out = np.empty(2 * rows_p * we + 2 * cols_p * ws, np.uint64)
     work = np.empty((3 * rows_p + 3) * we + 64, np.uint64)
-    _fill_tables(mask, np.int64(rows_p), np.int64(cols_p), out, work)
+    _fill_tables(mask, np.int64(rows_p), np.int64(cols_p), out, work, bool(corner_cutting))
     return out.view(np.int64)
 
 
@@ -198,9 +250,9 @@ def _packed_rows(plane, words):
     return out.view(np.uint64).ravel()
 
 
-def _tables_numpy(mask, rows_p, cols_p):
-    """:func:`jps_tables` cell by cell in numpy: :data:`STOP` of every cell, packed."""
-    st = STOP[mask].reshape(rows_p, cols_p)
+def _tables_numpy(mask, rows_p, cols_p, stop=STOP):
+    """:func:`jps_tables` cell by cell in numpy: ``stop`` (:data:`STOP`) of every cell, packed."""
+    st = stop[mask].reshape(rows_p, cols_p)
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     return np.concatenate([_packed_rows(st & 1, we),
@@ -210,11 +262,11 @@ def _tables_numpy(mask, rows_p, cols_p):
 
 
 @njit(**_OPTS)
-def _fill_tables(mask, rows_p, cols_p, out, work):
+def _fill_tables(mask, rows_p, cols_p, out, work, cc):
     """The compiled :func:`jps_tables`, 64 cells at a time: fills ``out``, using
     ``work`` as scratch space (``(3 rows_p + 3) we + 64`` words: the packed rows with
     an empty row above and below, the south and north rows, one west row, a
-    64-word block for transposes).
+    64-word block for transposes); ``cc``: the corner-cutting rules (:data:`STOP_CC`).
 
     The cells with a legal move are packed into one bit row per grid row (a
     cell without one stops every scan, as a blocked cell does), the four stop
@@ -278,10 +330,16 @@ def _fill_tables(mask, rows_p, cols_p, out, work):
             pnw = (pn << one) | bn
             pse = (ps >> one) | ns
             psw = (ps << one) | bs
-            out[U(r * we + w)] = ~(p & pe) | (p & ps & ~(pw & psw)) | (p & pn & ~(pw & pnw))
-            work[U(o_w + w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
-            work[U(o_s + r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
-            work[U(o_n + r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
+            if cc:  # a side blocked and the diagonal ahead on that side free
+                out[U(r * we + w)] = ~(p & pe) | (p & ~pn & pne) | (p & ~ps & pse)
+                work[U(o_w + w)] = ~(p & pw) | (p & ~pn & pnw) | (p & ~ps & psw)
+                work[U(o_s + r * we + w)] = ~(p & ps) | (p & ~pe & pse) | (p & ~pw & psw)
+                work[U(o_n + r * we + w)] = ~(p & pn) | (p & ~pe & pne) | (p & ~pw & pnw)
+            else:  # a side free and the cell diagonally behind it blocked
+                out[U(r * we + w)] = ~(p & pe) | (p & ps & ~(pw & psw)) | (p & pn & ~(pw & pnw))
+                work[U(o_w + w)] = ~(p & pw) | (p & pn & ~(pe & pne)) | (p & ps & ~(pe & pse))
+                work[U(o_s + r * we + w)] = ~(p & ps) | (p & pe & ~(pn & pne)) | (p & pw & ~(pn & pnw))
+                work[U(o_n + r * we + w)] = ~(p & pn) | (p & pw & ~(ps & psw)) | (p & pe & ~(ps & pse))
         # west: the row mirrored, bit c to bit cols_p - 1 - c
         for w in range(we):
             x = work[U(o_w + w)]  # reverse the bits of each word
@@ -337,11 +395,16 @@ def jps_margin(rows_p, cols_p):
 
 @njit(**_OPTS)
 def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
-               g, parent, state, stamp, hf, hg, hn, sf, sg, sn, buf, resume):
+               g, parent, state, stamp, hf, hg, hn, sf, sg, sn, buf, resume, cc):
     """JPS from ``start`` to ``goal`` (flat padded indices).
 
     ``mask`` is the no-corner-cutting move mask of
-    :func:`safenav.planning._kernel.move_masks`, ``bits`` its :func:`jps_tables`.
+    :func:`safenav.planning._kernel.move_masks`, ``bits`` its :func:`jps_tables`;
+    with ``cc`` true, the move mask of ``diagonal="always"`` and its
+    corner-cutting bitsets, searched with the corner-cutting rules
+    (:data:`SUCC_CC`, :data:`JUMP_POINT_CC`, :data:`DIAG_JUMP_CC`): a diagonal
+    scan then also stops at a cell with a forced neighbour, which becomes a
+    successor.
     Costs are fixed-point integers (``unit`` per straight step, ``diag`` per
     diagonal step), ``g`` is ``int64``; ``hkind`` 0 searches without a
     heuristic, any other value with the octile distance (the exact
@@ -379,6 +442,8 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
     base_w = rows_p * we
     base_s = 2 * base_w
     base_n = base_s + cols_p * ws
+    succ = SUCC_CC if cc else SUCC
+    jump = JUMP_POINT_CC if cc else JUMP_POINT
 
     size, ssize, expanded = resume
     if size < 0:
@@ -416,7 +481,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
             break
         # successors, collected in buf as (entry, g, f)
         nb = 0
-        dirs = np.int64(SUCC[pd, mask[U(u)]] & mask[U(u)])
+        dirs = np.int64(succ[pd, mask[U(u)]] & mask[U(u)])
         while dirs:
             d = ctz(dirs)
             dirs &= dirs - 1
@@ -447,6 +512,15 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         nb += 3
                         break
                     mw = mask[U(w)]
+                    if cc and DIAG_JUMP_CC[d, mw]:  # a forced neighbour: w is a jump point
+                        adr = abs(r - gr)
+                        adc = abs(c - gc)
+                        h = unit * adc + dunit * adr if adr < adc else unit * adr + dunit * adc
+                        buf[U(nb)] = (d << 60) | (r << 30) | c
+                        buf[U(nb + 1)] = gw
+                        buf[U(nb + 2)] = gw + h if octile else gw
+                        nb += 3
+                        break
                 else:
                     go = False
                 for t in range(2 if diagonal else 1):
@@ -476,7 +550,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         reached = gline == line and q <= gx < x
                     if reached:  # the goal lies on the way: it is the successor
                         q = gx
-                    elif not JUMP_POINT[s, mask[U(line * cols_p + q if horizontal else q * cols_p + line)]]:
+                    elif not jump[s, mask[U(line * cols_p + q if horizontal else q * cols_p + line)]]:
                         continue  # a wall ahead, no jump point
                     gv = gw + (q - x if forward else x - q) * unit
                     vr = r if horizontal else q

@@ -107,7 +107,7 @@ class MapTables:
         rows, cols = occ.shape
         self.rows_p, self.cols_p = rows + 2, cols + 2
         self.masks = {}
-        self.bits = None
+        self.bits = {}  # diagonal policy -> JPS stop bitsets
         self.lock = threading.Lock()
 
     def memo(self, item, make):
@@ -130,15 +130,18 @@ class MapTables:
             m = self.masks.setdefault(diagonal, m)
         return m
 
-    def jps_bits(self, grid):
-        if self.bits is None:
+    def jps_bits(self, grid, diagonal="if_both_free"):
+        """The JPS stop bitsets of the move mask of ``diagonal`` ("if_both_free" or "always")."""
+        bits = self.bits.get(diagonal)
+        if bits is None:
             from . import _jps
 
             cells = self.rows_p * self.cols_p
             compiled = cells > _jps.NUMPY_TABLE_CELLS and not _numpy_tables(cells, _bits_loaded)
-            self.bits = _jps.jps_tables(self.mask(grid, "if_both_free"), self.rows_p, self.cols_p,
-                                        compiled=compiled)
-        return self.bits
+            bits = _jps.jps_tables(self.mask(grid, diagonal), self.rows_p, self.cols_p,
+                                   compiled=compiled, corner_cutting=diagonal == "always")
+            bits = self.bits.setdefault(diagonal, bits)
+        return bits
 
 
 MAPS = {}
@@ -236,7 +239,7 @@ class PreparedSearch:
             from . import _jps
 
             self.jps = _jps
-            self.bits = tables.jps_bits(grid)
+            self.bits = tables.jps_bits(grid, diagonal)
             self.margin = _jps.jps_margin(rows_p, cols_p)
             self.buf = np.empty(3 * self.margin, np.int64)
         if method == "jps" or not (self.small or not numba_available()):
@@ -327,7 +330,7 @@ class PreparedSearch:
                 status, size, ssize, expanded, path, diagonals = self.jps.jps_kernel(
                     mask, self.bits, self.rows_p, self.cols_p, s, t, self.hkind, self.unit,
                     self.diag, work.g, work.parent, work.state, work.stamp,
-                    hf, hg, hn, sf, sg, sn, self.buf, resume)
+                    hf, hg, hn, sf, sg, sn, self.buf, resume, self.diagonal == "always")
             else:
                 status, size, ssize, expanded, path, diagonals = _kernel.astar_kernel(
                     mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,

@@ -30,8 +30,9 @@ Three front doors, named for what they run:
 * :func:`astar` always runs the paper's A* (``Plan.expanded`` counts the
   cells A* expands, the tie rule above picks among equally short paths).
 * :func:`shortest_path` picks the fastest optimal method for the options
-  (``method="auto"``): unweighted 8-connected searches without corner
-  cutting on grids of more than 128 x 128 cells run **jump point search**
+  (``method="auto"``): unweighted 8-connected searches on grids of more than
+  128 x 128 cells, with the default diagonal rule or with corner cutting
+  (``diagonal="always"``), run **jump point search**
   (:mod:`safenav.planning._jps`), the same optimal length as A* with far
   fewer cells touched, but among equally short paths it may return another
   one, and ``Plan.expanded`` counts jump points; smaller grids run A*.
@@ -110,12 +111,12 @@ def _options(grid, diagonal, connectivity, corner_cutting, heuristic, weights, o
     check_choice(method, METHODS, "method")
     weights = _check_weights(weights, grid.shape)
     why = []
-    if policy != "if_both_free":
+    if policy not in ("if_both_free", "always"):
         named = (f"connectivity={connectivity}" if diagonal is None and connectivity == 4 else
                  f"corner_cutting={corner_cutting}" if diagonal is None else "")
         named = f"diagonal={policy!r}" + (f" ({named})" if named else "")
-        why.append(f"{named}: this JPS's pruning rules assume a diagonal step needs both "
-                   "side cells free (diagonal='if_both_free')")
+        why.append(f"{named}: JPS has pruning rules for diagonal='if_both_free' (the default) "
+                   "and diagonal='always' (corner_cutting=True) only")
     if weights is not None:
         why.append("weights (JPS needs uniform step costs; weighted grids need A*)")
     if method == "jps" and why:
@@ -248,7 +249,9 @@ class Planner:
         options given (the ``expanded`` counts and the tie rule of the
         paper).  ``"jps"`` is jump point search (:mod:`safenav.planning._jps`): the
         same optimal lengths, much faster on open maps; only for unweighted
-        grids with ``diagonal="if_both_free"``.  ``"auto"`` (default) uses
+        grids with ``diagonal="if_both_free"`` (the default) or
+        ``diagonal="always"`` (``corner_cutting=True``: the corner-cutting
+        rules of Harabor & Grastien 2011).  ``"auto"`` (default) uses
         JPS when it is valid for the options and the grid has more than
         128 x 128 cells (and numba is installed), A* otherwise;
         ``Plan.method`` says which ran.  A query that has to escape from a virtual cell
@@ -444,8 +447,8 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", diagonal=None, 
     """Shortest path on ``grid`` by the fastest optimal method for the options.
 
     The front door for planning: ``method="auto"`` runs jump point search
-    on unweighted 8-connected grids without corner cutting and A*
-    otherwise; both give the optimal length, ``Plan.method`` says which
+    on unweighted 8-connected grids larger than 128 x 128 (with the default
+    diagonal rule or with corner cutting) and A* otherwise; both give the optimal length, ``Plan.method`` says which
     ran.  Use :func:`astar` for the paper's algorithm (its expansion counts
     and tie rule) and :class:`Planner` for many queries on one map.
 
@@ -479,6 +482,8 @@ def shortest_path(grid, start=None, goal=None, *, method="auto", diagonal=None, 
     >>> sn.shortest_path(big, (0, 0), (199, 150)).method
     'jps'
     >>> sn.shortest_path(big, (0, 0), (199, 150), corner_cutting=True).method
+    'jps'
+    >>> sn.shortest_path(big, (0, 0), (199, 150), diagonal="if_one_free").method
     'astar'
     >>> sn.shortest_path(grid, diagonal="never").length
     5.0
