@@ -252,13 +252,15 @@ def _packed_rows(plane, words):
 
 def _tables_numpy(mask, rows_p, cols_p, stop=STOP):
     """:func:`jps_tables` cell by cell in numpy: ``stop`` (:data:`STOP`) of every cell, packed."""
-    st = stop[mask].reshape(rows_p, cols_p)
+    st = np.take(stop, mask).reshape(rows_p, cols_p)
+    st_t = np.ascontiguousarray(st.T)  # packbits is fast along contiguous rows only
     we = (cols_p + 63) >> 6
     ws = (rows_p + 63) >> 6
     return np.concatenate([_packed_rows(st & 1, we),
-                           _packed_rows((st[:, ::-1] >> 1) & 1, we),
-                           _packed_rows((st.T >> 2) & 1, ws),
-                           _packed_rows((st.T[:, ::-1] >> 3) & 1, ws)]).view(np.int64)
+                           _packed_rows(np.ascontiguousarray(((st >> 1) & 1)[:, ::-1]), we),
+                           _packed_rows((st_t >> 2) & 1, ws),
+                           _packed_rows(np.ascontiguousarray(((st_t >> 3) & 1)[:, ::-1]), ws)]
+                          ).view(np.int64)
 
 
 @njit(**_OPTS)

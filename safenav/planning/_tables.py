@@ -84,28 +84,36 @@ def move_masks_numpy(passable, *, connectivity=None, corner_cutting=None, diagon
     """
     policy = resolve_diagonal(diagonal, connectivity=connectivity, corner_cutting=corner_cutting)
     rows, cols = passable.shape
-    p = np.zeros((rows + 2, cols + 2), dtype=bool)
+    cols_p = cols + 2
+    n = (rows + 2) * cols_p
+    p = np.zeros((rows + 2, cols_p), dtype=np.uint8)
     p[1:-1, 1:-1] = passable
-    inner = p[1:-1, 1:-1]
-
-    def shifted(d):
-        return p[1 + DR[d]:rows + 1 + DR[d], 1 + DC[d]:cols + 1 + DC[d]]
-
-    mask = np.zeros((rows + 2, cols + 2), dtype=np.uint8)
-    m = mask[1:-1, 1:-1]
+    p = p.ravel()
+    # whole padded rows 1..rows as one flat slice (its border cells are blocked, so their
+    # masks come out 0), and the same slice shifted by each move's offset
+    lo, hi = cols_p + 1, n - cols_p - 1
+    inner = p[lo:hi]
+    shifted = [p[lo + o:hi + o] for o in (int(r) * cols_p + int(c) for r, c in zip(DR, DC, strict=True))]
+    mask = np.zeros(n, dtype=np.uint8)
+    m = mask[lo:hi]
+    tmp = np.empty(hi - lo, dtype=np.uint8)
     for d in range(4):
-        m |= ((inner & shifted(d)).astype(np.uint8) << d)
+        np.bitwise_and(inner, shifted[d], out=tmp)
+        np.left_shift(tmp, d, out=tmp)
+        np.bitwise_or(m, tmp, out=m)
     if policy != "never":
         # diagonal d = 4..7 is the sum of two straight moves a and b
         parts = {4: (0, 1), 5: (2, 1), 6: (2, 3), 7: (0, 3)}
         for d, (a, b) in parts.items():
-            ok = inner & shifted(d)
+            np.bitwise_and(inner, shifted[d], out=tmp)
             if policy == "if_both_free":
-                ok &= shifted(a) & shifted(b)
+                tmp &= shifted[a]
+                tmp &= shifted[b]
             elif policy == "if_one_free":
-                ok &= shifted(a) | shifted(b)
-            m |= (ok.astype(np.uint8) << d)
-    return mask.ravel()
+                tmp &= shifted[a] | shifted[b]
+            np.left_shift(tmp, d, out=tmp)
+            np.bitwise_or(m, tmp, out=m)
+    return mask
 
 
 def fixed_point_units(n_cells, span):
