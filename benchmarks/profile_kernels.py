@@ -105,7 +105,7 @@ def part_astar(d):
            "| heap pops per expansion |", "|---|---|---:|---:|---:|---:|"]
     out += [f"| {m} | {h} | {e:,} | {ns:.0f} | {pu:.2f} | {po:.2f} |"
             for m, h, e, ns, pu, po in rows]
-    return out + [""]
+    return [*out, ""]
 
 
 _COLD = """
