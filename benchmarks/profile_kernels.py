@@ -19,7 +19,9 @@ Parts:
   temporary folder) loads ``random512-10-0`` and plans one query with ``sn.astar`` or
   ``sn.shortest_path``: the seconds of ``import numba``, of the first planning call, and
   of every function numba compiles inside it (numba's ``numba:compile`` events; nested
-  compilations are inside their caller's time).
+  compilations are inside their caller's time); and numba's floor: the first call of a
+  three-line ``@njit(cache=True)`` function in a fresh process, with an empty and with a
+  filled cache (what any first compiled call pays besides its own compilation).
 
 Prints markdown; ``--out`` writes it to a file too.  Needs the Moving AI data
 (``../shared/movingai``, see ``benchmarks/_movingai.py``).
@@ -138,12 +140,44 @@ print(json.dumps({"numba": t_numba, "plan": t_plan, "method": plan.method, "comp
 """
 
 
+_FLOOR = """
+import time
+t0 = time.perf_counter()
+import numpy as np, numba
+t1 = time.perf_counter()
+
+@numba.njit(cache=True)
+def total(a):
+    s = 0
+    for i in range(a.shape[0]):
+        s += a[i]
+    return s
+
+total(np.ones(3, np.int64))
+print(t1 - t0, time.perf_counter() - t1)
+"""
+
+
+def _floor():
+    with tempfile.TemporaryDirectory() as tmp:
+        env = dict(os.environ, NUMBA_CACHE_DIR=tmp)
+        script = Path(tmp) / "floor.py"  # numba caches functions of files, not of -c code
+        script.write_text(_FLOOR)
+        runs = [subprocess.run([sys.executable, str(script)], env=env, capture_output=True,
+                               text=True, check=True, timeout=300).stdout.split()
+                for _ in range(2)]
+    (imp, cold), (_, warm) = ([float(x) for x in r] for r in runs)
+    return (f"numba's floor: `import numpy, numba` {imp:.2f} s; the first call of a three-line "
+            f"`@njit(cache=True)` function {cold:.2f} s with an empty cache, {warm:.2f} s from the "
+            "cache.")
+
+
 def part_compile(d):
     path = d / "random" / "random512-10-0.map"
     out = ["## A cold first plan: what numba compiles", "",
            "A fresh process, empty numba cache, `random512-10-0`, one query of middling length. "
            "Compilations nested inside another are indented; their time is part of the caller's.",
-           ""]
+           "", _floor(), ""]
     for door in ("astar", "shortest_path"):
         with tempfile.TemporaryDirectory() as cache:
             env = dict(os.environ, NUMBA_CACHE_DIR=cache, MPLBACKEND="Agg")
