@@ -79,6 +79,14 @@ _DR = tuple(int(x) for x in DR)
 _DC = tuple(int(x) for x in DC)
 
 
+def _d_of(dr, dc):
+    """The direction 0..7 of the step ``(dr, dc)``."""
+    for d in range(8):
+        if (_DR[d], _DC[d]) == (dr, dc):
+            return d
+    raise AssertionError
+
+
 def _side_rules():
     """For each straight direction: ``[(side, behind_diagonal, forward_diagonal), ...]``.
 
@@ -87,26 +95,13 @@ def _side_rules():
     when that cell is free, the side and the cell behind ``x`` being free),
     ``forward_diagonal`` the diagonal to the cell ahead of the side cell.
     """
-    def d_of(dr, dc):
-        for d in range(8):
-            if (_DR[d], _DC[d]) == (dr, dc):
-                return d
-        raise AssertionError
-
     rules = {}
     for d in range(4):
         dr, dc = _DR[d], _DC[d]
         sides = [(dc, dr), (-dc, -dr)]  # the two perpendicular unit vectors
-        rules[d] = [(d_of(sr, sc), d_of(sr - dr, sc - dc), d_of(sr + dr, sc + dc))
+        rules[d] = [(_d_of(sr, sc), _d_of(sr - dr, sc - dc), _d_of(sr + dr, sc + dc))
                     for sr, sc in sides]
     return rules
-
-
-def _d_of(dr, dc):
-    for d in range(8):
-        if (_DR[d], _DC[d]) == (dr, dc):
-            return d
-    raise AssertionError
 
 
 def _tables(corner_cutting=False):
@@ -157,7 +152,7 @@ def _tables(corner_cutting=False):
     return succ, jp, djp
 
 
-SUCC, JUMP_POINT, _NO_DIAG_JUMP = _tables()
+SUCC, JUMP_POINT, _ = _tables()  # no forced neighbours after a diagonal step
 #: The tables of the corner-cutting rules (``diagonal="always"``).
 SUCC_CC, JUMP_POINT_CC, DIAG_JUMP_CC = _tables(corner_cutting=True)
 
@@ -507,14 +502,9 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                     r += dr
                     c += dc
                     gw += diag
-                    if w == goal:
-                        buf[U(nb)] = (d << 60) | (r << 30) | c
-                        buf[U(nb + 1)] = gw
-                        buf[U(nb + 2)] = gw
-                        nb += 3
-                        break
-                    mw = mask[U(w)]
-                    if cc and DIAG_JUMP_CC[d, mw]:  # a forced neighbour: w is a jump point
+                    # the goal, or (corner cutting) a forced neighbour: w is a successor (h = 0 at
+                    # the goal)
+                    if w == goal or (cc and DIAG_JUMP_CC[d, mask[U(w)]]):
                         adr = abs(r - gr)
                         adc = abs(c - gc)
                         h = unit * adc + dunit * adr if adr < adc else unit * adr + dunit * adc
@@ -523,6 +513,7 @@ def jps_kernel(mask, bits, rows_p, cols_p, start, goal, hkind, unit, diag,
                         buf[U(nb + 2)] = gw + h if octile else gw
                         nb += 3
                         break
+                    mw = mask[U(w)]
                 else:
                     go = False
                 for t in range(2 if diagonal else 1):

@@ -233,6 +233,7 @@ class PreparedSearch:
         self.margin = 16  # free entries the kernel keeps for one expansion's pushes
         self.key = key
         self.bits = self.buf = None
+        self.cc = diagonal == "always"  # JPS: the corner-cutting rules
         self.work = None  # on grids the twin may serve: made on the first compiled search
         self.twin_args = None  # (mask, weights) as lists, for the twin
         if method == "jps":
@@ -330,7 +331,7 @@ class PreparedSearch:
                 status, size, ssize, expanded, path, diagonals = self.jps.jps_kernel(
                     mask, self.bits, self.rows_p, self.cols_p, s, t, self.hkind, self.unit,
                     self.diag, work.g, work.parent, work.state, work.stamp,
-                    hf, hg, hn, sf, sg, sn, self.buf, resume, self.diagonal == "always")
+                    hf, hg, hn, sf, sg, sn, self.buf, resume, self.cc)
             else:
                 status, size, ssize, expanded, path, diagonals = _kernel.astar_kernel(
                     mask, self.w, self.weights is not None, self.cols_p, s, t, self.hkind,
